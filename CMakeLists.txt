@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.25)
+project(sandwall VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(SANDWALL_NATIVE "Optimise for the building machine's CPU (-march=native)" ON)
+option(SANDWALL_TESTS "Build the test suite" ON)
+option(SANDWALL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_package(OpenMP REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# No floating-point contraction: an FMA in one code path and not in another (vector
+# body against scalar remainder of a loop split differently per thread count) would
+# break bit-identical results across thread counts.
+set(SANDWALL_FLAGS -Wall -Wextra -Wpedantic -ffp-contract=off)
+if(SANDWALL_NATIVE AND NOT SANDWALL_SANITIZE)
+  list(APPEND SANDWALL_FLAGS -march=native)
+endif()
+if(SANDWALL_SANITIZE)
+  list(APPEND SANDWALL_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+file(GLOB_RECURSE SANDWALL_SOURCES CONFIGURE_DEPENDS src/sandwall/*.cpp)
+list(FILTER SANDWALL_SOURCES EXCLUDE REGEX "src/sandwall/cli/.*")
+add_library(sandwall_core STATIC ${SANDWALL_SOURCES})
+target_include_directories(sandwall_core PUBLIC src)
+target_compile_options(sandwall_core PUBLIC ${SANDWALL_FLAGS})
+target_link_libraries(sandwall_core PUBLIC OpenMP::OpenMP_CXX fmt::fmt nlohmann_json::nlohmann_json)
+
+add_executable(sandwall src/sandwall/cli/main.cpp)
+target_link_libraries(sandwall PRIVATE sandwall_core CLI11::CLI11)
+target_compile_definitions(sandwall PRIVATE SANDWALL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+if(SANDWALL_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

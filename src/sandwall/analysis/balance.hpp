@@ -1,0 +1,16 @@
+// Measures of how close an assembly is to static equilibrium.
+#pragma once
+
+#include "sandwall/world/world.hpp"
+
+namespace sandwall {
+
+// Unbalanced force ratio: mean |resultant force on a sphere| over mean |contact
+// force| (YADE's unbalancedForce). Tends to 0 at equilibrium; 1 means nothing balances.
+// Reads the resultants of the last step (gravity included, damping excluded).
+double unbalanced_force_ratio(const World& world);
+
+// Coordination number c = 2·N_contacts / N_spheres (sphere–sphere contacts).
+double coordination_number(const World& world);
+
+}  // namespace sandwall

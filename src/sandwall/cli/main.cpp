@@ -1,0 +1,81 @@
+// The sandwall command line: `sandwall` runs the built-in default scenario,
+// `sandwall bench` the throughput benchmark. Input errors print one clear line and
+// exit with status 2; numerical failures exit with status 3.
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+
+#include "sandwall/core/error.hpp"
+#include "sandwall/scenarios/settle_box.hpp"
+#include "sandwall/scenarios/throughput_bench.hpp"
+
+#ifndef SANDWALL_SOURCE_DIR
+#define SANDWALL_SOURCE_DIR "."
+#endif
+
+namespace {
+
+std::string default_bench_packing() {
+  const std::string local = "bench/packing_5000.txt";
+  if (std::filesystem::exists(local)) return local;
+  return std::string(SANDWALL_SOURCE_DIR) + "/bench/packing_5000.txt";
+}
+
+int run_default(const sandwall::SettleOptions& options) {
+  fmt::print("sandwall: settling {} sand grains (d = {:.2f}–{:.2f} mm) under gravity in a walled box\n",
+             options.spheres, options.d_min * 1e3, options.d_max * 1e3);
+  const auto r = sandwall::run_settle_box(options);
+  fmt::print("{} after {:.4f} s simulated ({} steps): unbalanced force ratio {:.3g}, coordination {:.2f}\n",
+             r.settled ? "settled" : "stopped at max_time", r.time, r.steps, r.unbalanced_force, r.coordination);
+  fmt::print("results: {}/ (series.csv, summary.json, packing.txt)\n", r.run_directory);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"sandwall: discrete element simulation of sand against structures"};
+  app.require_subcommand(0, 1);
+
+  sandwall::SettleOptions settle;
+  app.add_option("--threads", settle.threads, "OpenMP threads (0: all cores)");
+  app.add_option("--output", settle.run_directory, "run directory (default runs/settle-<date-time>)");
+
+  sandwall::BenchOptions bench;
+  bench.packing = default_bench_packing();
+  auto* bench_cmd = app.add_subcommand("bench", "throughput benchmark on a packing (particle-steps per second)");
+  bench_cmd->add_option("--packing", bench.packing, "packing file ('# box Lx Ly Lz', then 'x y z r' per line, SI)");
+  bench_cmd->add_option("--steps", bench.steps, "timed steps")->check(CLI::PositiveNumber);
+  bench_cmd->add_option("--threads", bench.threads, "OpenMP threads")->check(CLI::PositiveNumber);
+  bench_cmd->add_option("--warmup", bench.warmup_steps, "untimed steps before timing");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    if (bench_cmd->parsed()) {
+      const auto r = sandwall::run_throughput_bench(bench);
+      fmt::print(
+          "sandwall bench: N={} threads={} steps={} wall={:.3f}s contacts={} neighbor_pairs={} rebuilds={} "
+          "dt/dt_crit={:.3f} hash={:016x} particle_steps_per_s={:.4e}\n",
+          r.spheres, r.threads, r.steps, r.seconds, r.contacts, r.neighbor_pairs, r.rebuilds, r.time_step_fraction,
+          r.state_hash, r.particle_steps_per_s);
+      return 0;
+    }
+    return run_default(settle);
+  } catch (const sandwall::InputError& e) {
+    std::fprintf(stderr, "sandwall: error: %s\n", e.what());
+    return 2;
+  } catch (const sandwall::NumericalError& e) {
+    std::fprintf(stderr, "sandwall: numerical failure: %s\n", e.what());
+    return 3;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sandwall: error: %s\n", e.what());
+    return 1;
+  }
+}

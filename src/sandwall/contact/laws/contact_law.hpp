@@ -1,0 +1,72 @@
+// ContactLaw: one normal, tangential, rolling and twisting slot composed into the
+// law of one material pair (STYLE.md, after LAMMPS GRANULAR's sub-models). The
+// composition is a type, so the force loop is compiled once per composition with no
+// dispatch inside it; AnyContactLaw lists the compositions a configuration may pick.
+#pragma once
+
+#include <variant>
+
+#include "sandwall/contact/kinematics.hpp"
+#include "sandwall/contact/laws/normal.hpp"
+#include "sandwall/contact/laws/rolling.hpp"
+#include "sandwall/contact/laws/tangential.hpp"
+#include "sandwall/contact/laws/twisting.hpp"
+#include "sandwall/contact/tangent_plane.hpp"
+
+namespace sandwall {
+
+template <class Normal, class Tangential, class Rolling, class Twisting>
+struct ContactLaw {
+  using NormalSlot = Normal;
+  using TangentialSlot = Tangential;
+  using RollingSlot = Rolling;
+  using TwistingSlot = Twisting;
+
+  typename Normal::Params normal{};
+  typename Tangential::Params tangential{};
+  typename Rolling::Params rolling{};
+  typename Twisting::Params twisting{};
+
+  // Advances the history of a touching contact by one step and returns the force and
+  // moment on B.
+  ContactResponse apply(const ContactKinematics& k, ContactHistory& h, double dt) const {
+    const NormalResponse n = Normal::respond(normal, k);
+    if constexpr (Tangential::has_history || Rolling::has_history) {
+      const double twist_angle = k.mean_normal_spin * dt;
+      if constexpr (Tangential::has_history)
+        h.shear_force = carry_to_tangent_plane(h.shear_force, h.previous_normal, k.normal, twist_angle);
+      if constexpr (Rolling::has_history)
+        h.rolling_moment = carry_to_tangent_plane(h.rolling_moment, h.previous_normal, k.normal, twist_angle);
+    }
+    h.previous_normal = k.normal;
+    Tangential::update(tangential, k, n, h, dt);
+    Rolling::update(rolling, k, n, h, dt);
+    Twisting::update(twisting, k, n, h, dt);
+
+    ContactResponse r;
+    r.force_on_b = n.force * k.normal + h.shear_force;
+    r.moment_on_b = h.rolling_moment + h.twisting_moment * k.normal;
+    r.normal_force = n.force;
+    r.normal_stiffness = n.stiffness;
+    r.tangential_stiffness = n.tangential_stiffness;
+    return r;
+  }
+};
+
+using LinearLaw = ContactLaw<LinearNormal, IncrementalTangential, NoRolling, NoTwisting>;
+using LinearRollingLaw = ContactLaw<LinearNormal, IncrementalTangential, LinearRolling, NoTwisting>;
+using LinearRollingTwistingLaw = ContactLaw<LinearNormal, IncrementalTangential, LinearRolling, LinearTwisting>;
+using HertzMindlinLaw = ContactLaw<HertzMindlinNormal, IncrementalTangential, NoRolling, NoTwisting>;
+using HertzMindlinRollingLaw = ContactLaw<HertzMindlinNormal, IncrementalTangential, LinearRolling, NoTwisting>;
+using HertzMindlinRollingTwistingLaw =
+    ContactLaw<HertzMindlinNormal, IncrementalTangential, LinearRolling, LinearTwisting>;
+using FrictionlessLinearLaw = ContactLaw<LinearNormal, NoTangential, NoRolling, NoTwisting>;
+using FrictionlessHertzLaw = ContactLaw<HertzMindlinNormal, NoTangential, NoRolling, NoTwisting>;
+
+// The compositions a configuration can choose. Twisting without rolling is left out
+// on purpose: the paper's model never uses it and it would only double the list.
+using AnyContactLaw = std::variant<LinearRollingLaw, LinearLaw, LinearRollingTwistingLaw, HertzMindlinRollingLaw,
+                                   HertzMindlinLaw, HertzMindlinRollingTwistingLaw, FrictionlessLinearLaw,
+                                   FrictionlessHertzLaw>;
+
+}  // namespace sandwall

@@ -1,0 +1,35 @@
+// Rolling slot: an elastic-plastic moment resisting the relative rolling of the pair.
+#pragma once
+
+#include "sandwall/contact/kinematics.hpp"
+#include "sandwall/contact/laws/normal.hpp"
+
+namespace sandwall {
+
+// Seed paper eqs. (5)–(6): Δθ_r = [(ω_B−ω_A) − ((ω_B−ω_A)·n)·n]·dt,
+// M_r ← M_r,prev − K_r·Δθ_r with K_r = β·K_s·R_A·R_B, |M_r| ≤ η·lever·|F_n| with
+// lever = (R_A+R_B)/2 (or min(R_A, R_B), precomputed in the kinematics).
+struct LinearRolling {
+  static constexpr bool has_history = true;
+  struct Params {
+    double stiffness_coefficient = 0.7;  // -, β
+    double limit_coefficient = 0.4;      // -, η
+  };
+  static void update(const Params& p, const ContactKinematics& k, const NormalResponse& n, ContactHistory& h,
+                     double dt) {
+    const double rolling_stiffness = p.stiffness_coefficient * n.tangential_stiffness * k.radius_product;
+    const Vec3 rolling_increment = dt * tangential_part(k.relative_spin, k.normal);
+    h.rolling_moment -= rolling_stiffness * rolling_increment;
+    const double limit = p.limit_coefficient * k.rolling_lever * n.force;
+    const double magnitude2 = norm2(h.rolling_moment);
+    if (magnitude2 > limit * limit) h.rolling_moment *= limit / std::sqrt(magnitude2);
+  }
+};
+
+struct NoRolling {
+  static constexpr bool has_history = false;
+  struct Params {};
+  static void update(const Params&, const ContactKinematics&, const NormalResponse&, ContactHistory&, double) {}
+};
+
+}  // namespace sandwall

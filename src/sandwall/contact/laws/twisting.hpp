@@ -1,0 +1,34 @@
+// Twisting slot: an elastic-plastic moment about the normal resisting relative spin.
+// Off by default (PHYSICS.md); when on it is the rolling law applied to the normal
+// component of the relative spin, with its own coefficients β_tw, η_tw.
+#pragma once
+
+#include <cmath>
+
+#include "sandwall/contact/kinematics.hpp"
+#include "sandwall/contact/laws/normal.hpp"
+
+namespace sandwall {
+
+struct LinearTwisting {
+  static constexpr bool has_history = true;
+  struct Params {
+    double stiffness_coefficient = 0.0;  // -, β_tw
+    double limit_coefficient = 0.0;      // -, η_tw
+  };
+  static void update(const Params& p, const ContactKinematics& k, const NormalResponse& n, ContactHistory& h,
+                     double dt) {
+    const double twisting_stiffness = p.stiffness_coefficient * n.tangential_stiffness * k.radius_product;
+    h.twisting_moment -= twisting_stiffness * dot(k.relative_spin, k.normal) * dt;
+    const double limit = p.limit_coefficient * k.rolling_lever * n.force;
+    if (std::abs(h.twisting_moment) > limit) h.twisting_moment = std::copysign(limit, h.twisting_moment);
+  }
+};
+
+struct NoTwisting {
+  static constexpr bool has_history = false;
+  struct Params {};
+  static void update(const Params&, const ContactKinematics&, const NormalResponse&, ContactHistory&, double) {}
+};
+
+}  // namespace sandwall

@@ -1,0 +1,57 @@
+// Material: the grain parameters of seed paper Table 1, and the rules that turn two
+// materials (or a material and a wall surface) into the contact law of that pair.
+// Laws are composed here, once, when the World is built; an invalid combination is
+// an InputError before the first step (STYLE.md, "What YADE teaches").
+#pragma once
+
+#include <numbers>
+#include <string>
+
+#include "sandwall/contact/laws/contact_law.hpp"
+
+namespace sandwall {
+
+constexpr double degrees(double deg) { return deg * std::numbers::pi / 180.0; }
+
+enum class NormalModel { linear, hertz_mindlin };
+
+// Which lever arm limits the rolling moment (PHYSICS.md): the paper's mean radius
+// (R_A+R_B)/2 by default, or YADE's min(R_A, R_B).
+enum class RollingLimitRadius { mean, min };
+
+// Defaults are seed paper Table 1.
+struct Material {
+  std::string name = "sand";
+  double density = 2600.0;                  // kg/m³, ρ
+  double contact_modulus = 300e6;           // Pa, E_c
+  double stiffness_ratio = 0.3;             // -, ν_c = K_s/K_n (Poisson's ratio for Hertz–Mindlin)
+  double friction_angle = degrees(18.0);    // rad, μ
+  bool rolling = true;
+  double rolling_stiffness = 0.7;           // -, β
+  double rolling_limit = 0.4;               // -, η
+  bool twisting = false;
+  double twisting_stiffness = 0.0;          // -, β_tw
+  double twisting_limit = 0.0;              // -, η_tw
+  NormalModel normal_model = NormalModel::linear;
+};
+
+// How a rigid wall touches spheres (PHYSICS.md "Sphere–wall contact"): the wall
+// stands in for a sphere of radius k·R; k = 2 is YADE's facet convention.
+struct WallSurface {
+  double friction_angle = degrees(18.0);  // rad, μ_w (paper: μ_sw = μ)
+  bool rolling = true;                    // rolling resistance at this wall's contacts
+  double radius_ratio = 2.0;              // -, k
+  bool infinite_radius = false;           // k = "infinite": a flat half-space
+};
+
+// The law between spheres of materials a and b. Mixing rules for unlike materials:
+// E_c harmonic mean, ν_c, β, η arithmetic means, friction the smaller angle; rolling
+// and twisting only when both materials have them. Different normal models cannot be
+// mixed (InputError).
+AnyContactLaw make_pair_law(const Material& a, const Material& b);
+
+// The law between a sphere of material m and a wall surface: the sphere's stiffness
+// parameters with the wall's friction angle and rolling switch.
+AnyContactLaw make_wall_law(const Material& m, const WallSurface& wall);
+
+}  // namespace sandwall

@@ -1,0 +1,32 @@
+// Broad phase: which sphere pairs are close enough to touch before the next rebuild.
+// A pair (i, j) is listed when |x_j + shift − x_i| < R_i + R_j + skin, with
+// i < j, sorted by (i, j); `shift` is the periodic image offset added to x_j. Two
+// implementations share the contract: the cell grid used by the engine, and an O(N²)
+// reference that the tests compare it against (STYLE.md, after Jolt's broad phase).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "sandwall/core/vec3.hpp"
+#include "sandwall/world/domain.hpp"
+
+namespace sandwall {
+
+struct NeighborPair {
+  std::uint32_t first = 0;
+  std::uint32_t second = 0;
+  Vec3 shift;  // m, added to the position of `second`
+};
+
+// Cell grid with cells no smaller than 2·R_max + skin; a periodic axis needs at least
+// three cells (InputError otherwise), which also guarantees a unique nearest image.
+std::vector<NeighborPair> find_neighbors_grid(const std::vector<Vec3>& position, const std::vector<double>& radius,
+                                              double skin, const Domain& domain);
+
+// Every pair tested against every image: the reference, O(N²).
+std::vector<NeighborPair> find_neighbors_brute_force(const std::vector<Vec3>& position,
+                                                     const std::vector<double>& radius, double skin,
+                                                     const Domain& domain);
+
+}  // namespace sandwall

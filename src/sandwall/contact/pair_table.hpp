@@ -1,0 +1,46 @@
+// PairTable: the persistent sphere–sphere contact table.
+// Rows are the broad-phase pairs (touching or merely close), sorted by (first, second);
+// each carries its contact history, which survives a rebuild because the new list
+// is merged with the old one by (first, second) — unique, since a pair has at most
+// one image within reach. The force pass writes each pair's force and the two
+// torques into per-pair arrays; the gather pass then sums them per sphere in
+// ascending pair order, so that the sums do not depend on the thread count.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "sandwall/contact/kinematics.hpp"
+#include "sandwall/contact/neighbor_search.hpp"
+
+namespace sandwall {
+
+struct PairTable {
+  std::vector<std::uint32_t> first;
+  std::vector<std::uint32_t> second;
+  std::vector<Vec3> shift;               // m, periodic image offset of `second`
+  std::vector<ContactHistory> history;
+  std::vector<std::uint8_t> touching;    // 1 while the overlap is positive
+
+  // Written by the force pass, read by the gather pass.
+  std::vector<Vec3> force_on_second;     // N
+  std::vector<Vec3> torque_on_first;     // N·m
+  std::vector<Vec3> torque_on_second;    // N·m
+
+  // Gather index: the pairs in which sphere s is `first` are [first_start[s],
+  // first_start[s+1]); those in which it is `second` are listed, ascending, in
+  // second_pairs[second_start[s] .. second_start[s+1]). Those all precede the
+  // first ones, so "second list, then first range" is ascending pair order.
+  std::vector<std::uint32_t> first_start;
+  std::vector<std::uint32_t> second_start;
+  std::vector<std::uint32_t> second_pairs;
+
+  std::size_t size() const { return first.size(); }
+  std::size_t touching_count() const;
+
+  // Replaces the rows by `pairs` (sorted by (first, second)), keeping the history
+  // of every pair present in both lists and zeroing the rest.
+  void rebuild(const std::vector<NeighborPair>& pairs, std::size_t sphere_count);
+};
+
+}  // namespace sandwall

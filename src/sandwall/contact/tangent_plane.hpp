@@ -1,0 +1,43 @@
+// Carrying history vectors from the previous tangent plane into the current one.
+// The tangential force and the rolling moment are incremental (seed paper eqs. 2, 5):
+// their stored values were tangent to the contact plane of the previous step. When
+// the pair moves rigidly the plane rotates, and the stored vectors must rotate with
+// it, or a rigid rotation would create or destroy force (objectivity).
+// PHYSICS.md: rotate by the change of the normal (axis n_prev × n), then about n by
+// the mean spin ½(ω_A + ω_B)·n·dt. Both rotations are exact rotations (lengths are
+// kept to round-off) built without trigonometric calls.
+#pragma once
+
+#include "sandwall/core/vec3.hpp"
+
+namespace sandwall {
+
+// Rotation that takes the unit vector `from` onto the unit vector `to` along the great
+// circle, applied to v: Rodrigues' formula with the unnormalised axis k = from × to,
+// R·v = c·v + k × v + k·(k·v)/(1 + c), c = from·to. Valid for c > −1 (the normal
+// cannot flip within one step).
+inline Vec3 rotate_between(const Vec3& v, const Vec3& from, const Vec3& to) {
+  const Vec3 k = cross(from, to);
+  const double c = dot(from, to);
+  return c * v + cross(k, v) + (dot(k, v) / (1.0 + c)) * k;
+}
+
+// Rotation of a vector tangent to n about n by `angle` (rad), as the Cayley form of
+// the half angle t = angle/2: cos = (1 − t²)/(1 + t²), sin = 2t/(1 + t²). This is an
+// exact rotation by 2·atan(angle/2) = angle·(1 − angle²/12 + …), accurate far beyond
+// the per-step increments it is used for (|angle| ≲ 1e-4 rad).
+inline Vec3 rotate_about_normal(const Vec3& v, const Vec3& n, double angle) {
+  const double t = 0.5 * angle;
+  const double inv = 1.0 / (1.0 + t * t);
+  return ((1.0 - t * t) * inv) * v + (2.0 * t * inv) * cross(n, v);
+}
+
+// Both steps together; the result is projected on the current plane to remove the
+// normal component that round-off would otherwise accumulate over millions of steps.
+inline Vec3 carry_to_tangent_plane(const Vec3& v, const Vec3& previous_normal, const Vec3& normal,
+                                   double twist_angle) {
+  const Vec3 turned = rotate_about_normal(rotate_between(v, previous_normal, normal), normal, twist_angle);
+  return tangential_part(turned, normal);
+}
+
+}  // namespace sandwall

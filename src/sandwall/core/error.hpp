@@ -1,0 +1,27 @@
+// Errors a user can act on. Every input problem is reported as an InputError that
+// names where it came from (file and line, or configuration key) and what is allowed;
+// the command line prints it and exits with a non-zero status, never a crash.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace sandwall {
+
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// "<file>:<line>: <what>" — the form compilers use, so editors can jump to it.
+inline InputError input_error_at(const std::string& file, long line, const std::string& what) {
+  return InputError(file + ":" + std::to_string(line) + ": " + what);
+}
+
+// Raised when the numerical state becomes unusable (NaN, runaway overlap).
+class NumericalError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace sandwall

@@ -1,0 +1,56 @@
+#include "sandwall/dynamics/integrator.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sandwall {
+namespace {
+
+inline double sign(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }
+
+// Seed paper eq. (7) on one vector: each component loses α_d·|F_k| against the
+// direction of the mid-step velocity estimate.
+inline Vec3 damped(const Vec3& f, const Vec3& velocity, double half_dt_over_inertia, double alpha) {
+  Vec3 out = f;
+  for (int k = 0; k < 3; ++k) {
+    const double v_mid = velocity[k] + half_dt_over_inertia * f[k];
+    out[k] = f[k] - alpha * sign(v_mid) * std::abs(f[k]);
+  }
+  return out;
+}
+
+}  // namespace
+
+IntegrationResult integrate_spheres(ParticleStore& s, double dt, double local_damping,
+                                    const std::vector<Vec3>& reference) {
+  const std::size_t n = s.size();
+  double max_drift2 = 0.0;
+  std::size_t first_invalid = static_cast<std::size_t>(-1);
+#pragma omp parallel for schedule(static) reduction(max : max_drift2) reduction(min : first_invalid)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double inv_m = s.inverse_mass[i];
+    const double inv_i = s.inverse_inertia[i];
+    Vec3 f = s.force[i];
+    Vec3 t = s.torque[i];
+    if (local_damping > 0.0) {
+      f = damped(f, s.velocity[i], 0.5 * dt * inv_m, local_damping);
+      t = damped(t, s.angular_velocity[i], 0.5 * dt * inv_i, local_damping);
+    }
+    Vec3& v = s.velocity[i];
+    Vec3& w = s.angular_velocity[i];
+    v += (dt * inv_m) * f;
+    w += (dt * inv_i) * t;
+    const Vec3 dx = dt * v;
+    const Vec3 dtheta = dt * w;
+    s.position[i] += dx;
+    s.displacement[i] += dx;
+    s.rotation[i] += dtheta;
+    s.orientation[i] = rotated(s.orientation[i], dtheta);
+    const double drift2 = norm2(s.position[i] - reference[i]);
+    if (!(drift2 <= 1e300) || !is_finite(w)) first_invalid = std::min(first_invalid, i);
+    max_drift2 = std::max(max_drift2, drift2);
+  }
+  return {max_drift2, first_invalid};
+}
+
+}  // namespace sandwall

@@ -1,0 +1,24 @@
+// Leapfrog integration with Cundall's local non-viscous damping (seed paper eq. 7,
+// PHYSICS.md "Damping" and "Time integration"). Velocities live at half steps.
+#pragma once
+
+#include <vector>
+
+#include "sandwall/particles/particle_store.hpp"
+
+namespace sandwall {
+
+struct IntegrationResult {
+  double max_drift2 = 0.0;          // m², largest squared move since `reference` positions
+  std::size_t first_invalid = static_cast<std::size_t>(-1);  // a sphere whose state is not finite
+};
+
+// Advances every sphere by dt: per component k,
+//   F_k ← F_k − α_d·sgn(v_k)·|F_k| with v_k the mid-step estimate v + ½·dt·F_k/m,
+//   v ← v + dt·F/m, x ← x + dt·v, and the same for ω, T and I; θ ← θ + dt·ω.
+// Returns the largest squared distance of a sphere from `reference` (the positions
+// at the last neighbour rebuild) and the first sphere whose state is not finite.
+IntegrationResult integrate_spheres(ParticleStore& s, double dt, double local_damping,
+                                    const std::vector<Vec3>& reference);
+
+}  // namespace sandwall

@@ -1,0 +1,74 @@
+// The automatic time step (PHYSICS.md "Time integration"): the critical step of
+// every sphere as a mass on the springs of its contacts, √(m_i / Σ K_n) for
+// translation and √(I_i / Σ (K_s·l² + K_r)) for rotation, the smallest over all
+// spheres; before any contact exists, the P-wave estimate min R·√(ρ/E_c).
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "sandwall/world/world.hpp"
+
+namespace sandwall {
+
+double World::estimate_critical_time_step() {
+  const std::size_t n = particles.size();
+  std::vector<double> translational(n, 0.0), rotational(n, 0.0);
+  const auto add = [&](std::size_t i, const ContactResponse& r, double arm, double radius_product, double beta) {
+    translational[i] += r.normal_stiffness;
+    rotational[i] += r.tangential_stiffness * arm * arm + beta * r.tangential_stiffness * radius_product;
+  };
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    if (!pairs.touching[p]) continue;
+    const std::uint32_t a = pairs.first[p], b = pairs.second[p];
+    const double ra = particles.radius[a], rb = particles.radius[b];
+    const double overlap = ra + rb - norm(particles.position[b] + pairs.shift[p] - particles.position[a]);
+    if (overlap <= 0.0) continue;
+    ContactKinematics k;
+    k.overlap = overlap;
+    k.effective_radius = ra * rb / (ra + rb);
+    k.radius_product = ra * rb;
+    std::visit(
+        [&](const auto& law) {
+          using Law = std::decay_t<decltype(law)>;
+          const NormalResponse nr = Law::NormalSlot::respond(law.normal, k);
+          ContactResponse r;
+          r.normal_stiffness = nr.stiffness;
+          r.tangential_stiffness = nr.tangential_stiffness;
+          double beta = 0.0;
+          if constexpr (std::is_same_v<typename Law::RollingSlot, LinearRolling>) beta = law.rolling.stiffness_coefficient;
+          add(a, r, ra, k.radius_product, beta);
+          add(b, r, rb, k.radius_product, beta);
+        },
+        pair_law(particles.material[a], particles.material[b]));
+  }
+  for (std::size_t c = 0; c < wall_contacts.candidate_count(); ++c) {
+    const std::uint32_t s = wall_contacts.sphere[c];
+    for (std::uint32_t slot = wall_contacts.slot_start[c]; slot < wall_contacts.slot_start[c + 1]; ++slot) {
+      if (wall_contacts.feature[slot] == kNoFeature) continue;
+      const double kn = wall_contacts.normal_stiffness[slot];
+      translational[s] += kn;
+      rotational[s] += kn * particles.radius[s] * particles.radius[s];
+    }
+  }
+  double dt = std::numeric_limits<double>::infinity();
+  bool any_contact = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (translational[i] > 0.0) {
+      any_contact = true;
+      dt = std::min(dt, std::sqrt(particles.mass[i] / translational[i]));
+    }
+    if (rotational[i] > 0.0) dt = std::min(dt, std::sqrt(1.0 / (particles.inverse_inertia[i] * rotational[i])));
+  }
+  if (!any_contact) {
+    // No contact yet: the time a P-wave needs to cross the smallest sphere.
+    for (std::size_t i = 0; i < n; ++i) {
+      const Material& m = materials[particles.material[i]];
+      dt = std::min(dt, particles.radius[i] * std::sqrt(m.density / m.contact_modulus));
+    }
+  }
+  if (!std::isfinite(dt)) dt = 1e-6;  // an empty world: any step will do
+  critical_dt_ = dt;
+  return dt;
+}
+
+}  // namespace sandwall

@@ -1,0 +1,35 @@
+#include "sandwall/particles/particle_store.hpp"
+
+#include <algorithm>
+#include <numbers>
+
+namespace sandwall {
+
+std::size_t ParticleStore::add(const Vec3& centre, double sphere_radius, double density,
+                               std::uint16_t material_index) {
+  const double m = density * 4.0 / 3.0 * std::numbers::pi * sphere_radius * sphere_radius * sphere_radius;
+  const double inertia = 0.4 * m * sphere_radius * sphere_radius;
+  position.push_back(centre);
+  velocity.push_back({});
+  angular_velocity.push_back({});
+  force.push_back({});
+  torque.push_back({});
+  radius.push_back(sphere_radius);
+  mass.push_back(m);
+  inverse_mass.push_back(1.0 / m);
+  inverse_inertia.push_back(1.0 / inertia);
+  material.push_back(material_index);
+  rotation.push_back({});
+  displacement.push_back({});
+  orientation.push_back({});
+  return position.size() - 1;
+}
+
+void ParticleStore::clear_forces() {
+  std::fill(force.begin(), force.end(), Vec3{});
+  std::fill(torque.begin(), torque.end(), Vec3{});
+}
+
+void ParticleStore::reset_displacement() { std::fill(displacement.begin(), displacement.end(), Vec3{}); }
+
+}  // namespace sandwall

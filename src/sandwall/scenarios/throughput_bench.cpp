@@ -1,0 +1,50 @@
+#include "sandwall/scenarios/throughput_bench.hpp"
+
+#include <chrono>
+
+#include "sandwall/io/packing_file.hpp"
+#include "sandwall/world/world.hpp"
+
+namespace sandwall {
+
+BenchResult run_throughput_bench(const BenchOptions& options) {
+  const Packing packing = read_packing(options.packing);
+  World world;
+  world.settings.time_step = 2.3e-7;
+  world.settings.local_damping = 0.08;
+  world.settings.threads = options.threads;
+  Material sand;  // Table 1, μ = 18°, rolling resistance on
+  world.add_material(sand);
+  for (std::size_t i = 0; i < packing.centres.size(); ++i) world.add_sphere(packing.centres[i], packing.radii[i]);
+  const WallSurface smooth{0.0, false, 2.0, false};
+  const Vec3 lo{}, hi = packing.box;
+  world.add_wall(make_plane_wall("x-", lo, {1, 0, 0}, smooth));
+  world.add_wall(make_plane_wall("x+", hi, {-1, 0, 0}, smooth));
+  world.add_wall(make_plane_wall("y-", lo, {0, 1, 0}, smooth));
+  world.add_wall(make_plane_wall("y+", hi, {0, -1, 0}, smooth));
+  world.add_wall(make_plane_wall("z-", lo, {0, 0, 1}, smooth));
+  world.add_wall(make_plane_wall("z+", hi, {0, 0, -1}, smooth));
+  world.domain = {lo, hi, {false, false, false}};
+  world.prepare();
+  world.run(options.warmup_steps);
+
+  const std::uint64_t rebuilds_before = world.rebuild_count();
+  const auto start = std::chrono::steady_clock::now();
+  world.run(options.steps);
+  const auto stop = std::chrono::steady_clock::now();
+
+  BenchResult r;
+  r.spheres = world.particles.size();
+  r.steps = options.steps;
+  r.threads = options.threads;
+  r.seconds = std::chrono::duration<double>(stop - start).count();
+  r.particle_steps_per_s = static_cast<double>(r.spheres) * static_cast<double>(r.steps) / r.seconds;
+  r.contacts = world.contact_count();
+  r.neighbor_pairs = world.pairs.size();
+  r.rebuilds = world.rebuild_count() - rebuilds_before;
+  r.time_step_fraction = world.time_step() / world.estimate_critical_time_step();
+  r.state_hash = world.state_hash();
+  return r;
+}
+
+}  // namespace sandwall

@@ -1,0 +1,34 @@
+// The throughput benchmark: exactly the work of the reference codes' timing scripts
+// (six plane walls on the faces of the packing's box, seed paper Table 1 grains with
+// μ = 18° and rolling resistance, frictionless walls, α_d = 0.08, dt = 2.3e-7 s, no
+// gravity, 200 warm-up steps, then N timed steps).
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace sandwall {
+
+struct BenchOptions {
+  std::string packing;           // path of the packing file
+  std::uint64_t steps = 2000;
+  std::uint64_t warmup_steps = 200;
+  int threads = 1;
+};
+
+struct BenchResult {
+  std::size_t spheres = 0;
+  std::uint64_t steps = 0;
+  int threads = 1;
+  double seconds = 0.0;          // wall time of the timed steps
+  double particle_steps_per_s = 0.0;
+  std::size_t contacts = 0;      // sphere–sphere contacts at the end
+  std::size_t neighbor_pairs = 0;
+  std::uint64_t rebuilds = 0;    // during the timed steps
+  double time_step_fraction = 0.0;  // dt / critical dt
+  std::uint64_t state_hash = 0;
+};
+
+BenchResult run_throughput_bench(const BenchOptions& options);
+
+}  // namespace sandwall

@@ -1,0 +1,292 @@
+// Stages 2 and 3 of World::step(): the contact force passes and the gather.
+// Each pass writes only to the arrays of its own contact, so the passes run in
+// parallel without atomics; the gather then sums per sphere in ascending contact
+// order and per wall in candidate order, so the sums — and therefore every bit of
+// the trajectory — are the same for any number of threads.
+#include <algorithm>
+#include <string>
+
+#include "sandwall/core/error.hpp"
+#include "sandwall/walls/mesh_contact.hpp"
+#include "sandwall/world/world.hpp"
+
+namespace sandwall {
+namespace {
+
+struct LeverRule {
+  RollingLimitRadius radius;
+  double lever(double ra, double rb) const {
+    return radius == RollingLimitRadius::mean ? 0.5 * (ra + rb) : std::min(ra, rb);
+  }
+};
+
+// One sphere–sphere row of the pair table (PHYSICS.md "Sphere–sphere contact").
+template <class Law>
+inline void pair_contact(const Law& law, std::size_t p, PairTable& t, const ParticleStore& s, LeverRule rule,
+                         double dt) {
+  const std::uint32_t a = t.first[p], b = t.second[p];
+  const Vec3 d = s.position[b] + t.shift[p] - s.position[a];
+  const double ra = s.radius[a], rb = s.radius[b];
+  const double dist2 = norm2(d);
+  const double reach = ra + rb;
+  if (dist2 >= reach * reach) {
+    // Separated: no force, and the history is deleted (PHYSICS.md).
+    if (t.touching[p]) {
+      t.touching[p] = 0;
+      t.history[p] = ContactHistory{};
+      t.force_on_second[p] = Vec3{};
+      t.torque_on_first[p] = Vec3{};
+      t.torque_on_second[p] = Vec3{};
+    }
+    return;
+  }
+  const double dist = std::sqrt(dist2);
+  ContactKinematics k;
+  k.normal = (1.0 / dist) * d;
+  k.overlap = reach - dist;
+  const double arm_a = ra - 0.5 * k.overlap;  // |x_c − x_A|
+  const double arm_b = rb - 0.5 * k.overlap;  // |x_c − x_B|
+  k.contact_point = s.position[a] + arm_a * k.normal;
+  const Vec3& wa = s.angular_velocity[a];
+  const Vec3& wb = s.angular_velocity[b];
+  // v_rel = (v_B + ω_B × (x_c − x_B)) − (v_A + ω_A × (x_c − x_A)), x_c − x_B = −arm_b·n.
+  const Vec3 v_rel = s.velocity[b] - s.velocity[a] - cross(arm_b * wb + arm_a * wa, k.normal);
+  k.tangential_velocity = tangential_part(v_rel, k.normal);
+  k.relative_spin = wb - wa;
+  k.mean_normal_spin = 0.5 * dot(wa + wb, k.normal);
+  k.effective_radius = ra * rb / reach;
+  k.radius_product = ra * rb;
+  k.rolling_lever = rule.lever(ra, rb);
+
+  t.touching[p] = 1;
+  const ContactResponse r = law.apply(k, t.history[p], dt);
+  const Vec3 n_cross_f = cross(k.normal, r.force_on_b);
+  t.force_on_second[p] = r.force_on_b;
+  // Torque on B: (x_c − x_B) × F + M = −arm_b·(n × F) + M; on A: −arm_a·(n × F) − M.
+  t.torque_on_second[p] = r.moment_on_b - arm_b * n_cross_f;
+  t.torque_on_first[p] = -arm_a * n_cross_f - r.moment_on_b;
+}
+
+// The wall stands in as a sphere of radius k·R (PHYSICS.md "Sphere–wall contact").
+struct WallRadii {
+  double effective_radius, radius_product, rolling_lever;
+};
+inline WallRadii wall_radii(double r, const WallSurface& w, LeverRule rule) {
+  if (w.infinite_radius) return {r, r * r, r};
+  const double rw = w.radius_ratio * r;
+  return {r * rw / (r + rw), r * rw, rule.lever(r, rw)};
+}
+
+// One contact of sphere `s` with a wall at `closest` (world frame); writes slot `slot`.
+template <class Law>
+inline void wall_contact(const Law& law, std::size_t slot, WallContactTable& t, const ParticleStore& ps,
+                         std::uint32_t s, const Wall& wall, const Vec3& normal, double distance, LeverRule rule,
+                         double dt) {
+  const double r = ps.radius[s];
+  const WallRadii radii = wall_radii(r, wall.surface, rule);
+  ContactKinematics k;
+  k.normal = normal;  // from the sphere (A) towards the wall (B)
+  k.overlap = r - distance;
+  const double arm = r - 0.5 * k.overlap;
+  k.contact_point = ps.position[s] + arm * normal;
+  const Vec3& w = ps.angular_velocity[s];
+  const Vec3 v_rel = wall.velocity - ps.velocity[s] - arm * cross(w, normal);
+  k.tangential_velocity = tangential_part(v_rel, normal);
+  k.relative_spin = -w;
+  k.mean_normal_spin = 0.5 * dot(w, normal);
+  k.effective_radius = radii.effective_radius;
+  k.radius_product = radii.radius_product;
+  k.rolling_lever = radii.rolling_lever;
+
+  const ContactResponse resp = law.apply(k, t.history[slot], dt);
+  t.force_on_wall[slot] = resp.force_on_b;
+  // Torque on the sphere (A): (x_c − x_A) × (−F) − M = −arm·(n × F) − M.
+  t.torque_on_sphere[slot] = -arm * cross(normal, resp.force_on_b) - resp.moment_on_b;
+  t.moment_on_wall[slot] =
+      cross(k.contact_point - (wall.moment_reference + wall.translation), resp.force_on_b) + resp.moment_on_b;
+  t.contact_point[slot] = k.contact_point;
+  t.normal_stiffness[slot] = resp.normal_stiffness;
+}
+
+inline void clear_slot(WallContactTable& t, std::size_t slot) {
+  t.feature[slot] = kNoFeature;
+  t.history[slot] = ContactHistory{};
+  t.force_on_wall[slot] = Vec3{};
+  t.torque_on_sphere[slot] = Vec3{};
+  t.moment_on_wall[slot] = Vec3{};
+  t.normal_stiffness[slot] = 0.0;
+}
+
+// A new mesh contact continues the history of a vanished one of the same sphere and
+// wall when their normals agree within ~18°: the contact moved from one feature to
+// the next (face → edge → face over a ridge, or across a triangle boundary of a flat
+// tiling) and its shear force must not be forgotten.
+constexpr double kHistoryTransferCosine = 0.95;
+
+}  // namespace
+
+void World::compute_pair_forces() {
+  const LeverRule rule{settings.rolling_limit_radius};
+  const std::size_t n = pairs.size();
+  const double dt = dt_;
+  if (uniform_pair_law_) {
+    std::visit(
+        [&](const auto& law) {
+#pragma omp parallel for schedule(static)
+          for (std::size_t p = 0; p < n; ++p) pair_contact(law, p, pairs, particles, rule, dt);
+        },
+        pair_laws_[0]);
+  } else {
+#pragma omp parallel for schedule(static)
+    for (std::size_t p = 0; p < n; ++p) {
+      const AnyContactLaw& any = pair_law(particles.material[pairs.first[p]], particles.material[pairs.second[p]]);
+      std::visit([&](const auto& law) { pair_contact(law, p, pairs, particles, rule, dt); }, any);
+    }
+  }
+}
+
+void World::compute_wall_forces() {
+  const LeverRule rule{settings.rolling_limit_radius};
+  const std::size_t n = wall_contacts.candidate_count();
+  const double dt = dt_;
+  WallContactTable& t = wall_contacts;
+  bool overflow = false;
+  std::size_t overflow_candidate = 0;
+#pragma omp parallel for schedule(dynamic, 64)
+  for (std::size_t c = 0; c < n; ++c) {
+    const std::uint32_t s = t.sphere[c];
+    const Wall& wall = walls[t.wall[c]];
+    const AnyContactLaw& any = wall_law(particles.material[s], t.wall[c]);
+    const std::size_t slot0 = t.slot_start[c];
+    const Vec3 centre = particles.position[s];
+    const double r = particles.radius[s];
+    if (const auto* plane = std::get_if<PlaneShape>(&wall.shape)) {
+      const Vec3 point = plane->point + wall.translation;
+      const double height = dot(centre - point, plane->normal);
+      bool touching = height < r;
+      if (touching && plane->bounded) {
+        const Vec3 in_plane = centre - point;
+        touching = std::abs(dot(in_plane, plane->axis_u)) <= plane->half_u &&
+                   std::abs(dot(in_plane, plane->axis_v)) <= plane->half_v;
+      }
+      if (!touching) {
+        if (t.feature[slot0] != kNoFeature) clear_slot(t, slot0);
+        continue;
+      }
+      if (t.feature[slot0] == kNoFeature) t.history[slot0] = ContactHistory{};
+      t.feature[slot0] = 0;
+      std::visit([&](const auto& law) { wall_contact(law, slot0, t, particles, s, wall, -plane->normal, height, rule, dt); },
+                 any);
+      continue;
+    }
+    const auto& mesh = std::get<MeshShape>(wall.shape).mesh;
+    MeshContactPoint found[kMeshSlots];
+    const Vec3 local = centre - wall.translation;
+    const int count = find_mesh_contacts(mesh, t.triangles.data() + t.triangle_start[c],
+                                         t.triangle_start[c + 1] - t.triangle_start[c], local, r, found, kMeshSlots);
+    if (count > kMeshSlots) {
+#pragma omp critical(wall_overflow)
+      {
+        overflow = true;
+        overflow_candidate = c;
+      }
+      continue;
+    }
+    // Match the contacts found now with the slots of the last step.
+    std::uint32_t old_feature[kMeshSlots];
+    ContactHistory old_history[kMeshSlots];
+    bool used[kMeshSlots] = {false, false, false, false};
+    for (int k = 0; k < kMeshSlots; ++k) {
+      old_feature[k] = t.feature[slot0 + k];
+      old_history[k] = t.history[slot0 + k];
+    }
+    Vec3 normals[kMeshSlots];
+    int source[kMeshSlots];
+    for (int i = 0; i < count; ++i) {
+      normals[i] = (1.0 / found[i].distance) * (found[i].point - local);
+      source[i] = -1;
+      for (int k = 0; k < kMeshSlots; ++k)
+        if (!used[k] && old_feature[k] == found[i].feature) {
+          source[i] = k;
+          used[k] = true;
+        }
+    }
+    for (int i = 0; i < count; ++i) {
+      if (source[i] >= 0) continue;
+      double best = kHistoryTransferCosine;
+      for (int k = 0; k < kMeshSlots; ++k) {
+        if (used[k] || old_feature[k] == kNoFeature) continue;
+        const double c_ = dot(old_history[k].previous_normal, normals[i]);
+        if (c_ > best) {
+          best = c_;
+          source[i] = k;
+        }
+      }
+      if (source[i] >= 0) used[source[i]] = true;
+    }
+    for (int i = 0; i < kMeshSlots; ++i) {
+      const std::size_t slot = slot0 + i;
+      if (i >= count) {
+        clear_slot(t, slot);
+        continue;
+      }
+      t.feature[slot] = found[i].feature;
+      t.history[slot] = source[i] >= 0 ? old_history[source[i]] : ContactHistory{};
+      std::visit(
+          [&](const auto& law) { wall_contact(law, slot, t, particles, s, wall, normals[i], found[i].distance, rule, dt); },
+          any);
+    }
+  }
+  if (overflow)
+    throw NumericalError("step " + std::to_string(steps_) + ": sphere " + std::to_string(t.sphere[overflow_candidate]) +
+                         " touches more than " + std::to_string(kMeshSlots) + " features of mesh wall '" +
+                         walls[t.wall[overflow_candidate]].name +
+                         "' at once; the mesh has features much smaller than the spheres");
+}
+
+void World::gather_forces() {
+  ParticleStore& s = particles;
+  const PairTable& t = pairs;
+  const WallContactTable& w = wall_contacts;
+  const std::size_t n = s.size();
+  const Vec3 g = settings.gravity;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec3 f = s.mass[i] * g;
+    Vec3 m{};
+    for (std::uint32_t k = t.second_start[i]; k < t.second_start[i + 1]; ++k) {
+      const std::uint32_t p = t.second_pairs[k];
+      f += t.force_on_second[p];
+      m += t.torque_on_second[p];
+    }
+    for (std::uint32_t p = t.first_start[i]; p < t.first_start[i + 1]; ++p) {
+      f -= t.force_on_second[p];
+      m += t.torque_on_first[p];
+    }
+    for (std::uint32_t c = w.sphere_start[i]; c < w.sphere_start[i + 1]; ++c)
+      for (std::uint32_t slot = w.slot_start[c]; slot < w.slot_start[c + 1]; ++slot) {
+        f -= w.force_on_wall[slot];
+        m += w.torque_on_sphere[slot];
+      }
+    s.force[i] = f;
+    s.torque[i] = m;
+  }
+  for (Wall& wall : walls) {
+    wall.force = Vec3{};
+    wall.moment = Vec3{};
+    wall.stiffness = 0.0;
+    wall.contact_count = 0;
+  }
+  for (std::size_t c = 0; c < w.candidate_count(); ++c) {
+    Wall& wall = walls[w.wall[c]];
+    for (std::uint32_t slot = w.slot_start[c]; slot < w.slot_start[c + 1]; ++slot) {
+      if (w.feature[slot] == kNoFeature) continue;
+      wall.force += w.force_on_wall[slot];
+      wall.moment += w.moment_on_wall[slot];
+      wall.stiffness += w.normal_stiffness[slot];
+      ++wall.contact_count;
+    }
+  }
+}
+
+}  // namespace sandwall

@@ -1,0 +1,218 @@
+#include "sandwall/world/world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <numeric>
+#include <string>
+
+#include "sandwall/contact/neighbor_search.hpp"
+#include "sandwall/core/error.hpp"
+#include "sandwall/dynamics/integrator.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace sandwall {
+
+std::uint16_t World::add_material(const Material& m) {
+  materials.push_back(m);
+  prepared_ = false;
+  return static_cast<std::uint16_t>(materials.size() - 1);
+}
+
+std::size_t World::add_sphere(const Vec3& centre, double radius, std::uint16_t material) {
+  if (!(radius > 0.0) || !std::isfinite(radius))
+    throw InputError("sphere " + std::to_string(particles.size()) + ": radius must be a positive finite number, got " +
+                     std::to_string(radius));
+  if (!is_finite(centre)) throw InputError("sphere " + std::to_string(particles.size()) + ": centre is not finite");
+  if (material >= materials.size())
+    throw InputError("sphere " + std::to_string(particles.size()) + ": material index " + std::to_string(material) +
+                     " does not exist (add the material first)");
+  rebuild_needed_ = true;
+  return particles.add(centre, radius, materials[material].density, material);
+}
+
+std::size_t World::add_wall(Wall wall) {
+  walls.push_back(std::move(wall));
+  prepared_ = false;
+  rebuild_needed_ = true;
+  return walls.size() - 1;
+}
+
+void World::validate() const {
+  if (materials.empty()) throw InputError("the world has no material");
+  for (const Material& m : materials) {
+    const std::string where = "material '" + m.name + "': ";
+    if (!(m.density > 0.0)) throw InputError(where + "density must be positive");
+    if (!(m.contact_modulus > 0.0)) throw InputError(where + "contact modulus E_c must be positive");
+    if (!(m.stiffness_ratio > 0.0)) throw InputError(where + "stiffness ratio ν_c must be positive");
+    if (!(m.friction_angle >= 0.0 && m.friction_angle < degrees(90.0)))
+      throw InputError(where + "friction angle must lie in [0°, 90°)");
+    if (m.rolling && !(m.rolling_stiffness >= 0.0 && m.rolling_limit >= 0.0))
+      throw InputError(where + "rolling coefficients β and η must not be negative");
+  }
+  for (const Wall& w : walls) {
+    const std::string where = "wall '" + w.name + "': ";
+    if (!(w.surface.friction_angle >= 0.0 && w.surface.friction_angle < degrees(90.0)))
+      throw InputError(where + "friction angle must lie in [0°, 90°)");
+    if (!w.surface.infinite_radius && !(w.surface.radius_ratio > 0.0))
+      throw InputError(where + "radius ratio k must be positive");
+  }
+  if (!(settings.local_damping >= 0.0 && settings.local_damping < 1.0))
+    throw InputError("local damping α_d must lie in [0, 1)");
+  if (settings.time_step < 0.0) throw InputError("time step must not be negative");
+  if (!(settings.time_step_safety > 0.0 && settings.time_step_safety <= 1.0))
+    throw InputError("time step safety factor must lie in (0, 1]");
+  for (int k = 0; k < 3; ++k)
+    if (domain.periodic[k] && !(domain.upper[k] > domain.lower[k]))
+      throw InputError("a periodic axis needs upper > lower bound of the domain");
+}
+
+void World::prepare() {
+  validate();
+  const std::size_t nm = materials.size();
+  pair_laws_.clear();
+  for (std::size_t a = 0; a < nm; ++a)
+    for (std::size_t b = 0; b < nm; ++b) pair_laws_.push_back(make_pair_law(materials[a], materials[b]));
+  uniform_pair_law_ = nm == 1;
+  wall_laws_.clear();
+  for (std::size_t m = 0; m < nm; ++m)
+    for (const Wall& w : walls) wall_laws_.push_back(make_wall_law(materials[m], w.surface));
+
+  const double r_mean =
+      particles.size() ? std::accumulate(particles.radius.begin(), particles.radius.end(), 0.0) / particles.size() : 0.0;
+  const double r_max = particles.size() ? *std::max_element(particles.radius.begin(), particles.radius.end()) : 0.0;
+  skin_ = settings.skin > 0.0 ? settings.skin : 0.1 * r_mean;
+  for (Wall& w : walls)
+    if (auto* mesh = std::get_if<MeshShape>(&w.shape)) mesh->grid = MeshGrid(mesh->mesh, std::max(2.0 * r_max + skin_, 1e-12));
+#ifdef _OPENMP
+  if (settings.threads > 0) omp_set_num_threads(settings.threads);
+#endif
+  prepared_ = true;
+  rebuild_needed_ = true;
+  rebuild_neighbors();
+  update_time_step();
+}
+
+void World::rebuild_neighbors() {
+  // Wrapping changes a position by a whole period; the pair table stores the image
+  // shift found now, and the displacement field (unwrapped) is untouched.
+  if (domain.any_periodic())
+    for (Vec3& p : particles.position) p = domain.wrapped(p);
+  const std::size_t n = particles.size();
+  pairs.rebuild(find_neighbors_grid(particles.position, particles.radius, skin_, domain), n);
+
+  std::vector<WallCandidate> candidates;
+  std::vector<std::uint32_t> found;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const Vec3 x = particles.position[i];
+    const double reach = particles.radius[i] + skin_;
+    for (std::uint32_t w = 0; w < walls.size(); ++w) {
+      const Wall& wall = walls[w];
+      if (const auto* plane = std::get_if<PlaneShape>(&wall.shape)) {
+        const Vec3 rel = x - (plane->point + wall.translation);
+        if (dot(rel, plane->normal) >= reach) continue;
+        if (plane->bounded && (std::abs(dot(rel, plane->axis_u)) > plane->half_u + reach ||
+                               std::abs(dot(rel, plane->axis_v)) > plane->half_v + reach))
+          continue;
+        candidates.push_back({i, w, {}, 1});
+      } else {
+        const auto& mesh = std::get<MeshShape>(wall.shape);
+        found.clear();
+        mesh.grid.query(x - wall.translation, reach, found);
+        if (found.empty()) continue;
+        candidates.push_back({i, w, found, kMeshSlots});
+      }
+    }
+  }
+  wall_contacts.rebuild(candidates, n);
+
+  position_at_rebuild_ = particles.position;
+  wall_translation_at_rebuild_.resize(walls.size());
+  for (std::size_t w = 0; w < walls.size(); ++w) wall_translation_at_rebuild_[w] = walls[w].translation;
+  max_sphere_drift2_ = 0.0;
+  rebuild_needed_ = false;
+  ++rebuilds_;
+}
+
+void World::update_time_step() {
+  if (settings.time_step > 0.0) {
+    dt_ = settings.time_step;
+    estimate_critical_time_step();  // still tracked, to report dt as a fraction of it
+    return;
+  }
+  dt_ = settings.time_step_safety * estimate_critical_time_step();
+}
+
+void World::step() {
+  if (!prepared_) prepare();
+  // Stage 1: neighbours. Spheres and walls each moved less than half the skin since the
+  // last rebuild, so no pair within reach can have been missed.
+  bool rebuild = rebuild_needed_ || 4.0 * max_sphere_drift2_ > skin_ * skin_;
+  for (std::size_t w = 0; w < walls.size() && !rebuild; ++w)
+    rebuild = 4.0 * norm2(walls[w].translation - wall_translation_at_rebuild_[w]) > skin_ * skin_;
+  if (rebuild) rebuild_neighbors();
+  if (steps_ > 0 && steps_ % settings.time_step_interval == 0) update_time_step();
+
+  // Stages 2–3: contacts and gather.
+  compute_pair_forces();
+  compute_wall_forces();
+  gather_forces();
+
+  // Stage 4: controllers.
+  for (auto& control : controllers) control(*this);
+
+  // Stage 5: integrate.
+  integrate();
+  time_ += dt_;
+  ++steps_;
+}
+
+void World::integrate() {
+  const IntegrationResult r = integrate_spheres(particles, dt_, settings.local_damping, position_at_rebuild_);
+  if (r.first_invalid != static_cast<std::size_t>(-1))
+    throw NumericalError("step " + std::to_string(steps_) + ": sphere " + std::to_string(r.first_invalid) +
+                         " has a position or velocity that is not finite; the time step (" + std::to_string(dt_) +
+                         " s) is probably too large for the contact stiffness");
+  max_sphere_drift2_ = r.max_drift2;
+  for (Wall& w : walls) w.translation += dt_ * w.velocity;
+}
+
+void World::run(std::uint64_t steps) {
+  for (std::uint64_t k = 0; k < steps; ++k) step();
+}
+
+double World::kinetic_energy() const {
+  double e = 0.0;
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    e += 0.5 * particles.mass[i] * norm2(particles.velocity[i]) +
+         0.5 / particles.inverse_inertia[i] * norm2(particles.angular_velocity[i]);
+  return e;
+}
+
+namespace {
+void hash_bytes(std::uint64_t& h, const void* data, std::size_t size) {
+  const auto* bytes = static_cast<const unsigned char*>(data);
+  for (std::size_t k = 0; k < size; ++k) {
+    h ^= bytes[k];
+    h *= 1099511628211ull;
+  }
+}
+}  // namespace
+
+std::uint64_t World::state_hash() const {
+  std::uint64_t h = 14695981039346656037ull;
+  hash_bytes(h, particles.position.data(), particles.position.size() * sizeof(Vec3));
+  hash_bytes(h, particles.velocity.data(), particles.velocity.size() * sizeof(Vec3));
+  hash_bytes(h, particles.angular_velocity.data(), particles.angular_velocity.size() * sizeof(Vec3));
+  hash_bytes(h, particles.rotation.data(), particles.rotation.size() * sizeof(Vec3));
+  for (const Wall& w : walls) {
+    hash_bytes(h, &w.translation, sizeof(Vec3));
+    hash_bytes(h, &w.force, sizeof(Vec3));
+  }
+  return h;
+}
+
+}  // namespace sandwall

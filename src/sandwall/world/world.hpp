@@ -1,0 +1,120 @@
+// World: spheres, walls and their contacts, advanced by a fixed sequence of stages
+// (DESIGN.md "The data flow"):
+//   1. neighbours   rebuild the pair and wall tables when something moved more than
+//                   half the skin (history carried over);
+//   2. contacts     one pass over the pair table and one over the wall table write
+//                   each contact's force and moments;
+//   3. gather       per sphere, in ascending contact order; per wall, in candidate
+//                   order — the same sums for any thread count;
+//   4. controllers  read wall resultants and set wall velocities;
+//   5. integrate    Cundall damping, leapfrog, rotation; walls move.
+// Users build a World, add materials, spheres and walls, then call step() or run();
+// the order of the stages is not theirs to get wrong.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "sandwall/contact/material.hpp"
+#include "sandwall/contact/pair_table.hpp"
+#include "sandwall/particles/particle_store.hpp"
+#include "sandwall/walls/wall.hpp"
+#include "sandwall/walls/wall_contact_table.hpp"
+#include "sandwall/world/domain.hpp"
+
+namespace sandwall {
+
+struct WorldSettings {
+  Vec3 gravity{};                      // m/s²
+  double local_damping = 0.08;         // -, α_d of seed paper eq. (7)
+  double time_step = 0.0;              // s; 0 selects the automatic estimate
+  double time_step_safety = 0.5;       // -, dt = safety × critical step (automatic mode)
+  int time_step_interval = 100;        // steps between automatic re-estimates
+  double skin = 0.0;                   // m, Verlet skin; 0 selects 0.1 × the mean radius
+  RollingLimitRadius rolling_limit_radius = RollingLimitRadius::mean;
+  int threads = 0;                     // 0: OpenMP's default
+};
+
+class World {
+ public:
+  ParticleStore particles;
+  std::vector<Material> materials;
+  std::vector<Wall> walls;
+  Domain domain;
+  WorldSettings settings;
+
+  PairTable pairs;
+  WallContactTable wall_contacts;
+
+  // Controllers run after the forces are known and before integration (stage 4).
+  std::vector<std::function<void(World&)>> controllers;
+
+  std::uint16_t add_material(const Material& m);
+  std::size_t add_sphere(const Vec3& centre, double radius, std::uint16_t material = 0);
+  std::size_t add_wall(Wall wall);
+
+  // Validates the setup and builds laws, grids and the first neighbour lists. Called
+  // by the first step(); call it explicitly to see input errors before running.
+  void prepare();
+
+  void step();
+  void run(std::uint64_t steps);
+
+  double time() const { return time_; }                 // s
+  std::uint64_t step_count() const { return steps_; }
+  double time_step() const { return dt_; }              // s
+  double critical_time_step() const { return critical_dt_; }  // s, last estimate
+  std::uint64_t rebuild_count() const { return rebuilds_; }
+  double skin() const { return skin_; }                 // m, in use
+
+  // Re-estimates the critical time step from the current contacts (PHYSICS.md
+  // "Time integration") and returns it.
+  double estimate_critical_time_step();
+
+  // Sphere–sphere contacts with positive overlap.
+  std::size_t contact_count() const { return pairs.touching_count(); }
+  double kinetic_energy() const;  // J, translational + rotational
+
+  // Forces the next step to rebuild neighbour lists (after positions were edited).
+  void invalidate_neighbors() { rebuild_needed_ = true; }
+
+  // 64-bit FNV-1a hash of the dynamic state (positions, velocities, angular
+  // velocities, rotations, wall translations): the determinism check.
+  std::uint64_t state_hash() const;
+
+  // Applies f(law) with the contact law of the material pair / of (material, wall).
+  const AnyContactLaw& pair_law(std::uint16_t a, std::uint16_t b) const {
+    return pair_laws_[static_cast<std::size_t>(a) * materials.size() + b];
+  }
+  const AnyContactLaw& wall_law(std::uint16_t m, std::uint32_t w) const {
+    return wall_laws_[static_cast<std::size_t>(m) * walls.size() + w];
+  }
+
+ private:
+  bool prepared_ = false;
+  bool rebuild_needed_ = true;
+  double time_ = 0.0;
+  std::uint64_t steps_ = 0;
+  double dt_ = 0.0;
+  double critical_dt_ = 0.0;
+  double skin_ = 0.0;
+  std::uint64_t rebuilds_ = 0;
+  std::vector<AnyContactLaw> pair_laws_;
+  std::vector<AnyContactLaw> wall_laws_;
+  bool uniform_pair_law_ = false;
+  std::vector<Vec3> position_at_rebuild_;
+  std::vector<Vec3> wall_translation_at_rebuild_;
+  double max_sphere_drift2_ = 0.0;  // m², since the last rebuild
+
+  void validate() const;
+  void rebuild_neighbors();
+  void compute_pair_forces();
+  void compute_wall_forces();
+  void gather_forces();
+  void integrate();
+  void update_time_step();
+};
+
+}  // namespace sandwall
