@@ -6,6 +6,7 @@
 #include <string>
 
 #include "sandwall/core/error.hpp"
+#include "sandwall/core/parallel.hpp"
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -103,7 +104,7 @@ std::vector<NeighborPair> find_neighbors_grid(const std::vector<Vec3>& position,
 
   int threads = 1;
 #ifdef _OPENMP
-  threads = omp_get_max_threads();
+  if (n >= kParallelMinItems) threads = omp_get_max_threads();
 #endif
   std::vector<std::vector<NeighborPair>> per_thread(threads);
   const double skin_ = skin;

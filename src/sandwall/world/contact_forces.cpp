@@ -7,6 +7,7 @@
 #include <string>
 
 #include "sandwall/core/error.hpp"
+#include "sandwall/core/parallel.hpp"
 #include "sandwall/walls/mesh_contact.hpp"
 #include "sandwall/world/world.hpp"
 
@@ -132,12 +133,12 @@ void World::compute_pair_forces() {
   if (uniform_pair_law_) {
     std::visit(
         [&](const auto& law) {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMinItems)
           for (std::size_t p = 0; p < n; ++p) pair_contact(law, p, pairs, particles, rule, dt);
         },
         pair_laws_[0]);
   } else {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMinItems)
     for (std::size_t p = 0; p < n; ++p) {
       const AnyContactLaw& any = pair_law(particles.material[pairs.first[p]], particles.material[pairs.second[p]]);
       std::visit([&](const auto& law) { pair_contact(law, p, pairs, particles, rule, dt); }, any);
@@ -152,7 +153,7 @@ void World::compute_wall_forces() {
   WallContactTable& t = wall_contacts;
   bool overflow = false;
   std::size_t overflow_candidate = 0;
-#pragma omp parallel for schedule(dynamic, 64)
+#pragma omp parallel for schedule(dynamic, 64) if (n >= kParallelMinItems)
   for (std::size_t c = 0; c < n; ++c) {
     const std::uint32_t s = t.sphere[c];
     const Wall& wall = walls[t.wall[c]];
@@ -250,7 +251,7 @@ void World::gather_forces() {
   const WallContactTable& w = wall_contacts;
   const std::size_t n = s.size();
   const Vec3 g = settings.gravity;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMinItems)
   for (std::size_t i = 0; i < n; ++i) {
     Vec3 f = s.mass[i] * g;
     Vec3 m{};

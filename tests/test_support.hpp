@@ -1,0 +1,33 @@
+// Helpers shared by the test layers: small worlds built in a few lines.
+#pragma once
+
+#include <cmath>
+#include <fstream>
+#include <string>
+
+#include "sandwall/core/random.hpp"
+#include "sandwall/world/world.hpp"
+
+namespace sandwall::testing {
+
+// Table 1 material with the given friction and rolling switch.
+inline Material table1(double friction_deg = 18.0, bool rolling = true) {
+  Material m;
+  m.friction_angle = degrees(friction_deg);
+  m.rolling = rolling;
+  return m;
+}
+
+inline double sphere_mass(double r, double density = 2600.0) { return density * 4.0 / 3.0 * M_PI * r * r * r; }
+
+// Linear law normal stiffnesses (PHYSICS.md): sphere pair K_n = 2·E_c·R*, wall K_n with k = 2.
+inline double pair_stiffness(double ra, double rb, double e = 300e6) { return 2.0 * e * ra * rb / (ra + rb); }
+inline double wall_stiffness(double r, double e = 300e6) { return 4.0 / 3.0 * e * r; }
+
+inline std::string temp_path(const std::string& name) {
+  return (std::string(::testing::TempDir()) + "/sandwall_" + name);
+}
+
+inline void write_text(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+
+}  // namespace sandwall::testing
