@@ -32,12 +32,33 @@ inline Vec3 rotate_about_normal(const Vec3& v, const Vec3& n, double angle) {
   return ((1.0 - t * t) * inv) * v + (2.0 * t * inv) * cross(n, v);
 }
 
-// Both steps together; the result is projected on the current plane to remove the
-// normal component that round-off would otherwise accumulate over millions of steps.
+// Both steps together, prepared once per contact and step and applied to every
+// history vector of the contact (shear force, rolling moment). The result is
+// projected on the current plane to remove the normal component that round-off would
+// otherwise accumulate over millions of steps.
+class TangentPlaneCarry {
+ public:
+  TangentPlaneCarry(const Vec3& previous_normal, const Vec3& normal, double twist_angle)
+      : normal_(normal), axis_(cross(previous_normal, normal)), cosine_(dot(previous_normal, normal)) {
+    inverse_one_plus_cosine_ = 1.0 / (1.0 + cosine_);
+    const double t = 0.5 * twist_angle;
+    const double inv = 1.0 / (1.0 + t * t);
+    twist_cos_ = (1.0 - t * t) * inv;
+    twist_sin_ = 2.0 * t * inv;
+  }
+  Vec3 operator()(const Vec3& v) const {
+    const Vec3 turned = cosine_ * v + cross(axis_, v) + (dot(axis_, v) * inverse_one_plus_cosine_) * axis_;
+    return tangential_part(twist_cos_ * turned + twist_sin_ * cross(normal_, turned), normal_);
+  }
+
+ private:
+  Vec3 normal_, axis_;
+  double cosine_, inverse_one_plus_cosine_, twist_cos_ = 1.0, twist_sin_ = 0.0;
+};
+
 inline Vec3 carry_to_tangent_plane(const Vec3& v, const Vec3& previous_normal, const Vec3& normal,
                                    double twist_angle) {
-  const Vec3 turned = rotate_about_normal(rotate_between(v, previous_normal, normal), normal, twist_angle);
-  return tangential_part(turned, normal);
+  return TangentPlaneCarry(previous_normal, normal, twist_angle)(v);
 }
 
 }  // namespace sandwall

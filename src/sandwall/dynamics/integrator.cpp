@@ -8,17 +8,20 @@
 namespace sandwall {
 namespace {
 
-inline double sign(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }
+// sgn(v) without a branch: the sign of a velocity component is a coin toss in a
+// packing at rest, and a mispredicted branch per component would dominate the step.
+inline double sign(double v) { return static_cast<double>((v > 0.0) - (v < 0.0)); }
 
-// Seed paper eq. (7) on one vector: each component loses α_d·|F_k| against the
-// direction of the mid-step velocity estimate.
+// Seed paper eq. (7) on one component: F_k loses α_d·|F_k| against the direction of the
+// mid-step velocity estimate.
+inline double damped(double f, double velocity, double half_dt_over_inertia, double alpha) {
+  const double v_mid = velocity + half_dt_over_inertia * f;
+  return f - alpha * sign(v_mid) * std::abs(f);
+}
+
 inline Vec3 damped(const Vec3& f, const Vec3& velocity, double half_dt_over_inertia, double alpha) {
-  Vec3 out = f;
-  for (int k = 0; k < 3; ++k) {
-    const double v_mid = velocity[k] + half_dt_over_inertia * f[k];
-    out[k] = f[k] - alpha * sign(v_mid) * std::abs(f[k]);
-  }
-  return out;
+  return {damped(f.x, velocity.x, half_dt_over_inertia, alpha), damped(f.y, velocity.y, half_dt_over_inertia, alpha),
+          damped(f.z, velocity.z, half_dt_over_inertia, alpha)};
 }
 
 }  // namespace

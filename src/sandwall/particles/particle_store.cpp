@@ -19,10 +19,37 @@ std::size_t ParticleStore::add(const Vec3& centre, double sphere_radius, double 
   inverse_mass.push_back(1.0 / m);
   inverse_inertia.push_back(1.0 / inertia);
   material.push_back(material_index);
+  id.push_back(static_cast<std::uint32_t>(id.size()));
   rotation.push_back({});
   displacement.push_back({});
   orientation.push_back({});
   return position.size() - 1;
+}
+
+namespace {
+template <class T>
+void reorder(std::vector<T>& values, const std::vector<std::uint32_t>& order) {
+  std::vector<T> out(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) out[k] = values[order[k]];
+  values = std::move(out);
+}
+}  // namespace
+
+void ParticleStore::permute(const std::vector<std::uint32_t>& order) {
+  reorder(position, order);
+  reorder(velocity, order);
+  reorder(angular_velocity, order);
+  reorder(force, order);
+  reorder(torque, order);
+  reorder(radius, order);
+  reorder(mass, order);
+  reorder(inverse_mass, order);
+  reorder(inverse_inertia, order);
+  reorder(material, order);
+  reorder(id, order);
+  reorder(rotation, order);
+  reorder(displacement, order);
+  reorder(orientation, order);
 }
 
 void ParticleStore::clear_forces() {

@@ -27,6 +27,7 @@ struct ParticleStore {
   std::vector<double> inverse_mass;    // 1/kg
   std::vector<double> inverse_inertia; // 1/(kg·m²), I = 2/5·m·R²
   std::vector<std::uint16_t> material; // index into the World's materials
+  std::vector<std::uint32_t> id;       // order in which the sphere was added (stable across reordering)
 
   // Reporting state.
   std::vector<Vec3> rotation;          // rad, accumulated ∫ω dt (PHYSICS.md "Particles")
@@ -37,6 +38,9 @@ struct ParticleStore {
 
   // Adds a sphere at rest; returns its index.
   std::size_t add(const Vec3& centre, double sphere_radius, double density, std::uint16_t material_index);
+
+  // Reorders every array so that new index k holds the sphere formerly at order[k].
+  void permute(const std::vector<std::uint32_t>& order);
 
   void clear_forces();
   void reset_displacement();

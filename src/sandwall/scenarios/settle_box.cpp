@@ -55,6 +55,7 @@ SettleResult run_settle_box(const SettleOptions& o) {
   world.add_wall(make_plane_wall("z-", {0, 0, 0}, {0, 0, 1}));
   world.add_wall(make_plane_wall("z+", {0, 0, w}, {0, 0, -1}));
   world.domain = {{0, 0, 0}, {w, height, w}, {false, false, false}};
+  world.sort_spatially();
   world.prepare();
 
   SettleResult result;

@@ -25,6 +25,7 @@ BenchResult run_throughput_bench(const BenchOptions& options) {
   world.add_wall(make_plane_wall("z-", lo, {0, 0, 1}, smooth));
   world.add_wall(make_plane_wall("z+", hi, {0, 0, -1}, smooth));
   world.domain = {lo, hi, {false, false, false}};
+  world.sort_spatially();
   world.prepare();
   world.run(options.warmup_steps);
 

@@ -4,11 +4,13 @@
 #include <cmath>
 #include <cstring>
 #include <numeric>
+#include <stdexcept>
 #include <string>
 
 #include "sandwall/contact/neighbor_search.hpp"
 #include "sandwall/core/error.hpp"
 #include "sandwall/dynamics/integrator.hpp"
+#include "sandwall/particles/spatial_order.hpp"
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -39,6 +41,18 @@ std::size_t World::add_wall(Wall wall) {
   prepared_ = false;
   rebuild_needed_ = true;
   return walls.size() - 1;
+}
+
+void World::sort_spatially() {
+  if (prepared_) throw std::logic_error("World::sort_spatially() must be called before prepare()");
+  if (particles.size() == 0) return;
+  Vec3 lo = particles.position[0], hi = lo;
+  for (const Vec3& p : particles.position)
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], p[k]);
+      hi[k] = std::max(hi[k], p[k]);
+    }
+  particles.permute(morton_order(particles.position, lo, hi));
 }
 
 void World::validate() const {

@@ -55,6 +55,11 @@ class World {
   std::size_t add_sphere(const Vec3& centre, double radius, std::uint16_t material = 0);
   std::size_t add_wall(Wall wall);
 
+  // Reorders the spheres along a Morton curve for memory locality (see
+  // spatial_order.hpp); `particles.id` keeps each sphere's original index. Only
+  // before prepare(), while no contact history exists.
+  void sort_spatially();
+
   // Validates the setup and builds laws, grids and the first neighbour lists. Called
   // by the first step(); call it explicitly to see input errors before running.
   void prepare();

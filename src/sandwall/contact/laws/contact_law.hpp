@@ -32,11 +32,9 @@ struct ContactLaw {
   ContactResponse apply(const ContactKinematics& k, ContactHistory& h, double dt) const {
     const NormalResponse n = Normal::respond(normal, k);
     if constexpr (Tangential::has_history || Rolling::has_history) {
-      const double twist_angle = k.mean_normal_spin * dt;
-      if constexpr (Tangential::has_history)
-        h.shear_force = carry_to_tangent_plane(h.shear_force, h.previous_normal, k.normal, twist_angle);
-      if constexpr (Rolling::has_history)
-        h.rolling_moment = carry_to_tangent_plane(h.rolling_moment, h.previous_normal, k.normal, twist_angle);
+      const TangentPlaneCarry carry(h.previous_normal, k.normal, k.mean_normal_spin * dt);
+      if constexpr (Tangential::has_history) h.shear_force = carry(h.shear_force);
+      if constexpr (Rolling::has_history) h.rolling_moment = carry(h.rolling_moment);
     }
     h.previous_normal = k.normal;
     Tangential::update(tangential, k, n, h, dt);
