@@ -1,11 +1,11 @@
 // The command line: clear errors for bad input (named file and line, exit status 2),
 // and the benchmark prints its figure.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
 #include <string>
-#include <sys/wait.h>
 
 #include "test_support.hpp"
 

@@ -102,9 +102,9 @@ namespace {
 // Rolls a sphere on the level floor from v0 (without slip) and reports where it stopped
 // translating and when its spin first reached zero.
 struct Stop {
-  double distance = -1.0;   // m
+  double distance = -1.0;        // m
   double spin_stop_time = -1.0;  // s
-  double final_speed = 0.0; // m/s
+  double final_speed = 0.0;      // m/s
 };
 
 Stop roll_until_stopped(double rolling_limit, double v0, double duration) {

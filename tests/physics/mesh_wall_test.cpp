@@ -104,9 +104,10 @@ TEST(MeshWall, SlidingAcrossManyTrianglesFeelsOnePlane) {
 TEST(MeshWall, VGrooveGivesTwoContactsAndAVerticalResultant) {
   // Valley along z at x = 0: faces y = −x (x < 0) and y = x (x > 0).
   const double L = 2e-3, zl = 2e-3;
-  std::vector<std::array<Vec3, 3>> tris{
-      {Vec3{-L, L, 0}, Vec3{0, 0, zl}, Vec3{0, 0, 0}}, {Vec3{-L, L, 0}, Vec3{-L, L, zl}, Vec3{0, 0, zl}},
-      {Vec3{0, 0, 0}, Vec3{L, L, zl}, Vec3{L, L, 0}},  {Vec3{0, 0, 0}, Vec3{0, 0, zl}, Vec3{L, L, zl}}};
+  std::vector<std::array<Vec3, 3>> tris{{Vec3{-L, L, 0}, Vec3{0, 0, zl}, Vec3{0, 0, 0}},
+                                        {Vec3{-L, L, 0}, Vec3{-L, L, zl}, Vec3{0, 0, zl}},
+                                        {Vec3{0, 0, 0}, Vec3{L, L, zl}, Vec3{L, L, 0}},
+                                        {Vec3{0, 0, 0}, Vec3{0, 0, zl}, Vec3{L, L, zl}}};
   World world;
   world.settings.local_damping = 0.0;
   world.settings.time_step = 1e-7;
@@ -127,9 +128,10 @@ TEST(MeshWall, VGrooveGivesTwoContactsAndAVerticalResultant) {
 TEST(MeshWall, RidgeGivesOneContact) {
   // Ridge along z at x = 0, y = 0: faces y = x (x < 0) and y = −x (x > 0).
   const double L = 2e-3, zl = 2e-3;
-  std::vector<std::array<Vec3, 3>> tris{
-      {Vec3{-L, -L, 0}, Vec3{0, 0, 0}, Vec3{0, 0, zl}}, {Vec3{-L, -L, 0}, Vec3{0, 0, zl}, Vec3{-L, -L, zl}},
-      {Vec3{0, 0, 0}, Vec3{L, -L, 0}, Vec3{L, -L, zl}}, {Vec3{0, 0, 0}, Vec3{L, -L, zl}, Vec3{0, 0, zl}}};
+  std::vector<std::array<Vec3, 3>> tris{{Vec3{-L, -L, 0}, Vec3{0, 0, 0}, Vec3{0, 0, zl}},
+                                        {Vec3{-L, -L, 0}, Vec3{0, 0, zl}, Vec3{-L, -L, zl}},
+                                        {Vec3{0, 0, 0}, Vec3{L, -L, 0}, Vec3{L, -L, zl}},
+                                        {Vec3{0, 0, 0}, Vec3{L, -L, zl}, Vec3{0, 0, zl}}};
   World world;
   world.settings.local_damping = 0.0;
   world.settings.time_step = 1e-7;

@@ -67,10 +67,10 @@ TEST(Objectivity, RigidRotationKeepsShearForceAndRollingMoment) {
     world.step();
     const ContactHistory& h = world.pairs.history[0];
     const Vec3 n = normalized(p1 - p0);
-    worst_length = std::max({worst_length, std::abs(norm(h.shear_force) / fs0 - 1.0),
-                             std::abs(norm(h.rolling_moment) / mr0 - 1.0)});
-    worst_tangency = std::max({worst_tangency, std::abs(dot(h.shear_force, n)) / fs0,
-                               std::abs(dot(h.rolling_moment, n)) / mr0});
+    worst_length = std::max(
+        {worst_length, std::abs(norm(h.shear_force) / fs0 - 1.0), std::abs(norm(h.rolling_moment) / mr0 - 1.0)});
+    worst_tangency =
+        std::max({worst_tangency, std::abs(dot(h.shear_force, n)) / fs0, std::abs(dot(h.rolling_moment, n)) / mr0});
     worst_direction = std::max(worst_direction, norm(h.shear_force - rotate(loaded.shear_force, turn)) / fs0);
   }
   // Exact rotations: only round-off, growing with the number of steps (measured 9e-13).

@@ -1,11 +1,12 @@
 // The cell grid must find exactly the pairs of the O(N²) reference, with the same
 // image shifts, on random polydisperse packings, with and without periodic axes.
+#include "sandwall/contact/neighbor_search.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <tuple>
 
-#include "sandwall/contact/neighbor_search.hpp"
 #include "sandwall/core/random.hpp"
 
 using namespace sandwall;

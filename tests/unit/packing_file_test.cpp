@@ -1,9 +1,10 @@
 // Packing files: round trip, and every kind of bad line is an error that names the
 // file and the line.
+#include "sandwall/io/packing_file.hpp"
+
 #include <gtest/gtest.h>
 
 #include "sandwall/core/error.hpp"
-#include "sandwall/io/packing_file.hpp"
 #include "test_support.hpp"
 
 using namespace sandwall;

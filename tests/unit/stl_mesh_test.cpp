@@ -60,7 +60,8 @@ TEST(Stl, AsciiSquareIsWeldedIntoFourVerticesAndFiveEdges) {
   EXPECT_EQ(m.edges.size(), 5u);
   // The diagonal is shared by both triangles; the four sides by one each.
   int shared = 0;
-  for (std::size_t e = 0; e < m.edges.size(); ++e) shared += (m.edge_triangle_start[e + 1] - m.edge_triangle_start[e]) == 2;
+  for (std::size_t e = 0; e < m.edges.size(); ++e)
+    shared += (m.edge_triangle_start[e + 1] - m.edge_triangle_start[e]) == 2;
   EXPECT_EQ(shared, 1);
   EXPECT_NEAR(m.face_normals[0].z, 1.0, 1e-15);
 }

@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "sandwall/contact/tangent_plane.hpp"
+
+#include <gtest/gtest.h>
 
 using namespace sandwall;
 

@@ -1,12 +1,12 @@
 // The sandwall command line: `sandwall` runs the built-in default scenario,
 // `sandwall bench` the throughput benchmark. Input errors print one clear line and
 // exit with status 2; numerical failures exit with status 3.
+#include <fmt/core.h>
+
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <string>
-
-#include <CLI/CLI.hpp>
-#include <fmt/core.h>
 
 #include "sandwall/core/error.hpp"
 #include "sandwall/scenarios/settle_box.hpp"

@@ -11,11 +11,11 @@
 namespace sandwall {
 
 struct ContactKinematics {
-  Vec3 normal;                // unit, from A towards B
-  double overlap = 0.0;       // m, U = R_A + R_B − |d| > 0
-  Vec3 contact_point;         // m, x_c = x_A + (R_A − U/2)·n
-  Vec3 tangential_velocity;   // m/s, of B relative to A at x_c, perpendicular to n
-  Vec3 relative_spin;         // rad/s, ω_B − ω_A
+  Vec3 normal;                    // unit, from A towards B
+  double overlap = 0.0;           // m, U = R_A + R_B − |d| > 0
+  Vec3 contact_point;             // m, x_c = x_A + (R_A − U/2)·n
+  Vec3 tangential_velocity;       // m/s, of B relative to A at x_c, perpendicular to n
+  Vec3 relative_spin;             // rad/s, ω_B − ω_A
   double mean_normal_spin = 0.0;  // rad/s, ½(ω_A + ω_B)·n: spin of the tangent plane about n
   double effective_radius = 0.0;  // m, R* = R_A·R_B/(R_A + R_B)
   double radius_product = 0.0;    // m², R_A·R_B in K_r = β·K_s·R_A·R_B (eq. 5)
@@ -28,20 +28,20 @@ struct ContactKinematics {
 // previous tangent plane into the current one. A fixed layout of 10 doubles keeps
 // the contact table one flat array that the force loop streams through.
 struct ContactHistory {
-  Vec3 shear_force;             // N, on B
-  Vec3 rolling_moment;          // N·m, on B
-  double twisting_moment = 0.0; // N·m, on B, along n
-  Vec3 previous_normal;         // unit; meaningless while the history is zero
+  Vec3 shear_force;              // N, on B
+  Vec3 rolling_moment;           // N·m, on B
+  double twisting_moment = 0.0;  // N·m, on B, along n
+  Vec3 previous_normal;          // unit; meaningless while the history is zero
 };
 
 // What a law returns for one contact: the force and the pure moment acting on B
 // (A receives the opposite), and the stiffnesses used by the time-step estimate.
 struct ContactResponse {
-  Vec3 force_on_b;        // N
-  Vec3 moment_on_b;       // N·m, rolling + twisting moment (not the lever-arm torque)
-  double normal_force = 0.0;        // N, |F_n|
-  double normal_stiffness = 0.0;    // N/m, tangent stiffness dF_n/dU
-  double tangential_stiffness = 0.0;// N/m
+  Vec3 force_on_b;                    // N
+  Vec3 moment_on_b;                   // N·m, rolling + twisting moment (not the lever-arm torque)
+  double normal_force = 0.0;          // N, |F_n|
+  double normal_stiffness = 0.0;      // N/m, tangent stiffness dF_n/dU
+  double tangential_stiffness = 0.0;  // N/m
 };
 
 }  // namespace sandwall

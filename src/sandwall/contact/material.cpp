@@ -60,9 +60,11 @@ AnyContactLaw compose(const PairParameters& p) {
   const bool linear = p.normal_model == NormalModel::linear;
   if (p.twisting && !p.rolling)
     throw InputError("twisting resistance requires rolling resistance on the same contacts");
-  if (p.twisting) return linear ? AnyContactLaw{fill<LinearRollingTwistingLaw>(p)}
-                                : AnyContactLaw{fill<HertzMindlinRollingTwistingLaw>(p)};
-  if (p.rolling) return linear ? AnyContactLaw{fill<LinearRollingLaw>(p)} : AnyContactLaw{fill<HertzMindlinRollingLaw>(p)};
+  if (p.twisting)
+    return linear ? AnyContactLaw{fill<LinearRollingTwistingLaw>(p)}
+                  : AnyContactLaw{fill<HertzMindlinRollingTwistingLaw>(p)};
+  if (p.rolling)
+    return linear ? AnyContactLaw{fill<LinearRollingLaw>(p)} : AnyContactLaw{fill<HertzMindlinRollingLaw>(p)};
   // A frictionless contact stores no history at all (the walls of a triaxial cell).
   if (p.friction_coefficient == 0.0)
     return linear ? AnyContactLaw{fill<FrictionlessLinearLaw>(p)} : AnyContactLaw{fill<FrictionlessHertzLaw>(p)};

@@ -22,16 +22,16 @@ enum class RollingLimitRadius { mean, min };
 // Defaults are seed paper Table 1.
 struct Material {
   std::string name = "sand";
-  double density = 2600.0;                  // kg/m³, ρ
-  double contact_modulus = 300e6;           // Pa, E_c
-  double stiffness_ratio = 0.3;             // -, ν_c = K_s/K_n (Poisson's ratio for Hertz–Mindlin)
-  double friction_angle = degrees(18.0);    // rad, μ
+  double density = 2600.0;                // kg/m³, ρ
+  double contact_modulus = 300e6;         // Pa, E_c
+  double stiffness_ratio = 0.3;           // -, ν_c = K_s/K_n (Poisson's ratio for Hertz–Mindlin)
+  double friction_angle = degrees(18.0);  // rad, μ
   bool rolling = true;
-  double rolling_stiffness = 0.7;           // -, β
-  double rolling_limit = 0.4;               // -, η
+  double rolling_stiffness = 0.7;  // -, β
+  double rolling_limit = 0.4;      // -, η
   bool twisting = false;
-  double twisting_stiffness = 0.0;          // -, β_tw
-  double twisting_limit = 0.0;              // -, η_tw
+  double twisting_stiffness = 0.0;  // -, β_tw
+  double twisting_limit = 0.0;      // -, η_tw
   NormalModel normal_model = NormalModel::linear;
 };
 

@@ -154,7 +154,8 @@ std::vector<NeighborPair> find_neighbors_grid(const std::vector<Vec3>& position,
               if (norm2(d) < reach * reach) row.push_back({static_cast<std::uint32_t>(i), j, shift});
             }
           }
-      std::sort(row.begin(), row.end(), [](const NeighborPair& a, const NeighborPair& b) { return a.second < b.second; });
+      std::sort(row.begin(), row.end(),
+                [](const NeighborPair& a, const NeighborPair& b) { return a.second < b.second; });
       out.insert(out.end(), row.begin(), row.end());
     }
   }

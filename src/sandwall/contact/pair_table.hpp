@@ -18,14 +18,14 @@ namespace sandwall {
 struct PairTable {
   std::vector<std::uint32_t> first;
   std::vector<std::uint32_t> second;
-  std::vector<Vec3> shift;               // m, periodic image offset of `second`
+  std::vector<Vec3> shift;  // m, periodic image offset of `second`
   std::vector<ContactHistory> history;
-  std::vector<std::uint8_t> touching;    // 1 while the overlap is positive
+  std::vector<std::uint8_t> touching;  // 1 while the overlap is positive
 
   // Written by the force pass, read by the gather pass.
-  std::vector<Vec3> force_on_second;     // N
-  std::vector<Vec3> torque_on_first;     // N·m
-  std::vector<Vec3> torque_on_second;    // N·m
+  std::vector<Vec3> force_on_second;   // N
+  std::vector<Vec3> torque_on_first;   // N·m
+  std::vector<Vec3> torque_on_second;  // N·m
 
   // Gather index: the pairs in which sphere s is `first` are [first_start[s],
   // first_start[s+1]); those in which it is `second` are listed, ascending, in

@@ -56,8 +56,7 @@ class TangentPlaneCarry {
   double cosine_, inverse_one_plus_cosine_, twist_cos_ = 1.0, twist_sin_ = 0.0;
 };
 
-inline Vec3 carry_to_tangent_plane(const Vec3& v, const Vec3& previous_normal, const Vec3& normal,
-                                   double twist_angle) {
+inline Vec3 carry_to_tangent_plane(const Vec3& v, const Vec3& previous_normal, const Vec3& normal, double twist_angle) {
   return TangentPlaneCarry(previous_normal, normal, twist_angle)(v);
 }
 

@@ -9,7 +9,7 @@
 namespace sandwall {
 
 struct IntegrationResult {
-  double max_drift2 = 0.0;          // m², largest squared move since `reference` positions
+  double max_drift2 = 0.0;                                   // m², largest squared move since `reference` positions
   std::size_t first_invalid = static_cast<std::size_t>(-1);  // a sphere whose state is not finite
 };
 

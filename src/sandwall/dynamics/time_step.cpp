@@ -35,7 +35,8 @@ double World::estimate_critical_time_step() {
           r.normal_stiffness = nr.stiffness;
           r.tangential_stiffness = nr.tangential_stiffness;
           double beta = 0.0;
-          if constexpr (std::is_same_v<typename Law::RollingSlot, LinearRolling>) beta = law.rolling.stiffness_coefficient;
+          if constexpr (std::is_same_v<typename Law::RollingSlot, LinearRolling>)
+            beta = law.rolling.stiffness_coefficient;
           add(a, r, ra, k.radius_product, beta);
           add(b, r, rb, k.radius_product, beta);
         },

@@ -65,7 +65,8 @@ void write_packing(const std::string& path, const Packing& packing) {
     }
   }
   // Renamed into place only once complete, so a crash never leaves half a file.
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw InputError(path + ": cannot rename the written packing into place");
+  if (std::rename(tmp.c_str(), path.c_str()) != 0)
+    throw InputError(path + ": cannot rename the written packing into place");
 }
 
 }  // namespace sandwall

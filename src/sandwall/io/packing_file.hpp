@@ -12,9 +12,9 @@
 namespace sandwall {
 
 struct Packing {
-  Vec3 box;                    // m, box lengths from the header (lower corner at the origin)
-  std::vector<Vec3> centres;   // m
-  std::vector<double> radii;   // m
+  Vec3 box;                   // m, box lengths from the header (lower corner at the origin)
+  std::vector<Vec3> centres;  // m
+  std::vector<double> radii;  // m
 };
 
 Packing read_packing(const std::string& path);

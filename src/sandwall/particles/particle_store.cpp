@@ -5,8 +5,7 @@
 
 namespace sandwall {
 
-std::size_t ParticleStore::add(const Vec3& centre, double sphere_radius, double density,
-                               std::uint16_t material_index) {
+std::size_t ParticleStore::add(const Vec3& centre, double sphere_radius, double density, std::uint16_t material_index) {
   const double m = density * 4.0 / 3.0 * std::numbers::pi * sphere_radius * sphere_radius * sphere_radius;
   const double inertia = 0.4 * m * sphere_radius * sphere_radius;
   position.push_back(centre);

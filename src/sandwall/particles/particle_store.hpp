@@ -22,17 +22,17 @@ struct ParticleStore {
   std::vector<Vec3> torque;            // N·m, accumulated during a step
 
   // Per-sphere constants.
-  std::vector<double> radius;          // m
-  std::vector<double> mass;            // kg, m = ρ·4/3·πR³
-  std::vector<double> inverse_mass;    // 1/kg
-  std::vector<double> inverse_inertia; // 1/(kg·m²), I = 2/5·m·R²
-  std::vector<std::uint16_t> material; // index into the World's materials
-  std::vector<std::uint32_t> id;       // order in which the sphere was added (stable across reordering)
+  std::vector<double> radius;           // m
+  std::vector<double> mass;             // kg, m = ρ·4/3·πR³
+  std::vector<double> inverse_mass;     // 1/kg
+  std::vector<double> inverse_inertia;  // 1/(kg·m²), I = 2/5·m·R²
+  std::vector<std::uint16_t> material;  // index into the World's materials
+  std::vector<std::uint32_t> id;        // order in which the sphere was added (stable across reordering)
 
   // Reporting state.
-  std::vector<Vec3> rotation;          // rad, accumulated ∫ω dt (PHYSICS.md "Particles")
-  std::vector<Vec3> displacement;      // m, ∫v dt since the stage started (unwrapped)
-  std::vector<Quaternion> orientation; // output only
+  std::vector<Vec3> rotation;           // rad, accumulated ∫ω dt (PHYSICS.md "Particles")
+  std::vector<Vec3> displacement;       // m, ∫v dt since the stage started (unwrapped)
+  std::vector<Quaternion> orientation;  // output only
 
   std::size_t size() const { return position.size(); }
 

@@ -1,15 +1,17 @@
 #include "sandwall/scenarios/settle_box.hpp"
 
+#include <fmt/core.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <numbers>
 
-#include <fmt/core.h>
-#include <nlohmann/json.hpp>
+#include <unistd.h>
 
 #include "sandwall/analysis/balance.hpp"
 #include "sandwall/core/error.hpp"
@@ -67,6 +69,9 @@ SettleResult run_settle_box(const SettleOptions& o) {
 
   const auto wall_start = std::chrono::steady_clock::now();
   auto last_progress = wall_start;
+  // On a terminal the progress line is rewritten in place; in a log, one line every 10 s.
+  const bool terminal = isatty(fileno(stderr)) != 0;
+  const auto progress_interval = std::chrono::seconds(terminal ? 1 : 10);
   const std::uint64_t record_every = 500;
   for (;;) {
     world.step();
@@ -81,8 +86,8 @@ SettleResult run_settle_box(const SettleOptions& o) {
     if (o.progress && now - last_progress > std::chrono::seconds(1)) {
       const double elapsed = std::chrono::duration<double>(now - wall_start).count();
       std::fprintf(stderr, "\rsettle  t=%.4f s  steps=%llu  %.0f steps/s  unbalanced=%.3g  contacts=%zu   ",
-                   world.time(), static_cast<unsigned long long>(world.step_count()), world.step_count() / elapsed,
-                   ufr, world.contact_count());
+                   world.time(), static_cast<unsigned long long>(world.step_count()), world.step_count() / elapsed, ufr,
+                   world.contact_count());
       last_progress = now;
     }
     result.unbalanced_force = ufr;
@@ -92,7 +97,7 @@ SettleResult run_settle_box(const SettleOptions& o) {
     }
     if (world.time() >= o.max_time) break;
   }
-  if (o.progress) std::fprintf(stderr, "\n");
+  if (o.progress && terminal) std::fprintf(stderr, "\n");
 
   double top = 0.0, solid = 0.0;
   Packing packing;

@@ -11,21 +11,21 @@ namespace sandwall {
 
 struct SettleOptions {
   std::size_t spheres = 1000;
-  double d_min = 0.25e-3;          // m
-  double d_max = 0.75e-3;          // m
-  double box_width = 5.0e-3;       // m, in x and z
+  double d_min = 0.25e-3;     // m
+  double d_max = 0.75e-3;     // m
+  double box_width = 5.0e-3;  // m, in x and z
   std::uint64_t seed = 1;
   double unbalanced_force_threshold = 0.01;  // -, settled when below (after min_time)
-  double min_time = 0.05;          // s, simulated, lets the grains fall first
-  double max_time = 0.5;           // s, simulated
+  double min_time = 0.05;                    // s, simulated, lets the grains fall first
+  double max_time = 0.5;                     // s, simulated
   int threads = 0;
-  std::string run_directory;       // empty: runs/settle-<date-time>
+  std::string run_directory;  // empty: runs/settle-<date-time>
   bool progress = true;
 };
 
 struct SettleResult {
   std::string run_directory;
-  double time = 0.0;               // s, simulated
+  double time = 0.0;  // s, simulated
   std::uint64_t steps = 0;
   double unbalanced_force = 0.0;
   double coordination = 0.0;

@@ -10,7 +10,7 @@
 namespace sandwall {
 
 struct BenchOptions {
-  std::string packing;           // path of the packing file
+  std::string packing;  // path of the packing file
   std::uint64_t steps = 2000;
   std::uint64_t warmup_steps = 200;
   int threads = 1;
@@ -20,11 +20,11 @@ struct BenchResult {
   std::size_t spheres = 0;
   std::uint64_t steps = 0;
   int threads = 1;
-  double seconds = 0.0;          // wall time of the timed steps
+  double seconds = 0.0;  // wall time of the timed steps
   double particle_steps_per_s = 0.0;
-  std::size_t contacts = 0;      // sphere–sphere contacts at the end
+  std::size_t contacts = 0;  // sphere–sphere contacts at the end
   std::size_t neighbor_pairs = 0;
-  std::uint64_t rebuilds = 0;    // during the timed steps
+  std::uint64_t rebuilds = 0;       // during the timed steps
   double time_step_fraction = 0.0;  // dt / critical dt
   std::uint64_t state_hash = 0;
 };

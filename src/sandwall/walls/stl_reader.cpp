@@ -54,8 +54,7 @@ std::vector<std::array<Vec3, 3>> parse_ascii(const std::string& text, const std:
       if (corner < 0 || corner > 2)
         throw input_error_at(path, line_no, "'vertex' outside a facet's 'outer loop', or more than three in one loop");
       Vec3 p;
-      if (!(words >> p.x >> p.y >> p.z))
-        throw input_error_at(path, line_no, "expected three numbers after 'vertex'");
+      if (!(words >> p.x >> p.y >> p.z)) throw input_error_at(path, line_no, "expected three numbers after 'vertex'");
       if (!is_finite(p)) throw input_error_at(path, line_no, "vertex coordinate is not finite");
       tri[corner++] = p;
     } else if (word == "endloop") {

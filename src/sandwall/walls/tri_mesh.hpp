@@ -16,10 +16,10 @@
 namespace sandwall {
 
 struct TriMesh {
-  std::vector<Vec3> vertices;                       // m
-  std::vector<std::array<std::uint32_t, 3>> triangles;  // vertex indices, counter-clockwise
-  std::vector<Vec3> face_normals;                   // unit, right-hand rule of the vertex order
-  std::vector<std::array<std::uint32_t, 2>> edges;  // vertex indices, smaller first
+  std::vector<Vec3> vertices;                                // m
+  std::vector<std::array<std::uint32_t, 3>> triangles;       // vertex indices, counter-clockwise
+  std::vector<Vec3> face_normals;                            // unit, right-hand rule of the vertex order
+  std::vector<std::array<std::uint32_t, 2>> edges;           // vertex indices, smaller first
   std::vector<std::array<std::uint32_t, 3>> triangle_edges;  // edge k joins corners k and k+1
 
   // Adjacency in compressed rows: the triangles of edge e are

@@ -21,7 +21,7 @@ struct PlaneShape {
   Vec3 point;   // m
   Vec3 normal;  // unit
   bool bounded = false;
-  Vec3 axis_u, axis_v;  // unit, in the plane, for a bounded plane
+  Vec3 axis_u, axis_v;                // unit, in the plane, for a bounded plane
   double half_u = 0.0, half_v = 0.0;  // m
 };
 
@@ -39,9 +39,9 @@ struct Wall {
   Vec3 moment_reference;  // m, point (own frame) about which `moment` is taken
 
   // Resultants of the last step.
-  Vec3 force;             // N, total force of the spheres on the wall
-  Vec3 moment;            // N·m, about moment_reference + translation
-  double stiffness = 0.0; // N/m, Σ K_n of its contacts (servo control)
+  Vec3 force;              // N, total force of the spheres on the wall
+  Vec3 moment;             // N·m, about moment_reference + translation
+  double stiffness = 0.0;  // N/m, Σ K_n of its contacts (servo control)
   std::uint32_t contact_count = 0;
 
   bool is_plane() const { return std::holds_alternative<PlaneShape>(shape); }

@@ -30,16 +30,16 @@ struct WallContactTable {
   std::vector<std::uint32_t> slot_start;      // slots of candidate c: [slot_start[c], slot_start[c+1])
   std::vector<std::uint32_t> triangle_start;  // triangles of candidate c in `triangles`
   std::vector<std::uint32_t> triangles;
-  std::vector<std::uint32_t> sphere_start;    // candidates of sphere s: [sphere_start[s], sphere_start[s+1])
+  std::vector<std::uint32_t> sphere_start;  // candidates of sphere s: [sphere_start[s], sphere_start[s+1])
 
   // Per slot.
-  std::vector<std::uint32_t> feature;         // kNoFeature while the slot is free
+  std::vector<std::uint32_t> feature;  // kNoFeature while the slot is free
   std::vector<ContactHistory> history;
-  std::vector<Vec3> force_on_wall;            // N
-  std::vector<Vec3> torque_on_sphere;         // N·m
-  std::vector<Vec3> moment_on_wall;           // N·m, about the wall's reference point
-  std::vector<Vec3> contact_point;            // m
-  std::vector<double> normal_stiffness;       // N/m
+  std::vector<Vec3> force_on_wall;       // N
+  std::vector<Vec3> torque_on_sphere;    // N·m
+  std::vector<Vec3> moment_on_wall;      // N·m, about the wall's reference point
+  std::vector<Vec3> contact_point;       // m
+  std::vector<double> normal_stiffness;  // N/m
 
   std::size_t candidate_count() const { return sphere.size(); }
   std::size_t slot_count() const { return feature.size(); }

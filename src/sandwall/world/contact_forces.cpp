@@ -176,8 +176,9 @@ void World::compute_wall_forces() {
       }
       if (t.feature[slot0] == kNoFeature) t.history[slot0] = ContactHistory{};
       t.feature[slot0] = 0;
-      std::visit([&](const auto& law) { wall_contact(law, slot0, t, particles, s, wall, -plane->normal, height, rule, dt); },
-                 any);
+      std::visit(
+          [&](const auto& law) { wall_contact(law, slot0, t, particles, s, wall, -plane->normal, height, rule, dt); },
+          any);
       continue;
     }
     const auto& mesh = std::get<MeshShape>(wall.shape).mesh;
@@ -234,7 +235,9 @@ void World::compute_wall_forces() {
       t.feature[slot] = found[i].feature;
       t.history[slot] = source[i] >= 0 ? old_history[source[i]] : ContactHistory{};
       std::visit(
-          [&](const auto& law) { wall_contact(law, slot, t, particles, s, wall, normals[i], found[i].distance, rule, dt); },
+          [&](const auto& law) {
+            wall_contact(law, slot, t, particles, s, wall, normals[i], found[i].distance, rule, dt);
+          },
           any);
     }
   }

@@ -12,8 +12,8 @@
 namespace sandwall {
 
 struct Domain {
-  Vec3 lower{};                               // m
-  Vec3 upper{};                               // m
+  Vec3 lower{};  // m
+  Vec3 upper{};  // m
   std::array<bool, 3> periodic{false, false, false};
 
   Vec3 length() const { return upper - lower; }

@@ -95,12 +95,14 @@ void World::prepare() {
   for (std::size_t m = 0; m < nm; ++m)
     for (const Wall& w : walls) wall_laws_.push_back(make_wall_law(materials[m], w.surface));
 
-  const double r_mean =
-      particles.size() ? std::accumulate(particles.radius.begin(), particles.radius.end(), 0.0) / particles.size() : 0.0;
+  const double r_mean = particles.size()
+                            ? std::accumulate(particles.radius.begin(), particles.radius.end(), 0.0) / particles.size()
+                            : 0.0;
   const double r_max = particles.size() ? *std::max_element(particles.radius.begin(), particles.radius.end()) : 0.0;
   skin_ = settings.skin > 0.0 ? settings.skin : 0.1 * r_mean;
   for (Wall& w : walls)
-    if (auto* mesh = std::get_if<MeshShape>(&w.shape)) mesh->grid = MeshGrid(mesh->mesh, std::max(2.0 * r_max + skin_, 1e-12));
+    if (auto* mesh = std::get_if<MeshShape>(&w.shape))
+      mesh->grid = MeshGrid(mesh->mesh, std::max(2.0 * r_max + skin_, 1e-12));
 #ifdef _OPENMP
   if (settings.threads > 0) omp_set_num_threads(settings.threads);
 #endif

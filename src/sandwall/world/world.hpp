@@ -27,14 +27,14 @@
 namespace sandwall {
 
 struct WorldSettings {
-  Vec3 gravity{};                      // m/s²
-  double local_damping = 0.08;         // -, α_d of seed paper eq. (7)
-  double time_step = 0.0;              // s; 0 selects the automatic estimate
-  double time_step_safety = 0.5;       // -, dt = safety × critical step (automatic mode)
-  int time_step_interval = 100;        // steps between automatic re-estimates
-  double skin = 0.0;                   // m, Verlet skin; 0 selects 0.1 × the mean radius
+  Vec3 gravity{};                 // m/s²
+  double local_damping = 0.08;    // -, α_d of seed paper eq. (7)
+  double time_step = 0.0;         // s; 0 selects the automatic estimate
+  double time_step_safety = 0.5;  // -, dt = safety × critical step (automatic mode)
+  int time_step_interval = 100;   // steps between automatic re-estimates
+  double skin = 0.0;              // m, Verlet skin; 0 selects 0.1 × the mean radius
   RollingLimitRadius rolling_limit_radius = RollingLimitRadius::mean;
-  int threads = 0;                     // 0: OpenMP's default
+  int threads = 0;  // 0: OpenMP's default
 };
 
 class World {
@@ -67,12 +67,12 @@ class World {
   void step();
   void run(std::uint64_t steps);
 
-  double time() const { return time_; }                 // s
+  double time() const { return time_; }  // s
   std::uint64_t step_count() const { return steps_; }
-  double time_step() const { return dt_; }              // s
+  double time_step() const { return dt_; }                    // s
   double critical_time_step() const { return critical_dt_; }  // s, last estimate
   std::uint64_t rebuild_count() const { return rebuilds_; }
-  double skin() const { return skin_; }                 // m, in use
+  double skin() const { return skin_; }  // m, in use
 
   // Re-estimates the critical time step from the current contacts (PHYSICS.md
   // "Time integration") and returns it.

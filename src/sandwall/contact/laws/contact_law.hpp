@@ -63,8 +63,8 @@ using FrictionlessHertzLaw = ContactLaw<HertzMindlinNormal, NoTangential, NoRoll
 
 // The compositions a configuration can choose. Twisting without rolling is left out
 // on purpose: the paper's model never uses it and it would only double the list.
-using AnyContactLaw = std::variant<LinearRollingLaw, LinearLaw, LinearRollingTwistingLaw, HertzMindlinRollingLaw,
-                                   HertzMindlinLaw, HertzMindlinRollingTwistingLaw, FrictionlessLinearLaw,
-                                   FrictionlessHertzLaw>;
+using AnyContactLaw =
+    std::variant<LinearRollingLaw, LinearLaw, LinearRollingTwistingLaw, HertzMindlinRollingLaw, HertzMindlinLaw,
+                 HertzMindlinRollingTwistingLaw, FrictionlessLinearLaw, FrictionlessHertzLaw>;
 
 }  // namespace sandwall

@@ -36,8 +36,8 @@ struct HertzMindlinNormal {
   };
   static NormalResponse respond(const Params& p, const ContactKinematics& k) {
     const double contact_radius = std::sqrt(k.effective_radius * k.overlap);  // a = √(R*·U)
-    return {4.0 / 3.0 * p.effective_modulus * contact_radius * k.overlap,
-            2.0 * p.effective_modulus * contact_radius, 8.0 * p.effective_shear_modulus * contact_radius};
+    return {4.0 / 3.0 * p.effective_modulus * contact_radius * k.overlap, 2.0 * p.effective_modulus * contact_radius,
+            8.0 * p.effective_shear_modulus * contact_radius};
   }
 };
 
