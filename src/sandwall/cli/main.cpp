@@ -19,7 +19,7 @@
 namespace {
 
 std::string default_bench_packing() {
-  const std::string local = "bench/packing_5000.txt";
+  std::string local = "bench/packing_5000.txt";
   if (std::filesystem::exists(local)) return local;
   return std::string(SANDWALL_SOURCE_DIR) + "/bench/packing_5000.txt";
 }
@@ -36,7 +36,7 @@ int run_default(const sandwall::SettleOptions& options) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) try {
   CLI::App app{"sandwall: discrete element simulation of sand against structures"};
   app.require_subcommand(0, 1);
 
@@ -78,4 +78,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "sandwall: error: %s\n", e.what());
     return 1;
   }
+} catch (const std::exception& e) {
+  std::fprintf(stderr, "sandwall: error while setting up the command line: %s\n", e.what());
+  return 1;
 }

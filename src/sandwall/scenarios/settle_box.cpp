@@ -1,6 +1,7 @@
 #include "sandwall/scenarios/settle_box.hpp"
 
 #include <fmt/core.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -10,8 +11,6 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
-
-#include <unistd.h>
 
 #include "sandwall/analysis/balance.hpp"
 #include "sandwall/core/error.hpp"
@@ -35,7 +34,7 @@ SettleResult run_settle_box(const SettleOptions& o) {
   if (!(o.d_min > 0.0 && o.d_max >= o.d_min)) throw InputError("settle: need 0 < d_min ≤ d_max");
   if (o.spheres == 0) throw InputError("settle: need at least one sphere");
   const double spacing = 1.05 * o.d_max;
-  const int per_row = static_cast<int>(std::floor(o.box_width / spacing));
+  const auto per_row = static_cast<std::size_t>(std::max(0.0, std::floor(o.box_width / spacing)));
   if (per_row < 1) throw InputError("settle: box_width must exceed 1.05 × d_max");
 
   World world;
@@ -48,9 +47,11 @@ SettleResult run_settle_box(const SettleOptions& o) {
   for (std::size_t i = 0; i < o.spheres; ++i) {
     const std::size_t ix = i % per_row, iz = (i / per_row) % per_row, iy = i / (per_row * per_row);
     const double r = 0.5 * random.uniform(o.d_min, o.d_max);
-    world.add_sphere({(ix + 0.5) * spacing, (iy + 0.5) * spacing, (iz + 0.5) * spacing}, r);
+    world.add_sphere({(static_cast<double>(ix) + 0.5) * spacing, (static_cast<double>(iy) + 0.5) * spacing,
+                      (static_cast<double>(iz) + 0.5) * spacing},
+                     r);
   }
-  const double w = per_row * spacing;
+  const double w = static_cast<double>(per_row) * spacing;
   world.add_wall(make_plane_wall("floor", {0, 0, 0}, {0, 1, 0}));
   world.add_wall(make_plane_wall("x-", {0, 0, 0}, {1, 0, 0}));
   world.add_wall(make_plane_wall("x+", {w, 0, 0}, {-1, 0, 0}));
@@ -71,7 +72,7 @@ SettleResult run_settle_box(const SettleOptions& o) {
   auto last_progress = wall_start;
   // On a terminal the progress line is rewritten in place; in a log, one line every 10 s.
   const bool terminal = isatty(fileno(stderr)) != 0;
-  const auto progress_interval = std::chrono::seconds(terminal ? 1 : 10);
+  const std::chrono::seconds progress_interval{terminal ? 1 : 10};
   const std::uint64_t record_every = 500;
   for (;;) {
     world.step();

@@ -19,7 +19,7 @@ std::vector<std::array<Vec3, 3>> parse_binary(const std::string& bytes, const st
   for (std::uint32_t t = 0; t < count; ++t) {
     const char* rec = bytes.data() + 84 + 50 * static_cast<std::size_t>(t) + 12;  // skip the stored normal
     std::array<Vec3, 3> tri{};
-    for (int c = 0; c < 3; ++c) {
+    for (std::size_t c = 0; c < 3; ++c) {
       float xyz[3];
       std::memcpy(xyz, rec + 12 * c, 12);
       tri[c] = {xyz[0], xyz[1], xyz[2]};
