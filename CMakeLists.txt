@@ -17,6 +17,7 @@ find_package(OpenMP REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(tomlplusplus REQUIRED)
 
 # No floating-point contraction: an FMA in one code path and not in another (vector
 # body against scalar remainder of a loop split differently per thread count) would
@@ -35,7 +36,8 @@ list(FILTER SANDWALL_SOURCES EXCLUDE REGEX "src/sandwall/cli/.*")
 add_library(sandwall_core STATIC ${SANDWALL_SOURCES})
 target_include_directories(sandwall_core PUBLIC src)
 target_compile_options(sandwall_core PUBLIC ${SANDWALL_FLAGS})
-target_link_libraries(sandwall_core PUBLIC OpenMP::OpenMP_CXX fmt::fmt nlohmann_json::nlohmann_json)
+target_compile_definitions(sandwall_core PRIVATE SANDWALL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(sandwall_core PUBLIC OpenMP::OpenMP_CXX fmt::fmt nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 
 add_executable(sandwall src/sandwall/cli/main.cpp)
 target_link_libraries(sandwall PRIVATE sandwall_core CLI11::CLI11)

@@ -9,6 +9,8 @@
 #include <string>
 
 #include "sandwall/core/error.hpp"
+#include "sandwall/io/config.hpp"
+#include "sandwall/scenarios/scenario.hpp"
 #include "sandwall/scenarios/settle_box.hpp"
 #include "sandwall/scenarios/throughput_bench.hpp"
 
@@ -52,12 +54,36 @@ int main(int argc, char** argv) try {
   bench_cmd->add_option("--threads", bench.threads, "OpenMP threads")->check(CLI::PositiveNumber);
   bench_cmd->add_option("--warmup", bench.warmup_steps, "untimed steps before timing");
 
+  std::string config_file;
+  std::vector<std::string> overrides;
+  bool quiet = false;
+  auto* run_cmd = app.add_subcommand("run", "run the scenario a configuration file describes, into a run directory");
+  run_cmd->add_option("config", config_file, "configuration file (TOML)")->required();
+  run_cmd->add_option("--set", overrides, "override a setting: section.key=value (repeatable)");
+  run_cmd->add_flag("--quiet", quiet, "no progress lines");
+  std::string run_output;
+  int run_threads = -1;
+  run_cmd->add_option("--output", run_output, "run directory (same as --set run.output=DIR)");
+  run_cmd->add_option("--threads", run_threads, "OpenMP threads (same as --set run.threads=N)");
+  auto* check_cmd = app.add_subcommand("check", "validate a configuration file without running it");
+  check_cmd->add_option("config", config_file, "configuration file (TOML)")->required();
+  check_cmd->add_option("--set", overrides, "override a setting: section.key=value (repeatable)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
   try {
+    if (run_cmd->parsed() || check_cmd->parsed()) {
+      sandwall::Config config = sandwall::Config::from_file(config_file);
+      for (const auto& o : overrides) config.set(o);
+      if (!run_output.empty()) config.set("run.output=\"" + run_output + "\"");
+      if (run_threads >= 0) config.set("run.threads=" + std::to_string(run_threads));
+      const std::string dir = sandwall::run_scenario(config, check_cmd->parsed(), !quiet);
+      if (check_cmd->parsed()) fmt::print("{}: configuration is valid; it would run into {}/\n", config_file, dir);
+      return 0;
+    }
     if (bench_cmd->parsed()) {
       const auto r = sandwall::run_throughput_bench(bench);
       fmt::print(

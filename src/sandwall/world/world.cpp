@@ -84,8 +84,7 @@ void World::validate() const {
       throw InputError("a periodic axis needs upper > lower bound of the domain");
 }
 
-void World::prepare() {
-  validate();
+void World::build_laws() {
   const std::size_t nm = materials.size();
   pair_laws_.clear();
   for (std::size_t a = 0; a < nm; ++a)
@@ -94,15 +93,28 @@ void World::prepare() {
   wall_laws_.clear();
   for (std::size_t m = 0; m < nm; ++m)
     for (const Wall& w : walls) wall_laws_.push_back(make_wall_law(materials[m], w.surface));
+}
 
-  const double r_mean = particles.size()
-                            ? std::accumulate(particles.radius.begin(), particles.radius.end(), 0.0) / particles.size()
-                            : 0.0;
+void World::build_wall_grids() {
   const double r_max = particles.size() ? *std::max_element(particles.radius.begin(), particles.radius.end()) : 0.0;
-  skin_ = settings.skin > 0.0 ? settings.skin : 0.1 * r_mean;
   for (Wall& w : walls)
     if (auto* mesh = std::get_if<MeshShape>(&w.shape))
       mesh->grid = MeshGrid(mesh->mesh, std::max(2.0 * r_max + skin_, 1e-12));
+}
+
+void World::update_materials() {
+  validate();
+  build_laws();
+}
+
+void World::prepare() {
+  validate();
+  build_laws();
+  const double r_mean = particles.size()
+                            ? std::accumulate(particles.radius.begin(), particles.radius.end(), 0.0) / particles.size()
+                            : 0.0;
+  skin_ = settings.skin > 0.0 ? settings.skin : 0.1 * r_mean;
+  build_wall_grids();
 #ifdef _OPENMP
   if (settings.threads > 0) omp_set_num_threads(settings.threads);
 #endif

@@ -64,8 +64,19 @@ class World {
   // by the first step(); call it explicitly to see input errors before running.
   void prepare();
 
+  // Rebuilds the contact laws after materials or wall surfaces changed (e.g. the
+  // compaction friction replaced by the test friction), keeping every contact's history.
+  void update_materials();
+
   void step();
   void run(std::uint64_t steps);
+
+  // The complete dynamic state — spheres, wall motion and resultants, both contact
+  // tables with their history, materials, clock and neighbour bookkeeping — so that a
+  // World built with the same walls and loaded from the file continues bit for bit as
+  // the saved one would have. Written to a temporary file and renamed into place.
+  void save_state(const std::string& path) const;
+  void load_state(const std::string& path);
 
   double time() const { return time_; }  // s
   std::uint64_t step_count() const { return steps_; }
@@ -114,6 +125,8 @@ class World {
   double max_sphere_drift2_ = 0.0;  // m², since the last rebuild
 
   void validate() const;
+  void build_laws();
+  void build_wall_grids();
   void rebuild_neighbors();
   void compute_pair_forces();
   void compute_wall_forces();

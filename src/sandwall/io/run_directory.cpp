@@ -1,0 +1,58 @@
+#include "sandwall/io/run_directory.hpp"
+
+#include <filesystem>
+#include <fstream>
+
+#include "sandwall/core/error.hpp"
+
+namespace sandwall {
+
+RunDirectory::RunDirectory(std::string path) : path_(std::move(path)) {
+  std::error_code ec;
+  std::filesystem::create_directories(path_, ec);
+  if (ec || !std::filesystem::is_directory(path_))
+    throw InputError(path_ + ": cannot create the run directory (" + ec.message() + ")");
+}
+
+void RunDirectory::write_text(const std::string& name, const std::string& text) const {
+  const std::string target = file(name), tmp = target + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out) {
+      std::filesystem::remove(tmp);
+      throw InputError(target + ": writing failed (disk full or not writable?)");
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, target, ec);
+  if (ec) throw InputError(target + ": cannot rename into place (" + ec.message() + ")");
+}
+
+void RunDirectory::write_json(const std::string& name, const nlohmann::json& value) const {
+  write_text(name, value.dump(2) + "\n");
+}
+
+void RunDirectory::log(const std::string& line) const {
+  std::printf("%s\n", line.c_str());
+  std::fflush(stdout);
+  std::ofstream(file("log.txt"), std::ios::app) << line << "\n";
+}
+
+CsvSeries::CsvSeries(const std::string& path, const std::string& header) : path_(path) {
+  file_ = std::fopen(path.c_str(), "w");
+  if (!file_) throw InputError(path + ": cannot open for writing");
+  row(header);
+}
+
+CsvSeries::~CsvSeries() {
+  if (file_) std::fclose(file_);
+}
+
+void CsvSeries::row(const std::string& line) {
+  if (std::fputs(line.c_str(), file_) < 0 || std::fputc('\n', file_) == EOF || std::fflush(file_) != 0)
+    throw InputError(path_ + ": writing failed (disk full?)");
+}
+
+}  // namespace sandwall

@@ -1,0 +1,45 @@
+// RunDirectory: everything a run produces, in one place (DESIGN.md): the effective
+// configuration, the series, the summary, the log. Files are written to a temporary
+// name and renamed, so an interrupted run never leaves a half-written summary.
+#pragma once
+
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace sandwall {
+
+class RunDirectory {
+ public:
+  // Creates `path` (and parents); an InputError if that is impossible.
+  explicit RunDirectory(std::string path);
+
+  const std::string& path() const { return path_; }
+  std::string file(const std::string& name) const { return path_ + "/" + name; }
+
+  void write_text(const std::string& name, const std::string& text) const;
+  void write_json(const std::string& name, const nlohmann::json& value) const;
+
+  // Appends a line to log.txt and echoes it on stdout.
+  void log(const std::string& line) const;
+
+ private:
+  std::string path_;
+};
+
+// A CSV file written row by row and flushed every row, so that a crash loses nothing
+// that was recorded. The header carries the units.
+class CsvSeries {
+ public:
+  CsvSeries(const std::string& path, const std::string& header);
+  ~CsvSeries();
+  CsvSeries(const CsvSeries&) = delete;
+  CsvSeries& operator=(const CsvSeries&) = delete;
+  void row(const std::string& line);
+
+ private:
+  std::FILE* file_ = nullptr;
+  std::string path_;
+};
+
+}  // namespace sandwall

@@ -1,0 +1,65 @@
+#include "sandwall/scenarios/common_config.hpp"
+
+#include "sandwall/core/error.hpp"
+
+namespace sandwall {
+
+MaterialSettings read_material(Config& c) {
+  MaterialSettings s;
+  Material& m = s.material;
+  const std::string model = c.choice("material.contact_model", "linear", {"linear", "hertz_mindlin"});
+  m.normal_model = model == "linear" ? NormalModel::linear : NormalModel::hertz_mindlin;
+  m.density = c.real("material.density", 2600.0, Bounds::positive(), "kg/m³");
+  m.contact_modulus = c.real("material.contact_modulus", 300e6, Bounds::positive(), "Pa, E_c");
+  m.stiffness_ratio = c.real("material.stiffness_ratio", 0.3, Bounds::closed(1e-6, 1.0), "ν_c = K_s/K_n");
+  m.friction_angle = degrees(c.real("material.friction_angle_deg", 18.0, Bounds::half_open(0.0, 90.0), "degrees"));
+  m.rolling = c.boolean("material.rolling", true);
+  m.rolling_stiffness = c.real("material.rolling_stiffness", 0.7, Bounds::non_negative(), "β");
+  m.rolling_limit = c.real("material.rolling_limit", 0.4, Bounds::non_negative(), "η");
+  m.twisting = c.boolean("material.twisting", false);
+  m.twisting_stiffness = c.real("material.twisting_stiffness", 0.0, Bounds::non_negative(), "β_tw");
+  m.twisting_limit = c.real("material.twisting_limit", 0.0, Bounds::non_negative(), "η_tw");
+  if (m.twisting && !m.rolling) c.fail("material.twisting", "twisting resistance needs material.rolling = true");
+  s.local_damping = c.real("material.local_damping", 0.08, Bounds::half_open(0.0, 1.0), "α_d");
+  const std::string lever = c.choice("material.rolling_limit_radius", "mean", {"mean", "min"});
+  s.rolling_limit_radius = lever == "mean" ? RollingLimitRadius::mean : RollingLimitRadius::min;
+  return s;
+}
+
+GrainSettings read_grains(Config& c, double default_d_min, double default_d_max, std::int64_t default_count) {
+  GrainSettings g;
+  const std::string kind = c.choice("grains.distribution", "linear", {"linear", "table"});
+  if (kind == "linear") {
+    const double d_min = c.real("grains.d_min", default_d_min, Bounds::positive(), "m");
+    const double d_max = c.real("grains.d_max", default_d_max, Bounds::positive(), "m");
+    if (d_min > d_max) c.fail("grains.d_min", "d_min must not exceed d_max (" + std::to_string(d_max) + " m)");
+    g.distribution = GrainSizeDistribution::linear(d_min, d_max);
+  } else {
+    const auto d = c.reals("grains.diameters", {}, Bounds::positive(), "m");
+    const auto p = c.reals("grains.passing", {}, Bounds::closed(0.0, 1.0), "mass fraction");
+    try {
+      g.distribution = GrainSizeDistribution::table(d, p);
+    } catch (const InputError& e) {
+      c.fail("grains.diameters", e.what());
+    }
+  }
+  g.count = static_cast<std::size_t>(c.integer("grains.count", default_count, 1, 100'000'000));
+  return g;
+}
+
+void read_time(Config& c, WorldSettings& s) {
+  s.time_step = c.real("time.time_step", 0.0, Bounds::non_negative(), "s; 0 = automatic");
+  s.time_step_safety = c.real("time.safety", 0.5, Bounds::closed(1e-3, 1.0), "fraction of the critical step");
+  s.time_step_interval = static_cast<int>(c.integer("time.estimate_interval", 100, 1, 1'000'000));
+}
+
+RunSettings read_run(Config& c, const std::string& default_output) {
+  RunSettings r;
+  r.output = c.text("run.output", default_output);
+  r.threads = static_cast<int>(c.integer("run.threads", 0, 0, 1024));
+  r.seed = static_cast<std::uint64_t>(c.integer("run.seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
+  r.progress_interval = c.real("run.progress_interval", 10.0, Bounds::positive(), "s of wall time");
+  return r;
+}
+
+}  // namespace sandwall

@@ -1,0 +1,42 @@
+// The configuration sections every scenario shares, read once here with their
+// defaults (seed paper Table 1) and allowed ranges:
+//   [material]  grain contact parameters and damping
+//   [grains]    grain size distribution and number of grains
+//   [time]      time step
+//   [run]       output directory, threads, seed
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "sandwall/contact/material.hpp"
+#include "sandwall/io/config.hpp"
+#include "sandwall/particles/grain_size_distribution.hpp"
+#include "sandwall/world/world.hpp"
+
+namespace sandwall {
+
+struct MaterialSettings {
+  Material material;
+  double local_damping = 0.08;
+  RollingLimitRadius rolling_limit_radius = RollingLimitRadius::mean;
+};
+
+struct GrainSettings {
+  GrainSizeDistribution distribution = GrainSizeDistribution::linear(0.25e-3, 0.75e-3);
+  std::size_t count = 0;
+};
+
+struct RunSettings {
+  std::string output;  // run directory
+  int threads = 0;
+  std::uint64_t seed = 1;
+  double progress_interval = 10.0;  // s of wall time between progress lines in a log
+};
+
+MaterialSettings read_material(Config& c);
+GrainSettings read_grains(Config& c, double default_d_min, double default_d_max, std::int64_t default_count);
+void read_time(Config& c, WorldSettings& s);
+RunSettings read_run(Config& c, const std::string& default_output);
+
+}  // namespace sandwall

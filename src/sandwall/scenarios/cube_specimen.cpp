@@ -1,0 +1,189 @@
+#include "sandwall/scenarios/cube_specimen.hpp"
+
+#include <fmt/core.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "sandwall/analysis/balance.hpp"
+#include "sandwall/core/error.hpp"
+#include "sandwall/core/random.hpp"
+
+namespace sandwall {
+
+CubeSpecimen CubeSpecimen::place(const GrainSettings& grains, const MaterialSettings& material,
+                                 const WorldSettings& settings, std::uint64_t seed) {
+  CubeSpecimen s;
+  World& w = s.world;
+  w.settings = settings;
+  w.settings.local_damping = material.local_damping;
+  w.settings.rolling_limit_radius = material.rolling_limit_radius;
+  w.add_material(material.material);
+  const std::size_t n = grains.count;
+  const auto per_side = static_cast<std::size_t>(std::ceil(std::cbrt(static_cast<double>(n)) - 1e-9));
+  const double spacing = 1.05 * grains.distribution.d_max();
+  const double side = static_cast<double>(per_side) * spacing;
+  Random random(seed);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t ix = i % per_side, iy = (i / per_side) % per_side, iz = i / (per_side * per_side);
+    const double r = 0.5 * grains.distribution.sample_diameter(random);
+    w.add_sphere({(static_cast<double>(ix) + 0.5) * spacing, (static_cast<double>(iy) + 0.5) * spacing,
+                  (static_cast<double>(iz) + 0.5) * spacing},
+                 r);
+    s.solid_volume += 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  }
+  // The top layer may be partly filled: close the box over the grains only.
+  const double height_z = static_cast<double>((n + per_side * per_side - 1) / (per_side * per_side)) * spacing;
+  const WallSurface smooth{0.0, false, 2.0, false};  // rigid smooth walls (paper §3)
+  w.add_wall(make_plane_wall("x-", {0, 0, 0}, {1, 0, 0}, smooth));
+  w.add_wall(make_plane_wall("x+", {side, 0, 0}, {-1, 0, 0}, smooth));
+  w.add_wall(make_plane_wall("y-", {0, 0, 0}, {0, 1, 0}, smooth));
+  w.add_wall(make_plane_wall("y+", {0, side, 0}, {0, -1, 0}, smooth));
+  w.add_wall(make_plane_wall("z-", {0, 0, 0}, {0, 0, 1}, smooth));
+  w.add_wall(make_plane_wall("z+", {0, 0, height_z}, {0, 0, -1}, smooth));
+  w.domain = {{0, 0, 0}, {side, side, height_z}, {false, false, false}};
+  w.sort_spatially();
+  return s;
+}
+
+namespace {
+double wall_coordinate(const World& w, std::size_t wall, int axis) {
+  return std::get<PlaneShape>(w.walls[wall].shape).point[axis] + w.walls[wall].translation[axis];
+}
+}  // namespace
+
+Vec3 CubeSpecimen::size() const {
+  return {wall_coordinate(world, x_plus, 0) - wall_coordinate(world, x_minus, 0),
+          wall_coordinate(world, y_plus, 1) - wall_coordinate(world, y_minus, 1),
+          wall_coordinate(world, z_plus, 2) - wall_coordinate(world, z_minus, 2)};
+}
+
+double CubeSpecimen::face_area(int axis) const {
+  const Vec3 s = size();
+  return axis == 0 ? s.y * s.z : (axis == 1 ? s.x * s.z : s.x * s.y);
+}
+
+double CubeSpecimen::wall_stress(std::size_t wall) const {
+  const Wall& w = world.walls[wall];
+  return -dot(w.force, std::get<PlaneShape>(w.shape).normal) / face_area(static_cast<int>(wall / 2));
+}
+
+StressServo CubeSpecimen::servo(std::size_t wall, double stress, double gain, double max_speed) const {
+  StressServo s;
+  s.wall = wall;
+  s.target_stress = stress;
+  s.gain = gain;
+  s.max_speed = max_speed;
+  const int axis = static_cast<int>(wall / 2);
+  const CubeSpecimen* self = this;
+  s.area = [self, axis](const World&) { return self->face_area(axis); };
+  return s;
+}
+
+std::uint64_t CubeSpecimen::settle(const CompactionParams& p, const std::string& stage,
+                                   const ProgressReport& progress) {
+  world.controllers.clear();
+  for (std::size_t wall = 0; wall < 6; ++wall)
+    world.controllers.push_back(servo(wall, p.stress, p.servo_gain, p.wall_max_speed));
+  const std::uint64_t start = world.step_count();
+  const std::uint64_t check_every = 100;
+  for (;;) {
+    world.step();
+    const std::uint64_t done = world.step_count() - start;
+    if (done % check_every != 0) continue;
+    double worst = 0.0;
+    for (std::size_t wall = 0; wall < 6; ++wall) worst = std::max(worst, std::abs(wall_stress(wall) / p.stress - 1.0));
+    const double ufr = unbalanced_force_ratio(world);
+    if (progress && done % (50 * check_every) == 0)
+      progress(stage, fmt::format("e={:.4f}  worst wall stress error={:.3f}  unbalanced={:.4f}  steps={}", void_ratio(),
+                                  worst, ufr, done));
+    if (worst < p.stress_tolerance && ufr < p.unbalanced_force) break;
+    if (done >= p.max_steps)
+      throw InputError(
+          fmt::format("{}: not settled after {} steps (void ratio {:.4f}, worst wall stress error {:.3f}, "
+                      "unbalanced force {:.4f}); raise specimen.max_steps or relax "
+                      "specimen.unbalanced_force / specimen.stress_tolerance",
+                      stage, done, void_ratio(), worst, ufr));
+  }
+  world.controllers.clear();
+  for (Wall& w : world.walls) w.velocity = {};
+  return world.step_count() - start;
+}
+
+std::uint64_t CubeSpecimen::compact(const CompactionParams& p, double friction, const ProgressReport& progress) {
+  world.materials[0].friction_angle = friction;
+  world.update_materials();
+  return settle(p, fmt::format("compaction (μ_c = {:.2f}°)", friction * 180.0 / std::numbers::pi), progress);
+}
+
+CompactionResult prepare_specimen(const std::function<CubeSpecimen()>& make, const CompactionParams& p,
+                                  CubeSpecimen& out, const ProgressReport& progress) {
+  CompactionResult result;
+  auto trial = [&](double friction_deg) {
+    CubeSpecimen s = make();
+    const std::uint64_t steps = s.compact(p, degrees(friction_deg), progress);
+    const double e = s.void_ratio();
+    result.trials.push_back({friction_deg, e, steps});
+    ++result.iterations;
+    if (progress) progress("compaction", fmt::format("μ_c = {:.3f}° → e0 = {:.4f} ({} steps)", friction_deg, e, steps));
+    return std::make_pair(e, std::move(s));
+  };
+  auto accept = [&](double friction_deg, double e, CubeSpecimen&& s) {
+    result.void_ratio = e;
+    result.friction_deg = friction_deg;
+    out = std::move(s);
+    return result;
+  };
+  if (!p.target_void_ratio) {
+    const double deg = p.friction * 180.0 / std::numbers::pi;
+    auto [e, s] = trial(deg);
+    return accept(deg, e, std::move(s));
+  }
+  const double target = *p.target_void_ratio, tol = p.void_ratio_tolerance;
+  double lo = 0.0, hi = 89.0;
+  auto [e_lo, s_lo] = trial(lo);
+  if (std::abs(e_lo - target) <= tol) return accept(lo, e_lo, std::move(s_lo));
+  if (target < e_lo)
+    throw InputError(
+        fmt::format("specimen.target_void_ratio = {:.4f} cannot be reached: the densest packing of these "
+                    "grains in this container (μ_c = 0°) has e0 = {:.4f}",
+                    target, e_lo));
+  auto [e_hi, s_hi] = trial(hi);
+  if (std::abs(e_hi - target) <= tol) return accept(hi, e_hi, std::move(s_hi));
+  if (target > e_hi)
+    throw InputError(
+        fmt::format("specimen.target_void_ratio = {:.4f} cannot be reached: this material reached e0 from "
+                    "{:.4f} (μ_c = 0°) to {:.4f} (μ_c = 89°)",
+                    target, e_lo, e_hi));
+  // Regula falsi with the Illinois correction on f(μ_c) = e0(μ_c) − target.
+  double f_lo = e_lo - target, f_hi = e_hi - target;
+  int side = 0;
+  double best_error = 1e300;
+  while (result.iterations < p.max_iterations) {
+    double mid = (lo * f_hi - hi * f_lo) / (f_hi - f_lo);
+    if (!(mid > lo && mid < hi)) mid = 0.5 * (lo + hi);
+    auto [e, s] = trial(mid);
+    const double f = e - target;
+    best_error = std::min(best_error, std::abs(f));
+    if (std::abs(f) <= tol) return accept(mid, e, std::move(s));
+    if ((f < 0.0) == (f_lo < 0.0)) {
+      lo = mid;
+      f_lo = f;
+      if (side == -1) f_hi *= 0.5;
+      side = -1;
+    } else {
+      hi = mid;
+      f_hi = f;
+      if (side == 1) f_lo *= 0.5;
+      side = 1;
+    }
+  }
+  std::string tried;
+  for (const auto& t : result.trials) tried += fmt::format(" ({:.2f}°, {:.4f})", t.friction_deg, t.void_ratio);
+  throw InputError(
+      fmt::format("specimen.target_void_ratio = {:.4f} not reached within ±{} after {} compactions "
+                  "(closest {:.4f} away); trials (μ_c, e0):{}; raise specimen.max_iterations or the tolerance",
+                  target, tol, result.iterations, best_error, tried));
+}
+
+}  // namespace sandwall

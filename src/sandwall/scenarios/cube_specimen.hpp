@@ -1,0 +1,88 @@
+// CubeSpecimen: grains in a box of six rigid, frictionless plane walls — the
+// triaxial cell of the paper (§3) — and its preparation to a target void ratio
+// (SCENARIOS.md §1): grid placement without overlap, servo compaction of all six
+// walls to a stress with the compaction friction μ_c, settling, and a search over μ_c
+// until the settled void ratio e0 is within tolerance of the target.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sandwall/control/stress_servo.hpp"
+#include "sandwall/scenarios/common_config.hpp"
+#include "sandwall/world/world.hpp"
+
+namespace sandwall {
+
+// Wall indices of the cube, in the order they are added.
+enum CubeWall : std::size_t { x_minus = 0, x_plus, y_minus, y_plus, z_minus, z_plus };
+
+struct CompactionParams {
+  double stress = 200e3;                    // Pa, isotropic target
+  std::optional<double> target_void_ratio;  // -, absent: compact once with `friction`
+  double void_ratio_tolerance = 0.005;      // -
+  double friction = degrees(18.0);          // rad, μ_c when there is no target
+  double unbalanced_force = 0.01;           // -, settled below this…
+  double stress_tolerance = 0.01;           // -, …with every wall within this of the target
+  double wall_max_speed = 0.2;              // m/s
+  double servo_gain = 0.2;                  // -
+  std::uint64_t max_steps = 3'000'000;      // per compaction
+  int max_iterations = 12;                  // of the μ_c search
+};
+
+struct CompactionTrial {
+  double friction_deg;
+  double void_ratio;
+  std::uint64_t steps;
+};
+
+struct CompactionResult {
+  double void_ratio = 0.0;    // e0 of the settled specimen
+  double friction_deg = 0.0;  // the μ_c that produced it
+  int iterations = 0;         // compactions run
+  std::vector<CompactionTrial> trials;
+};
+
+// Progress of a long stage: (stage name, a line of numbers).
+using ProgressReport = std::function<void(const std::string&, const std::string&)>;
+
+class CubeSpecimen {
+ public:
+  // Places `grains.count` spheres on a cubic grid (spacing 1.05·d_max) and closes the
+  // box with six walls; sizes drawn from the distribution with `seed`.
+  static CubeSpecimen place(const GrainSettings& grains, const MaterialSettings& material,
+                            const WorldSettings& settings, std::uint64_t seed);
+
+  World world;
+  double solid_volume = 0.0;  // m³
+
+  Vec3 size() const;  // m, current box lengths
+  double volume() const {
+    const Vec3 s = size();
+    return s.x * s.y * s.z;
+  }
+  double void_ratio() const { return volume() / solid_volume - 1.0; }
+  double face_area(int axis) const;  // m², of the faces normal to `axis`
+  // Stress on a wall (Pa, compression positive).
+  double wall_stress(std::size_t wall) const;
+
+  // Servo on one wall holding `stress`.
+  StressServo servo(std::size_t wall, double stress, double gain, double max_speed) const;
+
+  // Compacts this specimen once with friction `friction` (rad) until settled; returns
+  // the steps taken (NumericalError-free; an InputError if it never settles).
+  std::uint64_t compact(const CompactionParams& p, double friction, const ProgressReport& progress);
+  // Servo-controlled settling at the current friction; returns the steps taken.
+  std::uint64_t settle(const CompactionParams& p, const std::string& stage, const ProgressReport& progress);
+};
+
+// Prepares a specimen to p.target_void_ratio by searching μ_c in [0°, 89°]
+// (regula falsi with the Illinois correction on e0(μ_c), which rises with μ_c);
+// every trial restarts from `make()`. An unreachable target is an InputError naming
+// the range of e0 reached.
+CompactionResult prepare_specimen(const std::function<CubeSpecimen()>& make, const CompactionParams& p,
+                                  CubeSpecimen& out, const ProgressReport& progress);
+
+}  // namespace sandwall

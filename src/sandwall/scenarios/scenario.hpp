@@ -1,0 +1,17 @@
+// Dispatch of a configuration file to its scenario driver by the top-level key
+// `scenario` (one of kScenarios).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sandwall/io/config.hpp"
+
+namespace sandwall {
+
+inline const std::vector<std::string> kScenarios{"triaxial"};
+
+// Validates every key; runs the scenario unless check_only. Returns the run directory.
+std::string run_scenario(Config& config, bool check_only, bool progress = true, bool plots = true);
+
+}  // namespace sandwall

@@ -1,0 +1,27 @@
+// The triaxial compression test (paper §3, Fig. 2; SCENARIOS.md §2), the calibration
+// of the grain parameters. Stages, each a method of the driver:
+//   prepare    grid placement and servo compaction to σc with μ_c (searched for a
+//              target e0), or a saved specimen loaded;
+//   isotropic  friction set to μ, settled again at σc (the specimen is saved here);
+//   shear      top and bottom walls approach at a constant axial strain rate while the
+//              four lateral walls hold σc, until the final axial strain.
+// Writes series.csv, summary.json, specimen.state and the effective configuration into
+// the run directory.
+#pragma once
+
+#include <string>
+
+#include "sandwall/io/config.hpp"
+
+namespace sandwall {
+
+struct TriaxialOptions {
+  bool progress = true;
+  bool plots = true;  // run tools/plot/triaxial.py at the end
+};
+
+// Reads every key from `config` (rejecting unknown ones), then runs unless `check_only`.
+// Returns the run directory.
+std::string run_triaxial(Config& config, bool check_only, const TriaxialOptions& options = {});
+
+}  // namespace sandwall

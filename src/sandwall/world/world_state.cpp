@@ -1,0 +1,244 @@
+// World::save_state / load_state: a versioned little-endian binary image of the
+// dynamic state (see world.hpp). Geometry (wall shapes) is not stored: the loading
+// World is built from the same configuration and must have the same walls.
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <type_traits>
+
+#include "sandwall/core/error.hpp"
+#include "sandwall/world/world.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace sandwall {
+namespace {
+
+constexpr char kMagic[16] = "SANDWALL-STATE";
+constexpr std::uint32_t kVersion = 1;
+
+class Writer {
+ public:
+  explicit Writer(std::ofstream& out) : out_(out) {}
+  template <class T>
+  void value(const T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    out_.write(reinterpret_cast<const char*>(&v), sizeof(T));
+  }
+  template <class T>
+  void array(const std::vector<T>& v) {
+    value<std::uint64_t>(v.size());
+    if (!v.empty())
+      out_.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(T)));
+  }
+  void text(const std::string& s) {
+    value<std::uint64_t>(s.size());
+    out_.write(s.data(), static_cast<std::streamsize>(s.size()));
+  }
+
+ private:
+  std::ofstream& out_;
+};
+
+class Reader {
+ public:
+  Reader(std::ifstream& in, const std::string& path) : in_(in), path_(path) {}
+  template <class T>
+  void value(T& v) {
+    in_.read(reinterpret_cast<char*>(&v), sizeof(T));
+    check();
+  }
+  template <class T>
+  void array(std::vector<T>& v) {
+    std::uint64_t n = 0;
+    value(n);
+    if (n > (1ull << 40) / sizeof(T)) throw InputError(path_ + ": corrupt state file (absurd array size)");
+    v.resize(n);
+    if (n) in_.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
+    check();
+  }
+  void text(std::string& s) {
+    std::uint64_t n = 0;
+    value(n);
+    if (n > 4096) throw InputError(path_ + ": corrupt state file (absurd name length)");
+    s.resize(n);
+    in_.read(s.data(), static_cast<std::streamsize>(n));
+    check();
+  }
+
+ private:
+  void check() {
+    if (!in_) throw InputError(path_ + ": state file is truncated or unreadable");
+  }
+  std::ifstream& in_;
+  const std::string& path_;
+};
+
+template <class IO, class P>
+void particle_arrays(IO& io, P& p) {
+  io.array(p.position);
+  io.array(p.velocity);
+  io.array(p.angular_velocity);
+  io.array(p.force);
+  io.array(p.torque);
+  io.array(p.radius);
+  io.array(p.mass);
+  io.array(p.inverse_mass);
+  io.array(p.inverse_inertia);
+  io.array(p.material);
+  io.array(p.id);
+  io.array(p.rotation);
+  io.array(p.displacement);
+  io.array(p.orientation);
+}
+
+template <class IO, class T>
+void pair_arrays(IO& io, T& t) {
+  io.array(t.first);
+  io.array(t.second);
+  io.array(t.shift);
+  io.array(t.history);
+  io.array(t.touching);
+  io.array(t.force_on_second);
+  io.array(t.torque_on_first);
+  io.array(t.torque_on_second);
+  io.array(t.first_start);
+  io.array(t.second_start);
+  io.array(t.second_pairs);
+}
+
+template <class IO, class T>
+void wall_contact_arrays(IO& io, T& t) {
+  io.array(t.sphere);
+  io.array(t.wall);
+  io.array(t.slot_start);
+  io.array(t.triangle_start);
+  io.array(t.triangles);
+  io.array(t.sphere_start);
+  io.array(t.feature);
+  io.array(t.history);
+  io.array(t.force_on_wall);
+  io.array(t.torque_on_sphere);
+  io.array(t.moment_on_wall);
+  io.array(t.contact_point);
+  io.array(t.normal_stiffness);
+}
+
+// Materials hold a name; everything else is plain data written field by field.
+template <class IO, class M>
+void material_fields(IO& io, M& m) {
+  io.text(m.name);
+  io.value(m.density);
+  io.value(m.contact_modulus);
+  io.value(m.stiffness_ratio);
+  io.value(m.friction_angle);
+  io.value(m.rolling);
+  io.value(m.rolling_stiffness);
+  io.value(m.rolling_limit);
+  io.value(m.twisting);
+  io.value(m.twisting_stiffness);
+  io.value(m.twisting_limit);
+  io.value(m.normal_model);
+}
+
+}  // namespace
+
+void World::save_state(const std::string& path) const {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(path + ": cannot open the state file for writing");
+    Writer w(out);
+    out.write(kMagic, sizeof kMagic);
+    w.value(kVersion);
+    w.value<std::uint64_t>(materials.size());
+    for (Material m : materials) material_fields(w, m);
+    w.value<std::uint64_t>(walls.size());
+    for (const Wall& wall : walls) {
+      w.value(wall.surface);
+      w.value(wall.translation);
+      w.value(wall.velocity);
+      w.value(wall.force);
+      w.value(wall.moment);
+      w.value(wall.stiffness);
+      w.value(wall.contact_count);
+    }
+    particle_arrays(w, const_cast<ParticleStore&>(particles));
+    pair_arrays(w, const_cast<PairTable&>(pairs));
+    wall_contact_arrays(w, const_cast<WallContactTable&>(wall_contacts));
+    w.value(domain);
+    w.value(time_);
+    w.value(steps_);
+    w.value(dt_);
+    w.value(critical_dt_);
+    w.value(skin_);
+    w.value(rebuilds_);
+    w.value(rebuild_needed_);
+    w.value(max_sphere_drift2_);
+    w.array(position_at_rebuild_);
+    w.array(wall_translation_at_rebuild_);
+    out.flush();
+    if (!out) {
+      std::remove(tmp.c_str());
+      throw InputError(path + ": writing the state file failed (disk full or not writable?)");
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0)
+    throw InputError(path + ": cannot rename the written state file into place");
+}
+
+void World::load_state(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open the state file for reading");
+  Reader r(in, path);
+  char magic[16] = {};
+  in.read(magic, sizeof magic);
+  if (!in || std::memcmp(magic, kMagic, sizeof kMagic) != 0) throw InputError(path + ": not a sandwall state file");
+  std::uint32_t version = 0;
+  r.value(version);
+  if (version != kVersion)
+    throw InputError(path + ": state file version " + std::to_string(version) + ", this build reads " +
+                     std::to_string(kVersion));
+  std::uint64_t count = 0;
+  r.value(count);
+  materials.assign(count, Material{});
+  for (Material& m : materials) material_fields(r, m);
+  r.value(count);
+  if (count != walls.size())
+    throw InputError(path + ": the state holds " + std::to_string(count) + " walls, this setup has " +
+                     std::to_string(walls.size()) + "; load it into the configuration that wrote it");
+  for (Wall& wall : walls) {
+    r.value(wall.surface);
+    r.value(wall.translation);
+    r.value(wall.velocity);
+    r.value(wall.force);
+    r.value(wall.moment);
+    r.value(wall.stiffness);
+    r.value(wall.contact_count);
+  }
+  particle_arrays(r, particles);
+  pair_arrays(r, pairs);
+  wall_contact_arrays(r, wall_contacts);
+  r.value(domain);
+  r.value(time_);
+  r.value(steps_);
+  r.value(dt_);
+  r.value(critical_dt_);
+  r.value(skin_);
+  r.value(rebuilds_);
+  r.value(rebuild_needed_);
+  r.value(max_sphere_drift2_);
+  r.array(position_at_rebuild_);
+  r.array(wall_translation_at_rebuild_);
+  validate();
+  build_laws();
+  build_wall_grids();
+#ifdef _OPENMP
+  if (settings.threads > 0) omp_set_num_threads(settings.threads);
+#endif
+  prepared_ = true;
+}
+
+}  // namespace sandwall

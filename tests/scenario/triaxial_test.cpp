@@ -1,0 +1,141 @@
+// Small but real runs of specimen preparation and triaxial compression.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "sandwall/core/error.hpp"
+#include "sandwall/io/config.hpp"
+#include "sandwall/scenarios/cube_specimen.hpp"
+#include "sandwall/scenarios/scenario.hpp"
+#include "test_support.hpp"
+
+using namespace sandwall;
+using sandwall::testing::temp_path;
+
+namespace {
+
+std::string read_all(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The quick example with fewer grains, into `dir`.
+std::string run_quick(const std::string& dir, const std::vector<std::string>& extra = {}) {
+  Config c = Config::from_file(std::string(SANDWALL_SOURCE_DIR) + "/examples/triaxial/quick.toml");
+  c.set("grains.count=400");
+  c.set("run.output=\"" + dir + "\"");
+  c.set("run.threads=2");
+  for (const auto& e : extra) c.set(e);
+  std::filesystem::remove_all(dir);
+  return run_scenario(c, false, false, false);
+}
+
+struct Row {
+  double strain, s1, s3, ev;
+};
+std::vector<Row> read_series(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::vector<Row> rows;
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    std::stringstream s(line);
+    std::string cell;
+    while (std::getline(s, cell, ',')) v.push_back(std::stod(cell));
+    rows.push_back({v[2], v[3], v[4], v[7]});
+  }
+  return rows;
+}
+
+}  // namespace
+
+TEST(Triaxial, DenseSpecimenPeaksSoftensAndDilatesWithLateralStressHeld) {
+  const std::string dir = run_quick(temp_path("triaxial_quick"));
+  const auto summary = nlohmann::json::parse(read_all(dir + "/summary.json"));
+  const auto rows = read_series(dir + "/series.csv");
+  ASSERT_GT(rows.size(), 100u);
+  // The servo holds σ3: a proportional controller lags a wall that must keep moving,
+  // by (lateral wall speed · dt · K_wall / g); at this (fast) strain rate that is ~2 %.
+  EXPECT_LT(summary["sigma3_max_relative_error"].get<double>(), 0.04);
+  const double phi_max = summary["phi_max_deg"].get<double>();
+  EXPECT_GT(phi_max, 25.0);
+  EXPECT_LT(phi_max, 55.0);
+  // Peak, then softening: the mobilised friction at the end is clearly below the peak.
+  const Row last = rows.back();
+  const double phi_end = std::asin((last.s1 - last.s3) / (last.s1 + last.s3)) * 180.0 / M_PI;
+  EXPECT_LT(phi_end, phi_max - 1.0);
+  EXPECT_LT(summary["axial_strain_at_phi_max"].get<double>(), 0.09);
+  // Dense sand dilates: εv (compression positive) ends negative, ψ > 0.
+  EXPECT_LT(last.ev, 0.0);
+  EXPECT_GT(summary["psi_deg"].get<double>(), 0.0);
+  EXPECT_GT(summary["E_MPa"].get<double>(), 0.0);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/config.effective.toml"));
+}
+
+TEST(Triaxial, RestartFromTheSavedSpecimenReproducesTheCurveBitForBit) {
+  const std::string first = run_quick(temp_path("triaxial_first"), {"triaxial.final_axial_strain=0.02"});
+  const std::string second =
+      run_quick(temp_path("triaxial_second"),
+                {"triaxial.final_axial_strain=0.02", "specimen.load=\"" + first + "/specimen.state\""});
+  const std::string a = read_all(first + "/series.csv"), b = read_all(second + "/series.csv");
+  ASSERT_GT(a.size(), 1000u);
+  EXPECT_EQ(a, b);
+}
+
+namespace {
+
+CubeSpecimen small_specimen() {
+  GrainSettings g;
+  g.distribution = GrainSizeDistribution::linear(2.5e-3, 7.5e-3);
+  g.count = 343;
+  MaterialSettings m;
+  WorldSettings w;
+  w.threads = 2;
+  return CubeSpecimen::place(g, m, w, 11);
+}
+
+}  // namespace
+
+TEST(Compaction, ReachesStressAndVoidRatioAndLooserNeedsMoreFriction) {
+  CompactionParams p;
+  p.stress = 100e3;
+  // Densest first, to choose reachable targets.
+  CubeSpecimen dense = small_specimen();
+  dense.compact(p, 0.0, {});
+  const double e_min = dense.void_ratio();
+  for (std::size_t wall = 0; wall < 6; ++wall)
+    EXPECT_NEAR(dense.wall_stress(wall), p.stress, p.stress_tolerance * p.stress);
+
+  double previous_friction = -1.0;
+  for (double target : {e_min + 0.04, e_min + 0.10}) {
+    p.target_void_ratio = target;
+    CubeSpecimen out;
+    const CompactionResult r = prepare_specimen(small_specimen, p, out, {});
+    EXPECT_NEAR(out.void_ratio(), target, p.void_ratio_tolerance) << "target " << target;
+    EXPECT_NEAR(r.void_ratio, out.void_ratio(), 1e-12);
+    for (std::size_t wall = 0; wall < 6; ++wall)
+      EXPECT_NEAR(out.wall_stress(wall), p.stress, p.stress_tolerance * p.stress);
+    EXPECT_GT(r.friction_deg, previous_friction) << "a looser target needs a larger μ_c";
+    previous_friction = r.friction_deg;
+  }
+}
+
+TEST(Compaction, UnreachableTargetNamesTheRangeReached) {
+  CompactionParams p;
+  p.stress = 100e3;
+  p.target_void_ratio = 0.2;  // far denser than any random sphere packing
+  CubeSpecimen out;
+  try {
+    prepare_specimen(small_specimen, p, out, {});
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot be reached"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("e0 = "), std::string::npos) << e.what();
+  }
+}

@@ -1,0 +1,70 @@
+#!/usr/bin/python3
+"""Plots of triaxial runs (paper Fig. 2B/C): deviator stress and volumetric strain
+against axial strain.
+
+    triaxial.py RUN_DIR [RUN_DIR ...] [--out DIR] [--labels a,b,...]
+
+With one run the pictures go to RUN_DIR/plots/; with several, one picture compares
+them (written to --out, default the current directory). Needs matplotlib (Debian's
+python3-matplotlib, run with /usr/bin/python3).
+"""
+import argparse
+import csv
+import json
+import os
+import sys
+
+try:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+except ImportError:
+    sys.exit("triaxial.py: matplotlib is not installed (apt-get install python3-matplotlib); no plots written")
+
+
+def load(run):
+    with open(os.path.join(run, "series.csv")) as f:
+        rows = list(csv.DictReader(f))
+    summary = {}
+    path = os.path.join(run, "summary.json")
+    if os.path.exists(path):
+        with open(path) as f:
+            summary = json.load(f)
+    col = lambda k: [float(r[k]) for r in rows]
+    return {"eps1": [100 * v for v in col("axial_strain")], "s1": [v / 1e3 for v in col("sigma1_Pa")],
+            "s3": [v / 1e3 for v in col("sigma3_Pa")], "q": [v / 1e3 for v in col("q_Pa")],
+            "ev": [100 * v for v in col("volumetric_strain")], "summary": summary}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("runs", nargs="+")
+    ap.add_argument("--out", default=None)
+    ap.add_argument("--labels", default=None)
+    ap.add_argument("--name", default="triaxial")
+    a = ap.parse_args()
+    labels = a.labels.split(",") if a.labels else [os.path.basename(os.path.normpath(r)) for r in a.runs]
+    out = a.out or (os.path.join(a.runs[0], "plots") if len(a.runs) == 1 else ".")
+    os.makedirs(out, exist_ok=True)
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.2))
+    for run, label in zip(a.runs, labels):
+        d = load(run)
+        s = d["summary"]
+        extra = f" (e0={s['e0']:.3f}, φmax={s['phi_max_deg']:.1f}°)" if "e0" in s else ""
+        ax1.plot(d["eps1"], d["s1"], label=label + extra)
+        ax2.plot(d["eps1"], [-v for v in d["ev"]], label=label)
+    ax1.set_xlabel("axial strain ε1 [%]")
+    ax1.set_ylabel("axial stress σ1 [kPa]")
+    ax1.grid(alpha=0.3)
+    ax1.legend(fontsize=8)
+    ax2.set_xlabel("axial strain ε1 [%]")
+    ax2.set_ylabel("volumetric strain −εv [%] (dilation positive)")
+    ax2.grid(alpha=0.3)
+    fig.tight_layout()
+    path = os.path.join(out, a.name + ".png")
+    fig.savefig(path, dpi=120)
+    print(path)
+
+
+if __name__ == "__main__":
+    main()
