@@ -68,6 +68,8 @@ int main(int argc, char** argv) try {
   auto* check_cmd = app.add_subcommand("check", "validate a configuration file without running it");
   check_cmd->add_option("config", config_file, "configuration file (TOML)")->required();
   check_cmd->add_option("--set", overrides, "override a setting: section.key=value (repeatable)");
+  bool print_effective = false;
+  check_cmd->add_flag("--effective", print_effective, "print the effective configuration (every default filled in)");
 
   try {
     app.parse(argc, argv);
@@ -81,7 +83,12 @@ int main(int argc, char** argv) try {
       if (!run_output.empty()) config.set("run.output=\"" + run_output + "\"");
       if (run_threads >= 0) config.set("run.threads=" + std::to_string(run_threads));
       const std::string dir = sandwall::run_scenario(config, check_cmd->parsed(), !quiet);
-      if (check_cmd->parsed()) fmt::print("{}: configuration is valid; it would run into {}/\n", config_file, dir);
+      if (check_cmd->parsed()) {
+        if (print_effective) fmt::print("{}", config.effective());
+        // With --effective stdout is a configuration file; the verdict goes to stderr.
+        fmt::print(print_effective ? stderr : stdout, "{}: configuration is valid; it would run into {}/\n",
+                   config_file, dir);
+      }
       return 0;
     }
     if (bench_cmd->parsed()) {

@@ -73,10 +73,13 @@ TriaxialParams read_params(Config& c) {
   const bool has_rate = c.has("triaxial.axial_strain_rate"), has_i = c.has("triaxial.inertial_number");
   if (has_rate && has_i)
     c.fail("triaxial.inertial_number", "give triaxial.axial_strain_rate or triaxial.inertial_number, not both");
-  const double inertial = c.real("triaxial.inertial_number", 1e-4, Bounds::positive(), "-");
-  // I = ε̇·d50·√(ρ/p) at p = σc (PHYSICS.md "Quasi-static control").
-  const double rate_for_i = inertial / (d50 * std::sqrt(p.material.material.density / p.confining_stress));
-  p.strain_rate = c.real("triaxial.axial_strain_rate", rate_for_i, Bounds::positive(), "1/s");
+  if (has_rate) {
+    p.strain_rate = c.real("triaxial.axial_strain_rate", 0.1, Bounds::positive(), "1/s");
+  } else {
+    // I = ε̇·d50·√(ρ/p) at p = σc (PHYSICS.md "Quasi-static control").
+    const double inertial = c.real("triaxial.inertial_number", 1e-4, Bounds::positive(), "-");
+    p.strain_rate = inertial / (d50 * std::sqrt(p.material.material.density / p.confining_stress));
+  }
   p.final_strain = c.real("triaxial.final_axial_strain", 0.10, Bounds{0.0, 0.5, true, false}, "-");
   p.record_strain = c.real("triaxial.record_strain", 1e-4, Bounds::positive(), "-");
   p.fine_record_strain = c.real("triaxial.fine_record_strain", 1e-5, Bounds::positive(), "-");
