@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "sandwall/core/error.hpp"
 #include "test_support.hpp"
 
 using namespace sandwall;
@@ -86,4 +87,30 @@ TEST(NormalImpact, BouncingBallKeepsItsEnergyOverManyBounces) {
   EXPECT_LT(worst, 1e-4);
   // Energy returns to kinetic + potential: the ball still rises to its drop height.
   EXPECT_GT(bounces, 19);
+}
+
+// A deliberately too-large time step is caught and reported with the step and the
+// likely cause, not left to produce garbage.
+TEST(BlowUp, TooLargeTimeStepIsCaughtAndReported) {
+  const double r = 1e-3, v = 0.5;
+  const double critical = std::sqrt(0.5 * sphere_mass(r) / pair_stiffness(r, r));
+  World world;
+  world.settings.threads = 1;
+  world.settings.local_damping = 0.0;
+  world.settings.time_step = 5.0 * critical;  // leapfrog is unstable above 2·√(m*/K)
+  world.settings.time_step_interval = 1;
+  world.add_material(table1());
+  world.add_sphere({0, 0, 0}, r);
+  world.add_sphere({2.1 * r, 0, 0}, r);
+  world.particles.velocity[0] = {v, 0, 0};
+  world.particles.velocity[1] = {-v, 0, 0};
+  try {
+    world.run(10000);
+    FAIL() << "a time step five times the critical one must not pass unnoticed";
+  } catch (const NumericalError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("step "), std::string::npos) << what;
+    EXPECT_NE(what.find("time step"), std::string::npos) << what;
+    EXPECT_LT(world.step_count(), 1000u) << "caught late";
+  }
 }

@@ -31,10 +31,9 @@ IntegrationResult integrate_spheres(ParticleStore& s, double dt, double local_da
   const std::size_t n = s.size();
   double max_drift2 = 0.0;
   std::size_t first_invalid = static_cast<std::size_t>(-1);
-#pragma omp parallel for schedule(static) reduction(max           \
-                                                    : max_drift2) \
-    reduction(min                                                 \
-              : first_invalid) if (n >= kParallelMinItems)
+  std::size_t first_too_fast = static_cast<std::size_t>(-1);
+#pragma omp parallel for schedule(static) reduction(max : max_drift2) \
+    reduction(min : first_invalid, first_too_fast) if (n >= kParallelMinItems)
   for (std::size_t i = 0; i < n; ++i) {
     const double inv_m = s.inverse_mass[i];
     const double inv_i = s.inverse_inertia[i];
@@ -56,9 +55,10 @@ IntegrationResult integrate_spheres(ParticleStore& s, double dt, double local_da
     s.orientation[i] = rotated(s.orientation[i], dtheta);
     const double drift2 = norm2(s.position[i] - reference[i]);
     if (!(drift2 <= 1e300) || !is_finite(w)) first_invalid = std::min(first_invalid, i);
+    if (norm2(dx) > 0.25 * s.radius[i] * s.radius[i]) first_too_fast = std::min(first_too_fast, i);
     max_drift2 = std::max(max_drift2, drift2);
   }
-  return {max_drift2, first_invalid};
+  return {max_drift2, first_invalid, first_too_fast};
 }
 
 }  // namespace sandwall

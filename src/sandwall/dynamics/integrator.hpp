@@ -11,13 +11,16 @@ namespace sandwall {
 struct IntegrationResult {
   double max_drift2 = 0.0;                                   // m², largest squared move since `reference` positions
   std::size_t first_invalid = static_cast<std::size_t>(-1);  // a sphere whose state is not finite
+  std::size_t first_too_fast = static_cast<std::size_t>(-1); // a sphere that moved > half its radius in one step
 };
 
 // Advances every sphere by dt: per component k,
 //   F_k ← F_k − α_d·sgn(v_k)·|F_k| with v_k the mid-step estimate v + ½·dt·F_k/m,
 //   v ← v + dt·F/m, x ← x + dt·v, and the same for ω, T and I; θ ← θ + dt·ω.
 // Returns the largest squared distance of a sphere from `reference` (the positions
-// at the last neighbour rebuild) and the first sphere whose state is not finite.
+// at the last neighbour rebuild), the first sphere whose state is not finite, and the
+// first that moved more than half its radius in this one step — no physical motion
+// does that at a stable time step, so it is the mark of a blow-up.
 IntegrationResult integrate_spheres(ParticleStore& s, double dt, double local_damping,
                                     const std::vector<Vec3>& reference);
 

@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
+
+#include "sandwall/core/error.hpp"
 
 #include "sandwall/world/world.hpp"
 
@@ -23,6 +26,12 @@ double World::estimate_critical_time_step() {
     const double ra = particles.radius[a], rb = particles.radius[b];
     const double overlap = ra + rb - norm(particles.position[b] + pairs.shift[p] - particles.position[a]);
     if (overlap <= 0.0) continue;
+    if (overlap > settings.max_overlap_fraction * std::min(ra, rb))
+      throw NumericalError("step " + std::to_string(steps_) + ": spheres " + std::to_string(particles.id[a]) + " and " +
+                           std::to_string(particles.id[b]) + " overlap by " + std::to_string(overlap / std::min(ra, rb)) +
+                           " of the smaller radius (limit " + std::to_string(settings.max_overlap_fraction) +
+                           "): the contacts no longer hold the grains apart; the time step (" + std::to_string(dt_) +
+                           " s) is probably too large, or a wall moves too fast");
     ContactKinematics k;
     k.overlap = overlap;
     k.effective_radius = ra * rb / (ra + rb);
@@ -47,6 +56,14 @@ double World::estimate_critical_time_step() {
     for (std::uint32_t slot = wall_contacts.slot_start[c]; slot < wall_contacts.slot_start[c + 1]; ++slot) {
       if (wall_contacts.feature[slot] == kNoFeature) continue;
       const double kn = wall_contacts.normal_stiffness[slot];
+      const double r = particles.radius[s];
+      const double overlap = 2.0 * (r - norm(wall_contacts.contact_point[slot] - particles.position[s]));
+      if (overlap > settings.max_overlap_fraction * r)
+        throw NumericalError("step " + std::to_string(steps_) + ": sphere " + std::to_string(particles.id[s]) +
+                             " overlaps wall '" + walls[wall_contacts.wall[c]].name + "' by " +
+                             std::to_string(overlap / r) + " of its radius (limit " +
+                             std::to_string(settings.max_overlap_fraction) +
+                             "): the time step is probably too large, or the wall moves too fast");
       translational[s] += kn;
       rotational[s] += kn * particles.radius[s] * particles.radius[s];
     }

@@ -129,132 +129,140 @@ std::string run_triaxial(Config& config, bool check_only, const TriaxialOptions&
   Progress progress(options.progress, p.run.progress_interval);
   const auto report = [&](const std::string& stage, const std::string& text) { progress(stage, text); };
 
-  // --- prepare -------------------------------------------------------------------
-  const auto make = [&] { return CubeSpecimen::place(p.grains, p.material, p.world, p.run.seed); };
   CubeSpecimen specimen;
-  CompactionResult compaction;
-  std::vector<double> diameters;
-  if (!p.specimen_file.empty()) {
-    specimen = make();  // same walls and grains as the run that saved it
-    specimen.world.load_state(p.specimen_file);
-    dir.log("loaded specimen " + p.specimen_file);
-  } else {
-    dir.log(fmt::format("preparing {} grains ({}, d = {:.3g}–{:.3g} m) at σc = {:.0f} kPa", p.grains.count,
-                        p.grains.distribution.describe(), p.grains.distribution.d_min(), p.grains.distribution.d_max(),
-                        p.confining_stress / 1e3));
-    compaction = prepare_specimen(make, p.compaction, specimen, report);
-    progress.end_line();
-    dir.log(fmt::format("compacted: μ_c = {:.3f}°, e = {:.4f} after {} compaction(s)", compaction.friction_deg,
-                        compaction.void_ratio, compaction.iterations));
-    // --- isotropic: the test friction, settled again at σc ------------------------
-    specimen.world.materials[0].friction_angle = p.material.material.friction_angle;
-    specimen.world.update_materials();
-    specimen.settle(p.compaction, "isotropic", report);
-    progress.end_line();
-    specimen.world.save_state(dir.file("specimen.state"));
-  }
-  for (double r : specimen.world.particles.radius) diameters.push_back(2.0 * r);
-  const GrainSizeSummary grains = summarize(diameters);
-  World& world = specimen.world;
-  const double e0 = specimen.void_ratio();
-  dir.log(fmt::format("specimen: {} grains, d50 = {:.3g} m, U_c = {:.2f}, e0 = {:.4f}, box {:.4g} × {:.4g} × {:.4g} m",
-                      grains.count, grains.d50, grains.uniformity, e0, specimen.size().x, specimen.size().y,
-                      specimen.size().z));
-
-  // --- shear -----------------------------------------------------------------------
-  world.controllers.clear();
-  for (std::size_t wall : {x_minus, x_plus, z_minus, z_plus})
-    world.controllers.push_back(
-        specimen.servo(wall, p.confining_stress, p.compaction.servo_gain, p.compaction.wall_max_speed));
-  const double h0 = specimen.size().y, v0 = specimen.volume();
-  const double axial_speed = 0.5 * p.strain_rate * h0;  // m/s, each axial wall
-  world.walls[y_minus].velocity = {0, axial_speed, 0};
-  world.walls[y_plus].velocity = {0, -axial_speed, 0};
-  const double d50 = p.grains.distribution.nominal_d50();
-
-  CsvSeries series(dir.file("series.csv"),
-                   "step,time_s,axial_strain,sigma1_Pa,sigma3_Pa,q_Pa,p_Pa,volumetric_strain,void_ratio,"
-                   "coordination_number,unbalanced_force_ratio,inertial_number,sigma_x_Pa,sigma_z_Pa");
-  std::vector<TriaxialPoint> points;
-  double next_record = 0.0;
-  double max_sigma3_error = 0.0;
-  double inertial_sum = 0.0;
-  int inertial_count = 0;
-  const auto start = std::chrono::steady_clock::now();
-  const std::uint64_t step0 = world.step_count();
-  for (;;) {
-    const double strain = 1.0 - specimen.size().y / h0;
-    if (strain >= next_record || strain >= p.final_strain) {
-      const double s1 = 0.5 * (specimen.wall_stress(y_minus) + specimen.wall_stress(y_plus));
-      const double sx = 0.5 * (specimen.wall_stress(x_minus) + specimen.wall_stress(x_plus));
-      const double sz = 0.5 * (specimen.wall_stress(z_minus) + specimen.wall_stress(z_plus));
-      const double s3 = 0.5 * (sx + sz);
-      const double mean = (s1 + 2.0 * s3) / 3.0;
-      const double ev = 1.0 - specimen.volume() / v0;
-      const double inertial = p.strain_rate * d50 * std::sqrt(p.material.material.density / std::max(mean, 1e-30));
-      if (world.step_count() > step0) {
-        max_sigma3_error = std::max(max_sigma3_error, std::abs(s3 / p.confining_stress - 1.0));
-        inertial_sum += inertial;
-        ++inertial_count;
-      }
-      series.row(
-          fmt::format("{},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.6f},{:.6e},{:.6e},{:.9e},{:.9e}",
-                      world.step_count(), world.time(), strain, s1, s3, s1 - s3, mean, ev, specimen.void_ratio(),
-                      coordination_number(world), unbalanced_force_ratio(world), inertial, sx, sz));
-      points.push_back({strain, s1, s3, ev});
-      next_record += strain < p.fine_until ? p.fine_record_strain : p.record_strain;
-      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      const double steps_per_s = static_cast<double>(world.step_count() - step0) / std::max(elapsed, 1e-9);
-      const double eta = strain > 0.0 ? elapsed * (p.final_strain - strain) / strain : 0.0;
-      progress("shear", fmt::format("ε1={:.4f}  σ1={:.1f} kPa  σ3={:.1f} kPa  εv={:+.4f}  {:.0f} steps/s  ETA {:.0f} s",
-                                    strain, s1 / 1e3, s3 / 1e3, ev, steps_per_s, eta));
-      if (strain >= p.final_strain) break;
+  try {
+    // --- prepare -------------------------------------------------------------------
+    const auto make = [&] { return CubeSpecimen::place(p.grains, p.material, p.world, p.run.seed); };
+    CompactionResult compaction;
+    std::vector<double> diameters;
+    if (!p.specimen_file.empty()) {
+      specimen = make();  // same walls and grains as the run that saved it
+      specimen.world.load_state(p.specimen_file);
+      dir.log("loaded specimen " + p.specimen_file);
+    } else {
+      dir.log(fmt::format("preparing {} grains ({}, d = {:.3g}–{:.3g} m) at σc = {:.0f} kPa", p.grains.count,
+                          p.grains.distribution.describe(), p.grains.distribution.d_min(),
+                          p.grains.distribution.d_max(), p.confining_stress / 1e3));
+      compaction = prepare_specimen(make, p.compaction, specimen, report);
+      progress.end_line();
+      dir.log(fmt::format("compacted: μ_c = {:.3f}°, e = {:.4f} after {} compaction(s)", compaction.friction_deg,
+                          compaction.void_ratio, compaction.iterations));
+      // --- isotropic: the test friction, settled again at σc ------------------------
+      specimen.world.materials[0].friction_angle = p.material.material.friction_angle;
+      specimen.world.update_materials();
+      specimen.settle(p.compaction, "isotropic", report);
+      progress.end_line();
+      specimen.world.save_state(dir.file("specimen.state"));
     }
-    world.step();
-  }
-  progress.end_line();
+    for (double r : specimen.world.particles.radius) diameters.push_back(2.0 * r);
+    const GrainSizeSummary grains = summarize(diameters);
+    World& world = specimen.world;
+    const double e0 = specimen.void_ratio();
+    dir.log(fmt::format(
+        "specimen: {} grains, d50 = {:.3g} m, U_c = {:.2f}, e0 = {:.4f}, box {:.4g} × {:.4g} × {:.4g} m", grains.count,
+        grains.d50, grains.uniformity, e0, specimen.size().x, specimen.size().y, specimen.size().z));
 
-  const TriaxialResponse r = analyse_triaxial(points, p.elastic_strain, p.dilatancy_window);
-  nlohmann::json summary = {
-      {"scenario", "triaxial"},
-      {"spheres", world.particles.size()},
-      {"grains",
-       {{"d50_m", grains.d50},
-        {"d50_number_m", grains.d50_number},
-        {"d10_m", grains.d10},
-        {"d60_m", grains.d60},
-        {"uniformity_coefficient", grains.uniformity},
-        {"d_min_m", grains.d_min},
-        {"d_max_m", grains.d_max}}},
-      {"confining_stress_kPa", p.confining_stress / 1e3},
-      {"e0", e0},
-      {"compaction",
-       {{"mu_c_deg", compaction.friction_deg},
-        {"iterations", compaction.iterations},
-        {"void_ratio_after_compaction", compaction.void_ratio},
-        {"from_saved_specimen", !p.specimen_file.empty()}}},
-      {"E_MPa", r.young_modulus / 1e6},
-      {"nu", r.poisson_ratio},
-      {"E_nu_axial_strain_range", {0.0, r.elastic_strain}},
-      {"E_nu_points", r.elastic_points},
-      {"phi_max_deg", r.friction_angle_max * kRadToDeg},
-      {"axial_strain_at_phi_max", r.strain_at_peak},
-      {"psi_deg", r.dilatancy_angle * kRadToDeg},
-      {"psi_axial_strain_window",
-       {r.strain_at_max_dilation - 0.5 * r.dilatancy_window, r.strain_at_max_dilation + 0.5 * r.dilatancy_window}},
-      {"axial_strain_rate_per_s", p.strain_rate},
-      {"inertial_number", inertial_count ? inertial_sum / inertial_count : 0.0},
-      {"sigma3_max_relative_error", max_sigma3_error},
-      {"time_step_s", world.time_step()},
-      {"time_step_fraction_of_critical", world.time_step() / world.critical_time_step()},
-      {"shear_steps", world.step_count() - step0},
-      {"final_axial_strain", p.final_strain},
-  };
-  dir.write_json("summary.json", summary);
-  if (options.plots) dir.log(run_plot_script("triaxial.py", "'" + dir.path() + "'"));
-  dir.log(fmt::format("E = {:.1f} MPa, ν = {:.3f}, φ_max = {:.1f}° at ε1 = {:.3f}, ψ = {:.1f}°; results in {}/",
-                      r.young_modulus / 1e6, r.poisson_ratio, r.friction_angle_max * kRadToDeg, r.strain_at_peak,
-                      r.dilatancy_angle * kRadToDeg, dir.path()));
+    // --- shear -----------------------------------------------------------------------
+    world.controllers.clear();
+    for (std::size_t wall : {x_minus, x_plus, z_minus, z_plus})
+      world.controllers.push_back(
+          specimen.servo(wall, p.confining_stress, p.compaction.servo_gain, p.compaction.wall_max_speed));
+    const double h0 = specimen.size().y, v0 = specimen.volume();
+    const double axial_speed = 0.5 * p.strain_rate * h0;  // m/s, each axial wall
+    world.walls[y_minus].velocity = {0, axial_speed, 0};
+    world.walls[y_plus].velocity = {0, -axial_speed, 0};
+    const double d50 = p.grains.distribution.nominal_d50();
+
+    CsvSeries series(dir.file("series.csv"),
+                     "step,time_s,axial_strain,sigma1_Pa,sigma3_Pa,q_Pa,p_Pa,volumetric_strain,void_ratio,"
+                     "coordination_number,unbalanced_force_ratio,inertial_number,sigma_x_Pa,sigma_z_Pa");
+    std::vector<TriaxialPoint> points;
+    double next_record = 0.0;
+    double max_sigma3_error = 0.0;
+    double inertial_sum = 0.0;
+    int inertial_count = 0;
+    const auto start = std::chrono::steady_clock::now();
+    const std::uint64_t step0 = world.step_count();
+    for (;;) {
+      const double strain = 1.0 - specimen.size().y / h0;
+      if (strain >= next_record || strain >= p.final_strain) {
+        const double s1 = 0.5 * (specimen.wall_stress(y_minus) + specimen.wall_stress(y_plus));
+        const double sx = 0.5 * (specimen.wall_stress(x_minus) + specimen.wall_stress(x_plus));
+        const double sz = 0.5 * (specimen.wall_stress(z_minus) + specimen.wall_stress(z_plus));
+        const double s3 = 0.5 * (sx + sz);
+        const double mean = (s1 + 2.0 * s3) / 3.0;
+        const double ev = 1.0 - specimen.volume() / v0;
+        const double inertial = p.strain_rate * d50 * std::sqrt(p.material.material.density / std::max(mean, 1e-30));
+        if (world.step_count() > step0) {
+          max_sigma3_error = std::max(max_sigma3_error, std::abs(s3 / p.confining_stress - 1.0));
+          inertial_sum += inertial;
+          ++inertial_count;
+        }
+        series.row(
+            fmt::format("{},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.6f},{:.6e},{:.6e},{:.9e},{:.9e}",
+                        world.step_count(), world.time(), strain, s1, s3, s1 - s3, mean, ev, specimen.void_ratio(),
+                        coordination_number(world), unbalanced_force_ratio(world), inertial, sx, sz));
+        points.push_back({strain, s1, s3, ev});
+        next_record += strain < p.fine_until ? p.fine_record_strain : p.record_strain;
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const double steps_per_s = static_cast<double>(world.step_count() - step0) / std::max(elapsed, 1e-9);
+        const double eta = strain > 0.0 ? elapsed * (p.final_strain - strain) / strain : 0.0;
+        progress("shear",
+                 fmt::format("ε1={:.4f}  σ1={:.1f} kPa  σ3={:.1f} kPa  εv={:+.4f}  {:.0f} steps/s  ETA {:.0f} s",
+                             strain, s1 / 1e3, s3 / 1e3, ev, steps_per_s, eta));
+        if (strain >= p.final_strain) break;
+      }
+      world.step();
+    }
+    progress.end_line();
+
+    const TriaxialResponse r = analyse_triaxial(points, p.elastic_strain, p.dilatancy_window);
+    nlohmann::json summary = {
+        {"scenario", "triaxial"},
+        {"spheres", world.particles.size()},
+        {"grains",
+         {{"d50_m", grains.d50},
+          {"d50_number_m", grains.d50_number},
+          {"d10_m", grains.d10},
+          {"d60_m", grains.d60},
+          {"uniformity_coefficient", grains.uniformity},
+          {"d_min_m", grains.d_min},
+          {"d_max_m", grains.d_max}}},
+        {"confining_stress_kPa", p.confining_stress / 1e3},
+        {"e0", e0},
+        {"compaction",
+         {{"mu_c_deg", compaction.friction_deg},
+          {"iterations", compaction.iterations},
+          {"void_ratio_after_compaction", compaction.void_ratio},
+          {"from_saved_specimen", !p.specimen_file.empty()}}},
+        {"E_MPa", r.young_modulus / 1e6},
+        {"nu", r.poisson_ratio},
+        {"E_nu_axial_strain_range", {0.0, r.elastic_strain}},
+        {"E_nu_points", r.elastic_points},
+        {"phi_max_deg", r.friction_angle_max * kRadToDeg},
+        {"axial_strain_at_phi_max", r.strain_at_peak},
+        {"psi_deg", r.dilatancy_angle * kRadToDeg},
+        {"psi_axial_strain_window",
+         {r.strain_at_max_dilation - 0.5 * r.dilatancy_window, r.strain_at_max_dilation + 0.5 * r.dilatancy_window}},
+        {"axial_strain_rate_per_s", p.strain_rate},
+        {"inertial_number", inertial_count ? inertial_sum / inertial_count : 0.0},
+        {"sigma3_max_relative_error", max_sigma3_error},
+        {"time_step_s", world.time_step()},
+        {"time_step_fraction_of_critical", world.time_step() / world.critical_time_step()},
+        {"shear_steps", world.step_count() - step0},
+        {"final_axial_strain", p.final_strain},
+    };
+    dir.write_json("summary.json", summary);
+    if (options.plots) dir.log(run_plot_script("triaxial.py", "'" + dir.path() + "'"));
+    dir.log(fmt::format("E = {:.1f} MPa, ν = {:.3f}, φ_max = {:.1f}° at ε1 = {:.3f}, ψ = {:.1f}°; results in {}/",
+                        r.young_modulus / 1e6, r.poisson_ratio, r.friction_angle_max * kRadToDeg, r.strain_at_peak,
+                        r.dilatancy_angle * kRadToDeg, dir.path()));
+  } catch (const NumericalError& e) {
+    // Keep the state that failed for inspection; the run directory says what happened.
+    if (specimen.world.particles.size() > 0) specimen.world.save_state(dir.file("failure.state"));
+    dir.log(std::string("numerical failure: ") + e.what());
+    throw;
+  }
   return dir.path();
 }
 

@@ -1,5 +1,7 @@
 #include "sandwall/world/world.hpp"
 
+#include <fmt/core.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -168,7 +170,18 @@ void World::rebuild_neighbors() {
 void World::update_time_step() {
   if (settings.time_step > 0.0) {
     dt_ = settings.time_step;
-    estimate_critical_time_step();  // still tracked, to report dt as a fraction of it
+    // Still estimated, to report dt as a fraction of it, and to refuse a step beyond
+    // the stability bound: the highest frequency of a sphere on springs of total
+    // stiffness ΣK is at most √(2ΣK/m) (Gershgorin), and leapfrog is stable for
+    // ω·dt < 2, so dt < √2·√(m/ΣK) always holds the grains together; beyond it a
+    // blow-up may follow (the automatic step uses a safety factor ≤ 1 instead).
+    const double bound = std::sqrt(2.0) * estimate_critical_time_step();
+    if (dt_ > bound)
+      throw NumericalError(
+          fmt::format("step {}: the fixed time step {:.3g} s exceeds the stability bound "
+                      "√2·√(m/ΣK) = {:.3g} s of the critical-step estimate; the time step is too "
+                      "large (time.time_step = 0 selects the automatic step)",
+                      steps_, dt_, bound));
     return;
   }
   dt_ = settings.time_step_safety * estimate_critical_time_step();
@@ -204,6 +217,15 @@ void World::integrate() {
     throw NumericalError("step " + std::to_string(steps_) + ": sphere " + std::to_string(r.first_invalid) +
                          " has a position or velocity that is not finite; the time step (" + std::to_string(dt_) +
                          " s) is probably too large for the contact stiffness");
+  if (r.first_too_fast != static_cast<std::size_t>(-1)) {
+    const std::size_t i = r.first_too_fast;
+    throw NumericalError("step " + std::to_string(steps_) + ": sphere " + std::to_string(i) + " (id " +
+                         std::to_string(particles.id[i]) + ") moved " +
+                         std::to_string(norm(particles.velocity[i]) * dt_ / particles.radius[i]) +
+                         " of its radius in one step (speed " + std::to_string(norm(particles.velocity[i])) +
+                         " m/s): the simulation is unstable; the time step (" + std::to_string(dt_) +
+                         " s, critical estimate " + std::to_string(critical_dt_) + " s) is probably too large");
+  }
   max_sphere_drift2_ = r.max_drift2;
   for (Wall& w : walls) w.translation += dt_ * w.velocity;
 }

@@ -35,6 +35,10 @@ struct WorldSettings {
   double skin = 0.0;              // m, Verlet skin; 0 selects 0.1 × the mean radius
   RollingLimitRadius rolling_limit_radius = RollingLimitRadius::mean;
   int threads = 0;  // 0: OpenMP's default
+  // Blow-up guard, checked with every time-step estimate: an overlap beyond this
+  // fraction of the smaller radius stops the run (typical quasi-static overlaps are
+  // well below 1 %; 20 % means the contacts no longer hold the grains apart).
+  double max_overlap_fraction = 0.2;
 };
 
 class World {
