@@ -9,6 +9,7 @@
 #include <string>
 
 #include "sandwall/core/error.hpp"
+#include "sandwall/core/interrupt.hpp"
 #include "sandwall/io/config.hpp"
 #include "sandwall/scenarios/scenario.hpp"
 #include "sandwall/scenarios/settle_box.hpp"
@@ -65,6 +66,10 @@ int main(int argc, char** argv) try {
   int run_threads = -1;
   run_cmd->add_option("--output", run_output, "run directory (same as --set run.output=DIR)");
   run_cmd->add_option("--threads", run_threads, "OpenMP threads (same as --set run.threads=N)");
+  std::string resume_dir;
+  auto* resume_cmd = app.add_subcommand("resume", "continue an interrupted run from its last checkpoint");
+  resume_cmd->add_option("run_dir", resume_dir, "run directory of the interrupted run")->required();
+  resume_cmd->add_flag("--quiet", quiet, "no progress lines");
   auto* check_cmd = app.add_subcommand("check", "validate a configuration file without running it");
   check_cmd->add_option("config", config_file, "configuration file (TOML)")->required();
   check_cmd->add_option("--set", overrides, "override a setting: section.key=value (repeatable)");
@@ -77,6 +82,10 @@ int main(int argc, char** argv) try {
     return app.exit(e);
   }
   try {
+    if (resume_cmd->parsed()) {
+      sandwall::resume_scenario(resume_dir, !quiet);
+      return 0;
+    }
     if (run_cmd->parsed() || check_cmd->parsed()) {
       sandwall::Config config = sandwall::Config::from_file(config_file);
       for (const auto& o : overrides) config.set(o);
@@ -101,6 +110,9 @@ int main(int argc, char** argv) try {
       return 0;
     }
     return run_default(settle);
+  } catch (const sandwall::Interrupted& e) {
+    std::fprintf(stderr, "sandwall: %s\n", e.what());
+    return 130;
   } catch (const sandwall::InputError& e) {
     std::fprintf(stderr, "sandwall: error: %s\n", e.what());
     return 2;

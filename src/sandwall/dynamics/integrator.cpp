@@ -32,8 +32,10 @@ IntegrationResult integrate_spheres(ParticleStore& s, double dt, double local_da
   double max_drift2 = 0.0;
   std::size_t first_invalid = static_cast<std::size_t>(-1);
   std::size_t first_too_fast = static_cast<std::size_t>(-1);
-#pragma omp parallel for schedule(static) reduction(max : max_drift2) \
-    reduction(min : first_invalid, first_too_fast) if (n >= kParallelMinItems)
+#pragma omp parallel for schedule(static) reduction(max           \
+                                                    : max_drift2) \
+    reduction(min                                                 \
+              : first_invalid, first_too_fast) if (n >= kParallelMinItems)
   for (std::size_t i = 0; i < n; ++i) {
     const double inv_m = s.inverse_mass[i];
     const double inv_i = s.inverse_inertia[i];

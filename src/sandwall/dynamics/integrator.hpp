@@ -9,9 +9,9 @@
 namespace sandwall {
 
 struct IntegrationResult {
-  double max_drift2 = 0.0;                                   // m², largest squared move since `reference` positions
-  std::size_t first_invalid = static_cast<std::size_t>(-1);  // a sphere whose state is not finite
-  std::size_t first_too_fast = static_cast<std::size_t>(-1); // a sphere that moved > half its radius in one step
+  double max_drift2 = 0.0;                                    // m², largest squared move since `reference` positions
+  std::size_t first_invalid = static_cast<std::size_t>(-1);   // a sphere whose state is not finite
+  std::size_t first_too_fast = static_cast<std::size_t>(-1);  // a sphere that moved > half its radius in one step
 };
 
 // Advances every sphere by dt: per component k,

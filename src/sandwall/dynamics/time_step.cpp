@@ -8,7 +8,6 @@
 #include <string>
 
 #include "sandwall/core/error.hpp"
-
 #include "sandwall/world/world.hpp"
 
 namespace sandwall {
@@ -28,8 +27,9 @@ double World::estimate_critical_time_step() {
     if (overlap <= 0.0) continue;
     if (overlap > settings.max_overlap_fraction * std::min(ra, rb))
       throw NumericalError("step " + std::to_string(steps_) + ": spheres " + std::to_string(particles.id[a]) + " and " +
-                           std::to_string(particles.id[b]) + " overlap by " + std::to_string(overlap / std::min(ra, rb)) +
-                           " of the smaller radius (limit " + std::to_string(settings.max_overlap_fraction) +
+                           std::to_string(particles.id[b]) + " overlap by " +
+                           std::to_string(overlap / std::min(ra, rb)) + " of the smaller radius (limit " +
+                           std::to_string(settings.max_overlap_fraction) +
                            "): the contacts no longer hold the grains apart; the time step (" + std::to_string(dt_) +
                            " s) is probably too large, or a wall moves too fast");
     ContactKinematics k;

@@ -46,6 +46,21 @@ CsvSeries::CsvSeries(const std::string& path, const std::string& header) : path_
   row(header);
 }
 
+CsvSeries CsvSeries::resume(const std::string& path, long bytes) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path) || static_cast<long>(std::filesystem::file_size(path)) < bytes)
+    throw InputError(path + ": the series is shorter than the checkpoint says; cannot resume");
+  std::filesystem::resize_file(path, static_cast<std::uintmax_t>(bytes), ec);
+  if (ec) throw InputError(path + ": cannot cut the series back to the checkpoint (" + ec.message() + ")");
+  CsvSeries s;
+  s.path_ = path;
+  s.file_ = std::fopen(path.c_str(), "a");
+  if (!s.file_) throw InputError(path + ": cannot open for appending");
+  return s;
+}
+
+long CsvSeries::bytes() const { return std::ftell(file_); }
+
 CsvSeries::~CsvSeries() {
   if (file_) std::fclose(file_);
 }

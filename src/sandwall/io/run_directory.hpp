@@ -32,12 +32,18 @@ class RunDirectory {
 class CsvSeries {
  public:
   CsvSeries(const std::string& path, const std::string& header);
+  // Continues a series after a restart: the file is cut back to `bytes` (what had
+  // been written when the checkpoint was taken) and appended to.
+  static CsvSeries resume(const std::string& path, long bytes);
   ~CsvSeries();
+  CsvSeries(CsvSeries&& o) noexcept : file_(o.file_), path_(std::move(o.path_)) { o.file_ = nullptr; }
   CsvSeries(const CsvSeries&) = delete;
   CsvSeries& operator=(const CsvSeries&) = delete;
   void row(const std::string& line);
+  long bytes() const;  // written so far
 
  private:
+  CsvSeries() = default;
   std::FILE* file_ = nullptr;
   std::string path_;
 };

@@ -14,4 +14,11 @@ std::string run_scenario(Config& config, bool check_only, bool progress, bool pl
   return run_triaxial(config, check_only, options);
 }
 
+std::string resume_scenario(const std::string& run_dir, bool progress, bool plots) {
+  TriaxialOptions options;
+  options.progress = progress;
+  options.plots = plots;
+  return resume_triaxial(run_dir, options);
+}
+
 }  // namespace sandwall

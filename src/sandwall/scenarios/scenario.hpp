@@ -14,4 +14,7 @@ inline const std::vector<std::string> kScenarios{"triaxial"};
 // Validates every key; runs the scenario unless check_only. Returns the run directory.
 std::string run_scenario(Config& config, bool check_only, bool progress = true, bool plots = true);
 
+// Continues the interrupted run in `run_dir` (see resume_triaxial).
+std::string resume_scenario(const std::string& run_dir, bool progress = true, bool plots = true);
+
 }  // namespace sandwall

@@ -6,12 +6,15 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <optional>
+#include <sstream>
 
 #include "sandwall/analysis/balance.hpp"
 #include "sandwall/analysis/triaxial_response.hpp"
 #include "sandwall/core/error.hpp"
+#include "sandwall/core/interrupt.hpp"
 #include "sandwall/io/plotting.hpp"
 #include "sandwall/io/run_directory.hpp"
 #include "sandwall/scenarios/common_config.hpp"
@@ -29,15 +32,17 @@ struct TriaxialParams {
   GrainSettings grains;
   WorldSettings world;
   CompactionParams compaction;
-  std::string specimen_file;         // a saved specimen to start from (skips preparation)
-  double confining_stress = 200e3;   // Pa, σc
-  double strain_rate = 0.0;          // 1/s, axial
-  double final_strain = 0.10;        // -
-  double record_strain = 1e-4;       // -, between records
-  double fine_record_strain = 1e-5;  // -, between records up to fine_until
-  double fine_until = 5e-3;          // -
-  double elastic_strain = 1e-3;      // -, E and ν fitted over ε1 ∈ [0, this]
-  double dilatancy_window = 0.01;    // -
+  std::string specimen_file;               // a saved specimen to start from (skips preparation)
+  double confining_stress = 200e3;         // Pa, σc
+  double strain_rate = 0.0;                // 1/s, axial
+  double final_strain = 0.10;              // -
+  double record_strain = 1e-4;             // -, between records
+  double fine_record_strain = 1e-5;        // -, between records up to fine_until
+  double fine_until = 5e-3;                // -
+  double elastic_strain = 1e-3;            // -, E and ν fitted over ε1 ∈ [0, this]
+  double dilatancy_window = 0.01;          // -
+  std::uint64_t checkpoint_steps = 50000;  // shear steps between checkpoints
+  double checkpoint_minutes = 10.0;        // wall-clock minutes between checkpoints
 };
 
 TriaxialParams read_params(Config& c) {
@@ -86,6 +91,8 @@ TriaxialParams read_params(Config& c) {
   p.fine_until = c.real("triaxial.fine_until", 5e-3, Bounds::non_negative(), "-");
   p.elastic_strain = c.real("triaxial.elastic_strain", 1e-3, Bounds::positive(), "-");
   p.dilatancy_window = c.real("triaxial.dilatancy_window", 0.01, Bounds::positive(), "-");
+  p.checkpoint_steps = static_cast<std::uint64_t>(c.integer("checkpoint.every_steps", 50'000, 1, 1'000'000'000'000));
+  p.checkpoint_minutes = c.real("checkpoint.every_minutes", 10.0, Bounds::positive(), "minutes of wall time");
   if (p.elastic_strain >= p.final_strain)
     c.fail("triaxial.elastic_strain", "must be smaller than triaxial.final_axial_strain");
   c.reject_unknown();
@@ -117,106 +124,221 @@ class Progress {
   std::string stage_;
 };
 
-}  // namespace
+// The shear stage's own state besides the World: what a checkpoint must hold for the
+// stage to continue exactly where it stopped.
+struct ShearState {
+  double h0 = 0.0, v0 = 0.0;  // m, m³: height and volume when shearing began
+  double e0 = 0.0;
+  double next_record = 0.0;  // -, axial strain of the next record
+  double max_sigma3_error = 0.0;
+  double inertial_sum = 0.0;
+  std::int64_t inertial_count = 0;
+  std::uint64_t step0 = 0;  // World step at which shearing began
+  CompactionResult compaction;
+  bool from_saved_specimen = false;
+};
 
-std::string run_triaxial(Config& config, bool check_only, const TriaxialOptions& options) {
-  const TriaxialParams p = read_params(config);
-  if (check_only) return p.run.output;
+nlohmann::json to_json(const ShearState& s) {
+  return {{"h0", s.h0},
+          {"v0", s.v0},
+          {"e0", s.e0},
+          {"next_record", s.next_record},
+          {"max_sigma3_error", s.max_sigma3_error},
+          {"inertial_sum", s.inertial_sum},
+          {"inertial_count", s.inertial_count},
+          {"step0", s.step0},
+          {"mu_c_deg", s.compaction.friction_deg},
+          {"compaction_iterations", s.compaction.iterations},
+          {"compaction_void_ratio", s.compaction.void_ratio},
+          {"from_saved_specimen", s.from_saved_specimen}};
+}
 
-  RunDirectory dir(p.run.output);
-  dir.write_text("config.effective.toml", config.effective());
-  std::filesystem::remove(dir.file("log.txt"));
+ShearState shear_state_from(const nlohmann::json& j) {
+  ShearState s;
+  s.h0 = j.at("h0");
+  s.v0 = j.at("v0");
+  s.e0 = j.at("e0");
+  s.next_record = j.at("next_record");
+  s.max_sigma3_error = j.at("max_sigma3_error");
+  s.inertial_sum = j.at("inertial_sum");
+  s.inertial_count = j.at("inertial_count");
+  s.step0 = j.at("step0");
+  s.compaction.friction_deg = j.at("mu_c_deg");
+  s.compaction.iterations = j.at("compaction_iterations");
+  s.compaction.void_ratio = j.at("compaction_void_ratio");
+  s.from_saved_specimen = j.at("from_saved_specimen");
+  return s;
+}
+
+// A checkpoint is checkpoint/driver.json naming a state file. The new state file is
+// written under a new name first, then driver.json is replaced atomically, then the old
+// state file is removed: a crash at any moment leaves a consistent pair.
+void write_checkpoint(const RunDirectory& dir, const World& world, const ShearState& s, long series_bytes) {
+  std::filesystem::create_directories(dir.file("checkpoint"));
+  const std::string name = fmt::format("state-{:012d}.bin", world.step_count());
+  world.save_state(dir.file("checkpoint/" + name));
+  nlohmann::json j = to_json(s);
+  j["stage"] = "shear";
+  j["state_file"] = name;
+  j["series_bytes"] = series_bytes;
+  j["step"] = world.step_count();
+  dir.write_json("checkpoint/driver.json", j);
+  for (const auto& entry : std::filesystem::directory_iterator(dir.file("checkpoint")))
+    if (entry.path().filename().string().rfind("state-", 0) == 0 && entry.path().filename() != name)
+      std::filesystem::remove(entry.path());
+}
+
+std::vector<TriaxialPoint> read_series_points(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<TriaxialPoint> points;
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    std::stringstream cells(line);
+    std::string cell;
+    while (std::getline(cells, cell, ',')) v.push_back(std::stod(cell));
+    if (v.size() >= 8) points.push_back({v[2], v[3], v[4], v[7]});
+  }
+  return points;
+}
+
+const char* kSeriesHeader =
+    "step,time_s,axial_strain,sigma1_Pa,sigma3_Pa,q_Pa,p_Pa,volumetric_strain,void_ratio,"
+    "coordination_number,unbalanced_force_ratio,inertial_number,sigma_x_Pa,sigma_z_Pa";
+
+// Everything after the configuration is read: prepare (or load), shear, summarise.
+// `resume_from` is a checkpoint driver file to continue from, or empty.
+std::string execute(const TriaxialParams& p, const RunDirectory& dir, const TriaxialOptions& options,
+                    const std::string& resume_from) {
+  install_interrupt_handlers();
   Progress progress(options.progress, p.run.progress_interval);
-  const auto report = [&](const std::string& stage, const std::string& text) { progress(stage, text); };
-
+  const auto report = [&](const std::string& stage, const std::string& text) {
+    if (interrupt_signal() != 0) throw Interrupted("interrupted during " + stage);
+    progress(stage, text);
+  };
+  const auto make = [&] { return CubeSpecimen::place(p.grains, p.material, p.world, p.run.seed); };
   CubeSpecimen specimen;
+  ShearState st;
+  std::optional<CsvSeries> series;
+  bool shearing = false;
   try {
-    // --- prepare -------------------------------------------------------------------
-    const auto make = [&] { return CubeSpecimen::place(p.grains, p.material, p.world, p.run.seed); };
-    CompactionResult compaction;
-    std::vector<double> diameters;
-    if (!p.specimen_file.empty()) {
-      specimen = make();  // same walls and grains as the run that saved it
-      specimen.world.load_state(p.specimen_file);
-      dir.log("loaded specimen " + p.specimen_file);
+    if (!resume_from.empty()) {
+      // --- resume from a checkpoint ----------------------------------------------------
+      std::ifstream in(resume_from);
+      const nlohmann::json j = nlohmann::json::parse(in);
+      st = shear_state_from(j);
+      specimen = make();
+      specimen.world.load_state(dir.file("checkpoint/" + j.at("state_file").get<std::string>()));
+      series.emplace(CsvSeries::resume(dir.file("series.csv"), j.at("series_bytes").get<long>()));
+      dir.log(fmt::format("resumed from checkpoint at step {}", specimen.world.step_count()));
     } else {
-      dir.log(fmt::format("preparing {} grains ({}, d = {:.3g}–{:.3g} m) at σc = {:.0f} kPa", p.grains.count,
-                          p.grains.distribution.describe(), p.grains.distribution.d_min(),
-                          p.grains.distribution.d_max(), p.confining_stress / 1e3));
-      compaction = prepare_specimen(make, p.compaction, specimen, report);
-      progress.end_line();
-      dir.log(fmt::format("compacted: μ_c = {:.3f}°, e = {:.4f} after {} compaction(s)", compaction.friction_deg,
-                          compaction.void_ratio, compaction.iterations));
-      // --- isotropic: the test friction, settled again at σc ------------------------
-      specimen.world.materials[0].friction_angle = p.material.material.friction_angle;
-      specimen.world.update_materials();
-      specimen.settle(p.compaction, "isotropic", report);
-      progress.end_line();
-      specimen.world.save_state(dir.file("specimen.state"));
+      // --- prepare -----------------------------------------------------------------
+      const std::string saved = !p.specimen_file.empty() ? p.specimen_file
+                                : std::filesystem::exists(dir.file("specimen.state")) && options.reuse_specimen
+                                    ? dir.file("specimen.state")
+                                    : std::string();
+      if (!saved.empty()) {
+        specimen = make();  // same walls and grains as the run that saved it
+        specimen.world.load_state(saved);
+        st.from_saved_specimen = true;
+        dir.log("loaded specimen " + saved);
+      } else {
+        dir.log(fmt::format("preparing {} grains ({}, d = {:.3g}–{:.3g} m) at σc = {:.0f} kPa", p.grains.count,
+                            p.grains.distribution.describe(), p.grains.distribution.d_min(),
+                            p.grains.distribution.d_max(), p.confining_stress / 1e3));
+        st.compaction = prepare_specimen(make, p.compaction, specimen, report);
+        progress.end_line();
+        dir.log(fmt::format("compacted: μ_c = {:.3f}°, e = {:.4f} after {} compaction(s)", st.compaction.friction_deg,
+                            st.compaction.void_ratio, st.compaction.iterations));
+        // --- isotropic: the test friction, settled again at σc ----------------------
+        specimen.world.materials[0].friction_angle = p.material.material.friction_angle;
+        specimen.world.update_materials();
+        specimen.settle(p.compaction, "isotropic", report);
+        progress.end_line();
+        specimen.world.save_state(dir.file("specimen.state"));
+      }
+      st.h0 = specimen.size().y;
+      st.v0 = specimen.volume();
+      st.e0 = specimen.void_ratio();
+      st.step0 = specimen.world.step_count();
+      series.emplace(dir.file("series.csv"), kSeriesHeader);
     }
+    std::vector<double> diameters;
     for (double r : specimen.world.particles.radius) diameters.push_back(2.0 * r);
     const GrainSizeSummary grains = summarize(diameters);
     World& world = specimen.world;
-    const double e0 = specimen.void_ratio();
     dir.log(fmt::format(
         "specimen: {} grains, d50 = {:.3g} m, U_c = {:.2f}, e0 = {:.4f}, box {:.4g} × {:.4g} × {:.4g} m", grains.count,
-        grains.d50, grains.uniformity, e0, specimen.size().x, specimen.size().y, specimen.size().z));
+        grains.d50, grains.uniformity, st.e0, specimen.size().x, specimen.size().y, specimen.size().z));
 
     // --- shear -----------------------------------------------------------------------
     world.controllers.clear();
     for (std::size_t wall : {x_minus, x_plus, z_minus, z_plus})
       world.controllers.push_back(
           specimen.servo(wall, p.confining_stress, p.compaction.servo_gain, p.compaction.wall_max_speed));
-    const double h0 = specimen.size().y, v0 = specimen.volume();
-    const double axial_speed = 0.5 * p.strain_rate * h0;  // m/s, each axial wall
+    const double axial_speed = 0.5 * p.strain_rate * st.h0;  // m/s, each axial wall
     world.walls[y_minus].velocity = {0, axial_speed, 0};
     world.walls[y_plus].velocity = {0, -axial_speed, 0};
     const double d50 = p.grains.distribution.nominal_d50();
+    shearing = true;
 
-    CsvSeries series(dir.file("series.csv"),
-                     "step,time_s,axial_strain,sigma1_Pa,sigma3_Pa,q_Pa,p_Pa,volumetric_strain,void_ratio,"
-                     "coordination_number,unbalanced_force_ratio,inertial_number,sigma_x_Pa,sigma_z_Pa");
-    std::vector<TriaxialPoint> points;
-    double next_record = 0.0;
-    double max_sigma3_error = 0.0;
-    double inertial_sum = 0.0;
-    int inertial_count = 0;
     const auto start = std::chrono::steady_clock::now();
-    const std::uint64_t step0 = world.step_count();
+    auto last_checkpoint = start;
+    const std::uint64_t resumed_at = world.step_count();
     for (;;) {
-      const double strain = 1.0 - specimen.size().y / h0;
-      if (strain >= next_record || strain >= p.final_strain) {
+      const double strain = 1.0 - specimen.size().y / st.h0;
+      if (strain >= st.next_record || strain >= p.final_strain) {
         const double s1 = 0.5 * (specimen.wall_stress(y_minus) + specimen.wall_stress(y_plus));
         const double sx = 0.5 * (specimen.wall_stress(x_minus) + specimen.wall_stress(x_plus));
         const double sz = 0.5 * (specimen.wall_stress(z_minus) + specimen.wall_stress(z_plus));
         const double s3 = 0.5 * (sx + sz);
         const double mean = (s1 + 2.0 * s3) / 3.0;
-        const double ev = 1.0 - specimen.volume() / v0;
+        const double ev = 1.0 - specimen.volume() / st.v0;
         const double inertial = p.strain_rate * d50 * std::sqrt(p.material.material.density / std::max(mean, 1e-30));
-        if (world.step_count() > step0) {
-          max_sigma3_error = std::max(max_sigma3_error, std::abs(s3 / p.confining_stress - 1.0));
-          inertial_sum += inertial;
-          ++inertial_count;
+        if (world.step_count() > st.step0) {
+          st.max_sigma3_error = std::max(st.max_sigma3_error, std::abs(s3 / p.confining_stress - 1.0));
+          st.inertial_sum += inertial;
+          ++st.inertial_count;
         }
-        series.row(
+        series->row(
             fmt::format("{},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.6f},{:.6e},{:.6e},{:.9e},{:.9e}",
                         world.step_count(), world.time(), strain, s1, s3, s1 - s3, mean, ev, specimen.void_ratio(),
                         coordination_number(world), unbalanced_force_ratio(world), inertial, sx, sz));
-        points.push_back({strain, s1, s3, ev});
-        next_record += strain < p.fine_until ? p.fine_record_strain : p.record_strain;
+        st.next_record += strain < p.fine_until ? p.fine_record_strain : p.record_strain;
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        const double steps_per_s = static_cast<double>(world.step_count() - step0) / std::max(elapsed, 1e-9);
-        const double eta = strain > 0.0 ? elapsed * (p.final_strain - strain) / strain : 0.0;
-        progress("shear",
-                 fmt::format("ε1={:.4f}  σ1={:.1f} kPa  σ3={:.1f} kPa  εv={:+.4f}  {:.0f} steps/s  ETA {:.0f} s",
-                             strain, s1 / 1e3, s3 / 1e3, ev, steps_per_s, eta));
+        const double steps_per_s = static_cast<double>(world.step_count() - resumed_at) / std::max(elapsed, 1e-9);
+        const double remaining = (p.final_strain - strain) / (p.strain_rate * world.time_step());  // steps
+        progress(
+            "shear",
+            fmt::format("ε1={:.4f}  σ1={:.1f} kPa  σ3={:.1f} kPa  εv={:+.4f}  {:.0f} steps/s  ETA {:.0f} s", strain,
+                        s1 / 1e3, s3 / 1e3, ev, steps_per_s, steps_per_s > 0 ? remaining / steps_per_s : 0.0));
         if (strain >= p.final_strain) break;
       }
       world.step();
+      // A checkpoint between steps: resuming re-enters the loop at its top.
+      const auto now = std::chrono::steady_clock::now();
+      const bool due = (world.step_count() - st.step0) % p.checkpoint_steps == 0 ||
+                       std::chrono::duration<double>(now - last_checkpoint).count() > 60.0 * p.checkpoint_minutes;
+      if (due || interrupt_signal() != 0) {
+        write_checkpoint(dir, world, st, series->bytes());
+        last_checkpoint = now;
+        if (interrupt_signal() != 0)
+          throw Interrupted(
+              fmt::format("interrupted at step {} (ε1 = {:.4f}); checkpoint written — continue with "
+                          "`sandwall resume {}`",
+                          world.step_count(), strain, dir.path()));
+      }
     }
     progress.end_line();
+    series.reset();
 
-    const TriaxialResponse r = analyse_triaxial(points, p.elastic_strain, p.dilatancy_window);
+    // The analysis reads the recorded series, so a resumed run and an uninterrupted
+    // one derive their numbers from the same digits.
+    const TriaxialResponse r =
+        analyse_triaxial(read_series_points(dir.file("series.csv")), p.elastic_strain, p.dilatancy_window);
+    char hash[17];
+    std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(world.state_hash()));
     nlohmann::json summary = {
         {"scenario", "triaxial"},
         {"spheres", world.particles.size()},
@@ -229,12 +351,12 @@ std::string run_triaxial(Config& config, bool check_only, const TriaxialOptions&
           {"d_min_m", grains.d_min},
           {"d_max_m", grains.d_max}}},
         {"confining_stress_kPa", p.confining_stress / 1e3},
-        {"e0", e0},
+        {"e0", st.e0},
         {"compaction",
-         {{"mu_c_deg", compaction.friction_deg},
-          {"iterations", compaction.iterations},
-          {"void_ratio_after_compaction", compaction.void_ratio},
-          {"from_saved_specimen", !p.specimen_file.empty()}}},
+         {{"mu_c_deg", st.compaction.friction_deg},
+          {"iterations", st.compaction.iterations},
+          {"void_ratio_after_compaction", st.compaction.void_ratio},
+          {"from_saved_specimen", st.from_saved_specimen}}},
         {"E_MPa", r.young_modulus / 1e6},
         {"nu", r.poisson_ratio},
         {"E_nu_axial_strain_range", {0.0, r.elastic_strain}},
@@ -245,25 +367,62 @@ std::string run_triaxial(Config& config, bool check_only, const TriaxialOptions&
         {"psi_axial_strain_window",
          {r.strain_at_max_dilation - 0.5 * r.dilatancy_window, r.strain_at_max_dilation + 0.5 * r.dilatancy_window}},
         {"axial_strain_rate_per_s", p.strain_rate},
-        {"inertial_number", inertial_count ? inertial_sum / inertial_count : 0.0},
-        {"sigma3_max_relative_error", max_sigma3_error},
+        {"inertial_number", st.inertial_count ? st.inertial_sum / static_cast<double>(st.inertial_count) : 0.0},
+        {"sigma3_max_relative_error", st.max_sigma3_error},
         {"time_step_s", world.time_step()},
         {"time_step_fraction_of_critical", world.time_step() / world.critical_time_step()},
-        {"shear_steps", world.step_count() - step0},
+        {"shear_steps", world.step_count() - st.step0},
         {"final_axial_strain", p.final_strain},
+        {"state_hash", hash},
     };
     dir.write_json("summary.json", summary);
+    std::filesystem::remove_all(dir.file("checkpoint"));  // finished: nothing left to resume
     if (options.plots) dir.log(run_plot_script("triaxial.py", "'" + dir.path() + "'"));
     dir.log(fmt::format("E = {:.1f} MPa, ν = {:.3f}, φ_max = {:.1f}° at ε1 = {:.3f}, ψ = {:.1f}°; results in {}/",
                         r.young_modulus / 1e6, r.poisson_ratio, r.friction_angle_max * kRadToDeg, r.strain_at_peak,
                         r.dilatancy_angle * kRadToDeg, dir.path()));
   } catch (const NumericalError& e) {
-    // Keep the state that failed for inspection; the run directory says what happened.
+    // A final checkpoint of the failing state (for inspection; resuming would fail again).
     if (specimen.world.particles.size() > 0) specimen.world.save_state(dir.file("failure.state"));
     dir.log(std::string("numerical failure: ") + e.what());
     throw;
+  } catch (const Interrupted& e) {
+    progress.end_line();
+    dir.log(e.what());
+    throw;
   }
+  (void)shearing;
   return dir.path();
+}
+
+}  // namespace
+
+std::string run_triaxial(Config& config, bool check_only, const TriaxialOptions& options) {
+  const TriaxialParams p = read_params(config);
+  if (check_only) return p.run.output;
+  RunDirectory dir(p.run.output);
+  dir.write_text("config.effective.toml", config.effective());
+  std::filesystem::remove(dir.file("log.txt"));
+  std::filesystem::remove_all(dir.file("checkpoint"));
+  TriaxialOptions fresh = options;
+  fresh.reuse_specimen = false;
+  return execute(p, dir, fresh, "");
+}
+
+std::string resume_triaxial(const std::string& run_dir, const TriaxialOptions& options) {
+  const std::string config_path = run_dir + "/config.effective.toml";
+  if (!std::filesystem::exists(config_path))
+    throw InputError(run_dir + ": not a run directory (no config.effective.toml)");
+  Config config = Config::from_file(config_path);
+  config.set("run.output=\"" + run_dir + "\"");
+  const TriaxialParams p = read_params(config);
+  RunDirectory dir(run_dir);
+  const std::string driver = dir.file("checkpoint/driver.json");
+  if (std::filesystem::exists(dir.file("summary.json")) && !std::filesystem::exists(driver))
+    throw InputError(run_dir + ": this run has finished (summary.json exists); nothing to resume");
+  TriaxialOptions again = options;
+  again.reuse_specimen = true;  // without a checkpoint, shear again from the saved specimen
+  return execute(p, dir, again, std::filesystem::exists(driver) ? driver : "");
 }
 
 }  // namespace sandwall

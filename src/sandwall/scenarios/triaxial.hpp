@@ -17,11 +17,17 @@ namespace sandwall {
 
 struct TriaxialOptions {
   bool progress = true;
-  bool plots = true;  // run tools/plot/triaxial.py at the end
+  bool plots = true;            // run tools/plot/triaxial.py at the end
+  bool reuse_specimen = false;  // (resume) start from the run directory's specimen.state
 };
 
 // Reads every key from `config` (rejecting unknown ones), then runs unless `check_only`.
 // Returns the run directory.
 std::string run_triaxial(Config& config, bool check_only, const TriaxialOptions& options = {});
+
+// Continues an interrupted run in `run_dir` from its last checkpoint (bit-identical to
+// a run that was never interrupted); without a checkpoint, shears again from the saved
+// specimen, and without that, starts over. SIGINT/SIGTERM write a checkpoint and stop.
+std::string resume_triaxial(const std::string& run_dir, const TriaxialOptions& options = {});
 
 }  // namespace sandwall
