@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   python3-matplotlib python3-numpy
   clang-format clang-tidy
+  clang-14 libclang-rt-14-dev libfuzzer-14-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -24,6 +24,8 @@ namespace sandwall {
 namespace {
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+// A lateral stress this far (relative) from σc is worth a warning in the log.
+constexpr double kServoWarning = 0.05;
 
 // Everything the triaxial test reads from its configuration, defaults written once.
 struct TriaxialParams {
@@ -297,7 +299,13 @@ std::string execute(const TriaxialParams& p, const RunDirectory& dir, const Tria
         const double ev = 1.0 - specimen.volume() / st.v0;
         const double inertial = p.strain_rate * d50 * std::sqrt(p.material.material.density / std::max(mean, 1e-30));
         if (world.step_count() > st.step0) {
-          st.max_sigma3_error = std::max(st.max_sigma3_error, std::abs(s3 / p.confining_stress - 1.0));
+          const double error = std::abs(s3 / p.confining_stress - 1.0);
+          if (error > kServoWarning && st.max_sigma3_error <= kServoWarning)
+            dir.log(
+                fmt::format("warning: the lateral servo is {:.1f} % off σc at ε1 = {:.4f}; lower the strain rate "
+                            "(triaxial.inertial_number) or raise specimen.servo_gain",
+                            100.0 * error, strain));
+          st.max_sigma3_error = std::max(st.max_sigma3_error, error);
           st.inertial_sum += inertial;
           ++st.inertial_count;
         }
