@@ -15,16 +15,10 @@
 
 #include "test_support.hpp"
 
+using sandwall::testing::read_all;
 using sandwall::testing::temp_path;
 
 namespace {
-
-std::string read_all(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 const std::string kQuick = std::string(SANDWALL_SOURCE_DIR) + "/examples/triaxial/quick.toml";
 

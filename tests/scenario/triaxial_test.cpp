@@ -13,16 +13,10 @@
 #include "test_support.hpp"
 
 using namespace sandwall;
+using sandwall::testing::read_all;
 using sandwall::testing::temp_path;
 
 namespace {
-
-std::string read_all(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // The quick example with fewer grains, into `dir`.
 std::string run_quick(const std::string& dir, const std::vector<std::string>& extra = {}) {

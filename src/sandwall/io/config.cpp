@@ -24,6 +24,20 @@ std::vector<std::string> split_key(const std::string& key) {
   return parts;
 }
 
+// The table that holds the last part of a dotted key, created where missing.
+toml::table& parent_table(toml::table& root, const std::vector<std::string>& parts) {
+  toml::table* t = &root;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    auto* next = (*t)[parts[i]].as_table();
+    if (!next) {
+      t->insert_or_assign(parts[i], toml::table{});
+      next = (*t)[parts[i]].as_table();
+    }
+    t = next;
+  }
+  return *t;
+}
+
 // Leaf keys of a table, dotted; arrays count as leaves.
 void collect_keys(const toml::table& t, const std::string& prefix, std::vector<std::string>& out) {
   for (const auto& [k, node] : t) {
@@ -106,15 +120,7 @@ void Config::set(const std::string& assignment) {
     parsed = toml::table{{"v", value}};  // a bare word: a string
   }
   const auto parts = split_key(key);
-  toml::table* t = &table_;
-  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
-    auto* next = (*t)[parts[i]].as_table();
-    if (!next) {
-      t->insert_or_assign(parts[i], toml::table{});
-      next = (*t)[parts[i]].as_table();
-    }
-    t = next;
-  }
+  toml::table* t = &parent_table(table_, parts);
   t->insert_or_assign(parts.back(), *parsed.get("v"));
   overridden_.insert(key);
 }
@@ -137,15 +143,7 @@ void Config::fail(const std::string& key, const std::string& what) const {
 void Config::remember(const std::string& key, toml::node&& value) {
   known_.insert(key);
   const auto parts = split_key(key);
-  toml::table* t = &effective_;
-  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
-    auto* next = (*t)[parts[i]].as_table();
-    if (!next) {
-      t->insert_or_assign(parts[i], toml::table{});
-      next = (*t)[parts[i]].as_table();
-    }
-    t = next;
-  }
+  toml::table* t = &parent_table(effective_, parts);
   if (auto* v = value.as_floating_point())
     t->insert_or_assign(parts.back(), v->get());
   else if (auto* i = value.as_integer())
