@@ -223,7 +223,6 @@ std::string execute(const TriaxialParams& p, const RunDirectory& dir, const Tria
   CubeSpecimen specimen;
   ShearState st;
   std::optional<CsvSeries> series;
-  bool shearing = false;
   try {
     if (!resume_from.empty()) {
       // --- resume from a checkpoint ----------------------------------------------------
@@ -283,7 +282,6 @@ std::string execute(const TriaxialParams& p, const RunDirectory& dir, const Tria
     world.walls[y_minus].velocity = {0, axial_speed, 0};
     world.walls[y_plus].velocity = {0, -axial_speed, 0};
     const double d50 = p.grains.distribution.nominal_d50();
-    shearing = true;
 
     const auto start = std::chrono::steady_clock::now();
     auto last_checkpoint = start;
@@ -399,7 +397,6 @@ std::string execute(const TriaxialParams& p, const RunDirectory& dir, const Tria
     dir.log(e.what());
     throw;
   }
-  (void)shearing;
   return dir.path();
 }
 
