@@ -126,6 +126,18 @@ void wall_contact_arrays(IO& io, T& t) {
   io.array(t.normal_stiffness);
 }
 
+// A wall's motion and resultants (its shape comes from the configuration).
+template <class IO, class W>
+void wall_fields(IO& io, W& wall) {
+  io.value(wall.surface);
+  io.value(wall.translation);
+  io.value(wall.velocity);
+  io.value(wall.force);
+  io.value(wall.moment);
+  io.value(wall.stiffness);
+  io.value(wall.contact_count);
+}
+
 // Materials hold a name; everything else is plain data written field by field.
 template <class IO, class M>
 void material_fields(IO& io, M& m) {
@@ -156,15 +168,7 @@ void World::save_state(const std::string& path) const {
     w.value<std::uint64_t>(materials.size());
     for (Material m : materials) material_fields(w, m);
     w.value<std::uint64_t>(walls.size());
-    for (const Wall& wall : walls) {
-      w.value(wall.surface);
-      w.value(wall.translation);
-      w.value(wall.velocity);
-      w.value(wall.force);
-      w.value(wall.moment);
-      w.value(wall.stiffness);
-      w.value(wall.contact_count);
-    }
+    for (const Wall& wall : walls) wall_fields(w, const_cast<Wall&>(wall));  // the writer only reads
     particle_arrays(w, const_cast<ParticleStore&>(particles));
     pair_arrays(w, const_cast<PairTable&>(pairs));
     wall_contact_arrays(w, const_cast<WallContactTable&>(wall_contacts));
@@ -209,15 +213,7 @@ void World::load_state(const std::string& path) {
   if (count != walls.size())
     throw InputError(path + ": the state holds " + std::to_string(count) + " walls, this setup has " +
                      std::to_string(walls.size()) + "; load it into the configuration that wrote it");
-  for (Wall& wall : walls) {
-    r.value(wall.surface);
-    r.value(wall.translation);
-    r.value(wall.velocity);
-    r.value(wall.force);
-    r.value(wall.moment);
-    r.value(wall.stiffness);
-    r.value(wall.contact_count);
-  }
+  for (Wall& wall : walls) wall_fields(r, wall);
   particle_arrays(r, particles);
   pair_arrays(r, pairs);
   wall_contact_arrays(r, wall_contacts);
