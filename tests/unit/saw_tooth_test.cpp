@@ -1,0 +1,136 @@
+// The saw-tooth generator: the mesh has the requested height, spacing and flank angle
+// for the paper's roughness series and groove types, and a sphere at rest in a groove
+// gets the contacts it should.
+#include "sandwall/walls/saw_tooth.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "sandwall/core/error.hpp"
+#include "test_support.hpp"
+
+using namespace sandwall;
+using namespace sandwall::testing;
+
+namespace {
+
+constexpr double kD50 = 0.5e-3;
+
+SawToothProfile sized(SawToothProfile p, double periods = 6) {
+  p.length = periods * p.spacing;
+  p.width = 5e-3;
+  p.overhang = 1e-3;
+  return p;
+}
+
+struct Geometry {
+  double y_min = 1e9, y_max = -1e9, z_min = 1e9, z_max = -1e9;
+  std::set<long> flank_angles_mdeg;  // inclination of non-horizontal faces, millidegrees
+  int flat_faces = 0;
+  std::vector<double> peak_x;
+};
+
+Geometry measure(const TriMesh& m) {
+  Geometry g;
+  for (const Vec3& v : m.vertices) {
+    g.y_min = std::min(g.y_min, v.y);
+    g.y_max = std::max(g.y_max, v.y);
+    g.z_min = std::min(g.z_min, v.z);
+    g.z_max = std::max(g.z_max, v.z);
+  }
+  for (const Vec3& n : m.face_normals) {
+    EXPECT_GT(n.y, 0.0) << "every face must face the sand (+y)";
+    if (std::abs(n.y - 1.0) < 1e-12)
+      ++g.flat_faces;
+    else
+      g.flank_angles_mdeg.insert(std::lround(std::acos(n.y) * 180.0 / M_PI * 1000.0));
+  }
+  std::set<long> peaks;
+  for (const Vec3& v : m.vertices)
+    if (std::abs(v.y - g.y_max) < 1e-12) peaks.insert(std::lround(v.x * 1e9));  // nm
+  for (long x : peaks) g.peak_x.push_back(x * 1e-9);
+  return g;
+}
+
+}  // namespace
+
+TEST(SawTooth, RoughnessSeriesKeepsTheSpacingAndLetsTheAngleFollow) {
+  for (double rn : {2.0, 1.0, 0.75, 0.5, 0.25, 0.1, 0.01}) {
+    const SawToothProfile p = sized(SawToothProfile::from_roughness(rn, kD50));
+    const Geometry g = measure(make_saw_tooth_mesh(p));
+    EXPECT_NEAR(g.y_max - g.y_min, rn * kD50, 1e-15) << "R_n = " << rn;  // h_g = R_n·d50
+    ASSERT_EQ(g.peak_x.size(), 6u);
+    for (std::size_t k = 1; k < g.peak_x.size(); ++k) EXPECT_NEAR(g.peak_x[k] - g.peak_x[k - 1], 2 * kD50, 1e-12);
+    EXPECT_EQ(g.flat_faces, 0) << "s_g = 2·d50 leaves no flat floor";
+    ASSERT_EQ(g.flank_angles_mdeg.size(), 1u);
+    EXPECT_NEAR(*g.flank_angles_mdeg.begin() / 1000.0, std::atan(rn) * 180.0 / M_PI, 1e-3);  // tan α = 2h/s = R_n
+    EXPECT_NEAR(g.z_min, -1e-3, 1e-15);
+    EXPECT_NEAR(g.z_max, 6e-3, 1e-15);
+  }
+  const SawToothProfile one = SawToothProfile::from_roughness(1.0, kD50);
+  EXPECT_NEAR(one.inclination * 180.0 / M_PI, 45.0, 1e-12);
+}
+
+TEST(SawTooth, GrooveTypesOfFigure26) {
+  const double expected_spacing[] = {2, 4, 8, 16, 4};
+  const double expected_angle[] = {45, 45, 45, 45, 27};
+  for (int type = 1; type <= 5; ++type) {
+    const SawToothProfile p = sized(SawToothProfile::groove_type(type, kD50));
+    const Geometry g = measure(make_saw_tooth_mesh(p));
+    EXPECT_NEAR(g.y_max, kD50, 1e-15) << "type " << type;  // h_g = d50
+    EXPECT_NEAR(g.peak_x[1] - g.peak_x[0], expected_spacing[type - 1] * kD50, 1e-12) << "type " << type;
+    ASSERT_EQ(g.flank_angles_mdeg.size(), 1u) << "type " << type;
+    EXPECT_NEAR(*g.flank_angles_mdeg.begin() / 1000.0, expected_angle[type - 1], 1e-3) << "type " << type;
+    EXPECT_EQ(g.flat_faces > 0, type != 1) << "types 2–5 have a floor between the teeth";
+  }
+  EXPECT_THROW(SawToothProfile::groove_type(6, kD50), InputError);
+}
+
+TEST(SawTooth, ZeroHeightIsAFlatWallAndImpossibleTeethAreRejected) {
+  SawToothProfile flat = sized(SawToothProfile::from_roughness(0.0, kD50));
+  const Geometry g = measure(make_saw_tooth_mesh(flat));
+  EXPECT_EQ(g.y_max, 0.0);
+  EXPECT_TRUE(g.flank_angles_mdeg.empty());
+  SawToothProfile wide = sized(SawToothProfile::groove_type(1, kD50));
+  wide.inclination = 20.0 * M_PI / 180.0;  // base 5.5·d50 > spacing 2·d50
+  EXPECT_THROW(make_saw_tooth_mesh(wide), InputError);
+}
+
+namespace {
+
+// A sphere held at `centre` above the wall for one step; returns the wall's contacts.
+std::pair<std::uint32_t, Vec3> touch(const SawToothProfile& p, const Vec3& centre, double r) {
+  World world;
+  world.settings.threads = 1;
+  world.settings.time_step = 1e-8;
+  world.add_material(table1());
+  world.add_wall(make_mesh_wall("saw-tooth", make_saw_tooth_mesh(p)));
+  world.add_sphere(centre, r);
+  world.prepare();
+  world.step();
+  return {world.walls[0].contact_count, world.walls[0].force};
+}
+
+}  // namespace
+
+TEST(SawTooth, SphereInAGrooveTouchesBothFlanksAndOnAFloorOnlyTheFloor) {
+  // Type 1 (R_n = 1): the valleys are V-shaped at x = k·s_g, flanks at ±45°; a sphere
+  // resting in one touches both flanks: centre at (R − U)/cos α above the valley line.
+  const SawToothProfile v = sized(SawToothProfile::from_roughness(1.0, kD50));
+  const double r = 0.3e-3, overlap = 1e-7;
+  const auto [n_v, f_v] = touch(v, {2 * v.spacing, (r - overlap) / std::cos(v.inclination), 2.5e-3}, r);
+  EXPECT_EQ(n_v, 2u);
+  EXPECT_NEAR(f_v.x, 0.0, 1e-9 * std::abs(f_v.y)) << "symmetric valley: vertical resultant";
+  EXPECT_LT(f_v.y, 0.0);
+  // Type 3: a 6·d50 floor between the teeth; a small grain in the middle of it touches
+  // the floor only.
+  const SawToothProfile floor = sized(SawToothProfile::groove_type(3, kD50));
+  const auto [n_f, f_f] = touch(floor, {2 * floor.spacing, r - overlap, 2.5e-3}, r);
+  EXPECT_EQ(n_f, 1u);
+  EXPECT_NEAR(f_f.y, -wall_stiffness(r) * overlap, 1e-6 * wall_stiffness(r) * overlap);
+  // On a peak (a convex ridge): one contact.
+  const auto [n_p, f_p] = touch(v, {2.5 * v.spacing, v.height + r - overlap, 2.5e-3}, r);
+  EXPECT_EQ(n_p, 1u);
+}
