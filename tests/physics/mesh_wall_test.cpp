@@ -101,6 +101,24 @@ TEST(MeshWall, SlidingAcrossManyTrianglesFeelsOnePlane) {
   EXPECT_GT(norm(tangential_part(p.mesh_world.walls[0].force, {0, 1, 0})), 0.0);
 }
 
+namespace {
+
+// The wall after one step of a sphere of radius kR held at `centre` above the mesh.
+Wall one_step_on(const std::vector<std::array<Vec3, 3>>& tris, const Vec3& centre) {
+  World world;
+  world.settings.local_damping = 0.0;
+  world.settings.time_step = 1e-7;
+  world.settings.threads = 1;
+  world.add_material(table1());
+  world.add_wall(make_mesh_wall("mesh", TriMesh::from_triangles(tris, "mesh")));
+  world.add_sphere(centre, kR);
+  world.prepare();
+  world.step();
+  return world.walls[0];
+}
+
+}  // namespace
+
 TEST(MeshWall, VGrooveGivesTwoContactsAndAVerticalResultant) {
   // Valley along z at x = 0: faces y = −x (x < 0) and y = x (x > 0).
   const double L = 2e-3, zl = 2e-3;
@@ -108,18 +126,10 @@ TEST(MeshWall, VGrooveGivesTwoContactsAndAVerticalResultant) {
                                         {Vec3{-L, L, 0}, Vec3{-L, L, zl}, Vec3{0, 0, zl}},
                                         {Vec3{0, 0, 0}, Vec3{L, L, zl}, Vec3{L, L, 0}},
                                         {Vec3{0, 0, 0}, Vec3{0, 0, zl}, Vec3{L, L, zl}}};
-  World world;
-  world.settings.local_damping = 0.0;
-  world.settings.time_step = 1e-7;
-  world.settings.threads = 1;
-  world.add_material(table1());
-  world.add_wall(make_mesh_wall("groove", TriMesh::from_triangles(tris, "groove")));
   const double overlap = 1e-6;
-  world.add_sphere({0, std::sqrt(2.0) * (kR - overlap), 1e-3}, kR);
-  world.prepare();
-  world.step();
-  EXPECT_EQ(world.walls[0].contact_count, 2u);
-  const Vec3 f = world.walls[0].force;
+  const Wall wall = one_step_on(tris, {0, std::sqrt(2.0) * (kR - overlap), 1e-3});
+  EXPECT_EQ(wall.contact_count, 2u);
+  const Vec3 f = wall.force;
   const double expected = std::sqrt(2.0) * wall_stiffness(kR) * overlap;  // two normals at ±45°
   EXPECT_NEAR(f.y, -expected, 1e-6 * expected);
   EXPECT_NEAR(f.x, 0.0, 1e-9 * expected);
@@ -132,16 +142,8 @@ TEST(MeshWall, RidgeGivesOneContact) {
                                         {Vec3{-L, -L, 0}, Vec3{0, 0, zl}, Vec3{-L, -L, zl}},
                                         {Vec3{0, 0, 0}, Vec3{L, -L, 0}, Vec3{L, -L, zl}},
                                         {Vec3{0, 0, 0}, Vec3{L, -L, zl}, Vec3{0, 0, zl}}};
-  World world;
-  world.settings.local_damping = 0.0;
-  world.settings.time_step = 1e-7;
-  world.settings.threads = 1;
-  world.add_material(table1());
-  world.add_wall(make_mesh_wall("ridge", TriMesh::from_triangles(tris, "ridge")));
   const double overlap = 1e-6;
-  world.add_sphere({0, kR - overlap, 1e-3}, kR);
-  world.prepare();
-  world.step();
-  EXPECT_EQ(world.walls[0].contact_count, 1u);
-  EXPECT_NEAR(world.walls[0].force.y, -wall_stiffness(kR) * overlap, 1e-6 * wall_stiffness(kR) * overlap);
+  const Wall wall = one_step_on(tris, {0, kR - overlap, 1e-3});
+  EXPECT_EQ(wall.contact_count, 1u);
+  EXPECT_NEAR(wall.force.y, -wall_stiffness(kR) * overlap, 1e-6 * wall_stiffness(kR) * overlap);
 }

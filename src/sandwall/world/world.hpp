@@ -131,6 +131,9 @@ class World {
   void validate() const;
   void build_laws();
   void build_wall_grids();
+  // Visits every array and scalar of the dynamic state (save_state / load_state).
+  template <class IO>
+  void state_fields(IO& io);
   void rebuild_neighbors();
   void compute_pair_forces();
   void compute_wall_forces();

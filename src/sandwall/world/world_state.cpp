@@ -157,6 +157,24 @@ void material_fields(IO& io, M& m) {
 
 }  // namespace
 
+template <class IO>
+void World::state_fields(IO& io) {
+  particle_arrays(io, particles);
+  pair_arrays(io, pairs);
+  wall_contact_arrays(io, wall_contacts);
+  io.value(domain);
+  io.value(time_);
+  io.value(steps_);
+  io.value(dt_);
+  io.value(critical_dt_);
+  io.value(skin_);
+  io.value(rebuilds_);
+  io.value(rebuild_needed_);
+  io.value(max_sphere_drift2_);
+  io.array(position_at_rebuild_);
+  io.array(wall_translation_at_rebuild_);
+}
+
 void World::save_state(const std::string& path) const {
   const std::string tmp = path + ".tmp";
   {
@@ -169,20 +187,7 @@ void World::save_state(const std::string& path) const {
     for (Material m : materials) material_fields(w, m);
     w.value<std::uint64_t>(walls.size());
     for (const Wall& wall : walls) wall_fields(w, const_cast<Wall&>(wall));  // the writer only reads
-    particle_arrays(w, const_cast<ParticleStore&>(particles));
-    pair_arrays(w, const_cast<PairTable&>(pairs));
-    wall_contact_arrays(w, const_cast<WallContactTable&>(wall_contacts));
-    w.value(domain);
-    w.value(time_);
-    w.value(steps_);
-    w.value(dt_);
-    w.value(critical_dt_);
-    w.value(skin_);
-    w.value(rebuilds_);
-    w.value(rebuild_needed_);
-    w.value(max_sphere_drift2_);
-    w.array(position_at_rebuild_);
-    w.array(wall_translation_at_rebuild_);
+    const_cast<World*>(this)->state_fields(w);                               // the writer only reads
     out.flush();
     if (!out) {
       std::remove(tmp.c_str());
@@ -214,20 +219,7 @@ void World::load_state(const std::string& path) {
     throw InputError(path + ": the state holds " + std::to_string(count) + " walls, this setup has " +
                      std::to_string(walls.size()) + "; load it into the configuration that wrote it");
   for (Wall& wall : walls) wall_fields(r, wall);
-  particle_arrays(r, particles);
-  pair_arrays(r, pairs);
-  wall_contact_arrays(r, wall_contacts);
-  r.value(domain);
-  r.value(time_);
-  r.value(steps_);
-  r.value(dt_);
-  r.value(critical_dt_);
-  r.value(skin_);
-  r.value(rebuilds_);
-  r.value(rebuild_needed_);
-  r.value(max_sphere_drift2_);
-  r.array(position_at_rebuild_);
-  r.array(wall_translation_at_rebuild_);
+  state_fields(r);
   validate();
   build_laws();
   build_wall_grids();
