@@ -52,4 +52,22 @@ void PairTable::rebuild(const std::vector<NeighborPair>& pairs, std::size_t sphe
   for (std::size_t p = 0; p < n; ++p) second_pairs[fill[second[p]]++] = static_cast<std::uint32_t>(p);
 }
 
+void PairTable::remove_spheres(const std::vector<std::uint32_t>& new_index) {
+  std::size_t kept = 0;
+  for (std::size_t p = 0; p < first.size(); ++p) {
+    const std::uint32_t a = new_index[first[p]], b = new_index[second[p]];
+    if (a == kRemovedSphere || b == kRemovedSphere) continue;
+    first[kept] = a;
+    second[kept] = b;
+    shift[kept] = shift[p];
+    history[kept] = history[p];
+    touching[kept] = touching[p];
+    ++kept;
+  }
+  for (auto* v : {&first, &second}) v->resize(kept);
+  shift.resize(kept);
+  history.resize(kept);
+  touching.resize(kept);
+}
+
 }  // namespace sandwall

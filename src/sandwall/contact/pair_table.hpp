@@ -41,6 +41,14 @@ struct PairTable {
   // Replaces the rows by `pairs` (sorted by (first, second)), keeping the history
   // of every pair present in both lists and zeroing the rest.
   void rebuild(const std::vector<NeighborPair>& pairs, std::size_t sphere_count);
+
+  // Drops the rows of removed spheres and renumbers the rest: new_index[s] is the
+  // sphere's new index or kRemovedSphere. Order (and history) of the kept rows is
+  // unchanged since the renumbering is monotonic; the gather index is stale until
+  // the next rebuild.
+  void remove_spheres(const std::vector<std::uint32_t>& new_index);
 };
+
+inline constexpr std::uint32_t kRemovedSphere = 0xffffffffu;
 
 }  // namespace sandwall

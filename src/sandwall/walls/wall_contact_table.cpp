@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "sandwall/contact/pair_table.hpp"
+
 namespace sandwall {
 
 std::size_t WallContactTable::touching_count() const {
@@ -44,6 +46,25 @@ void WallContactTable::rebuild(const std::vector<WallCandidate>& candidates, std
   next.sphere_start.assign(sphere_count + 1, 0);
   for (std::uint32_t s : next.sphere) ++next.sphere_start[s + 1];
   for (std::size_t s = 0; s < sphere_count; ++s) next.sphere_start[s + 1] += next.sphere_start[s];
+  *this = std::move(next);
+}
+
+void WallContactTable::remove_spheres(const std::vector<std::uint32_t>& new_index) {
+  WallContactTable next;
+  next.slot_start.push_back(0);
+  next.triangle_start.push_back(0);
+  for (std::size_t c = 0; c < sphere.size(); ++c) {
+    const std::uint32_t s = new_index[sphere[c]];
+    if (s == kRemovedSphere) continue;
+    next.sphere.push_back(s);
+    next.wall.push_back(wall[c]);
+    next.triangles.insert(next.triangles.end(), triangles.begin() + triangle_start[c],
+                          triangles.begin() + triangle_start[c + 1]);
+    next.triangle_start.push_back(static_cast<std::uint32_t>(next.triangles.size()));
+    next.feature.insert(next.feature.end(), feature.begin() + slot_start[c], feature.begin() + slot_start[c + 1]);
+    next.history.insert(next.history.end(), history.begin() + slot_start[c], history.begin() + slot_start[c + 1]);
+    next.slot_start.push_back(static_cast<std::uint32_t>(next.feature.size()));
+  }
   *this = std::move(next);
 }
 

@@ -57,6 +57,26 @@ void World::sort_spatially() {
   particles.permute(morton_order(particles.position, lo, hi));
 }
 
+std::size_t World::remove_spheres(const std::vector<std::uint8_t>& remove) {
+  std::vector<std::uint32_t> new_index(particles.size(), kRemovedSphere);
+  std::vector<std::uint32_t> kept;
+  for (std::uint32_t s = 0; s < particles.size(); ++s)
+    if (remove[s] == 0) {
+      new_index[s] = static_cast<std::uint32_t>(kept.size());
+      kept.push_back(s);
+    }
+  const std::size_t removed = particles.size() - kept.size();
+  if (removed == 0) return 0;
+  particles.permute(kept);
+  if (prepared_) {
+    pairs.remove_spheres(new_index);
+    wall_contacts.remove_spheres(new_index);
+    // A rebuild now restores the gather indices, merging the renumbered history.
+    rebuild_neighbors();
+  }
+  return removed;
+}
+
 void World::validate() const {
   if (materials.empty()) throw InputError("the world has no material");
   for (const Material& m : materials) {

@@ -97,6 +97,11 @@ class World {
   std::size_t contact_count() const { return pairs.touching_count(); }
   double kinetic_energy() const;  // J, translational + rotational
 
+  // Removes the spheres with remove[s] != 0 (e.g. grains that left the box) and every
+  // contact they had; the others keep their order, contacts and history. Returns the
+  // number removed.
+  std::size_t remove_spheres(const std::vector<std::uint8_t>& remove);
+
   // Forces the next step to rebuild neighbour lists (after positions were edited).
   void invalidate_neighbors() { rebuild_needed_ = true; }
 
