@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -133,4 +134,38 @@ TEST(SawTooth, SphereInAGrooveTouchesBothFlanksAndOnAFloorOnlyTheFloor) {
   // On a peak (a convex ridge): one contact.
   const auto [n_p, f_p] = touch(v, {2.5 * v.spacing, v.height + r - overlap, 2.5e-3}, r);
   EXPECT_EQ(n_p, 1u);
+}
+
+// The specimen's enclosed volume excludes the wall below the profile: area_below must
+// equal the area under the mesh's own polyline, for any interval (whole periods, and
+// ones starting and ending mid-flank), for the series and the flat-floored types.
+TEST(SawTooth, AreaBelowTheProfileMatchesTheMesh) {
+  for (SawToothProfile p : {SawToothProfile::from_roughness(1.0, kD50), SawToothProfile::from_roughness(0.25, kD50),
+                            SawToothProfile::groove_type(3, kD50), SawToothProfile::groove_type(5, kD50)}) {
+    p = sized(p, 8);
+    p.x_start = -1.3e-3;
+    const TriMesh m = make_saw_tooth_mesh(p);
+    // The profile polyline at z = −overhang, from the mesh vertices.
+    std::vector<std::pair<double, double>> line;
+    for (const Vec3& v : m.vertices)
+      if (std::abs(v.z + p.overhang) < 1e-12) line.emplace_back(v.x, v.y);
+    std::sort(line.begin(), line.end());
+    const auto y_at = [&](double x) {
+      for (std::size_t i = 0; i + 1 < line.size(); ++i)
+        if (x >= line[i].first && x <= line[i + 1].first)
+          return line[i].second +
+                 (line[i + 1].second - line[i].second) * (x - line[i].first) / (line[i + 1].first - line[i].first);
+      return 0.0;
+    };
+    for (const auto& [x0, x1] : {std::pair{-1.3e-3, -1.3e-3 + 4 * p.spacing}, std::pair{0.0, 1.7e-3},
+                                 std::pair{0.123e-3, 2.9e-3}}) {
+      // Midpoint rule on a piecewise-linear function: exact to round-off once the
+      // steps resolve every kink; 2e5 steps leave an error below 1e-6 of the area.
+      const int steps = 200000;
+      double area = 0.0;
+      for (int k = 0; k < steps; ++k) area += y_at(x0 + (k + 0.5) * (x1 - x0) / steps) * (x1 - x0) / steps;
+      EXPECT_NEAR(p.area_below(x0, x1), area, 1e-6 * area + 1e-15) << "h_g " << p.height << " [" << x0 << ", " << x1 << "]";
+    }
+  }
+  EXPECT_EQ(sized(SawToothProfile::from_roughness(0.0, kD50)).area_below(0.0, 1e-3), 0.0);
 }

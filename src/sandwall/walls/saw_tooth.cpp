@@ -1,5 +1,6 @@
 #include "sandwall/walls/saw_tooth.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -9,6 +10,28 @@
 namespace sandwall {
 
 double SawToothProfile::tooth_base() const { return height > 0.0 ? 2.0 * height / std::tan(inclination) : 0.0; }
+
+double SawToothProfile::area_below(double x0, double x1) const {
+  const double tooth = std::min(tooth_base(), spacing);
+  if (height <= 0.0 || tooth <= 0.0) return 0.0;
+  const double rise = 0.5 * (spacing - tooth);  // start of the tooth in its period
+  const double half = 0.5 * tooth;
+  // Area from the start of a period to local coordinate t ∈ [0, s_g].
+  const auto within = [&](double t) {
+    if (t <= rise) return 0.0;
+    if (t <= rise + half) return 0.5 * height * (t - rise) * (t - rise) / half;
+    if (t <= rise + tooth) {
+      const double u = t - rise - half;
+      return 0.5 * height * half + height * u - 0.5 * height * u * u / half;
+    }
+    return height * half;
+  };
+  const auto cumulative = [&](double x) {
+    const double periods = std::floor((x - x_start) / spacing);
+    return periods * height * half + within(x - x_start - periods * spacing);
+  };
+  return cumulative(x1) - cumulative(x0);
+}
 
 SawToothProfile SawToothProfile::from_roughness(double normalized_roughness, double d50, double spacing_d50) {
   SawToothProfile p;

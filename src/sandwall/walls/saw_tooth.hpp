@@ -32,6 +32,10 @@ struct SawToothProfile {
 
   double tooth_base() const;  // m, b = 2·h_g/tan α_g (0 for a flat wall)
 
+  // m², ∫ y(x) dx of the profile over [x0, x1] (within the wall): the wall's cross
+  // section above the valley floor, which the specimen's enclosed volume excludes.
+  double area_below(double x0, double x1) const;
+
   // The paper's roughness series: h_g = R_n·d50, s_g = spacing_d50·d50, α_g following.
   static SawToothProfile from_roughness(double normalized_roughness, double d50, double spacing_d50 = 2.0);
   // The groove types 1–5 of Fig. 26 (InputError for any other number).
