@@ -35,6 +35,7 @@ struct RunSettings {
 };
 
 MaterialSettings read_material(Config& c);
+// default_count 0: grains.count is optional and 0 when absent.
 GrainSettings read_grains(Config& c, double default_d_min, double default_d_max, std::int64_t default_count);
 void read_time(Config& c, WorldSettings& s);
 RunSettings read_run(Config& c, const std::string& default_output);

@@ -12,41 +12,13 @@
 
 #include "sandwall/control/stress_servo.hpp"
 #include "sandwall/scenarios/common_config.hpp"
+#include "sandwall/scenarios/compaction_search.hpp"
 #include "sandwall/world/world.hpp"
 
 namespace sandwall {
 
 // Wall indices of the cube, in the order they are added.
 enum CubeWall : std::size_t { x_minus = 0, x_plus, y_minus, y_plus, z_minus, z_plus };
-
-struct CompactionParams {
-  double stress = 200e3;                    // Pa, isotropic target
-  std::optional<double> target_void_ratio;  // -, absent: compact once with `friction`
-  double void_ratio_tolerance = 0.005;      // -
-  double friction = degrees(18.0);          // rad, μ_c when there is no target
-  double unbalanced_force = 0.01;           // -, settled below this…
-  double stress_tolerance = 0.01;           // -, …with every wall within this of the target
-  double wall_max_speed = 0.2;              // m/s
-  double servo_gain = 0.2;                  // -
-  std::uint64_t max_steps = 3'000'000;      // per compaction
-  int max_iterations = 12;                  // of the μ_c search
-};
-
-struct CompactionTrial {
-  double friction_deg;
-  double void_ratio;
-  std::uint64_t steps;
-};
-
-struct CompactionResult {
-  double void_ratio = 0.0;    // e0 of the settled specimen
-  double friction_deg = 0.0;  // the μ_c that produced it
-  int iterations = 0;         // compactions run
-  std::vector<CompactionTrial> trials;
-};
-
-// Progress of a long stage: (stage name, a line of numbers).
-using ProgressReport = std::function<void(const std::string&, const std::string&)>;
 
 class CubeSpecimen {
  public:
@@ -78,8 +50,7 @@ class CubeSpecimen {
   std::uint64_t settle(const CompactionParams& p, const std::string& stage, const ProgressReport& progress);
 };
 
-// Prepares a specimen to p.target_void_ratio by searching μ_c in [0°, 89°]
-// (regula falsi with the Illinois correction on e0(μ_c), which rises with μ_c);
+// Prepares a specimen to p.target_void_ratio by searching μ_c (compaction_search.hpp);
 // every trial restarts from `make()`. An unreachable target is an InputError naming
 // the range of e0 reached.
 CompactionResult prepare_specimen(const std::function<CubeSpecimen()>& make, const CompactionParams& p,

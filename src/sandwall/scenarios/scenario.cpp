@@ -1,24 +1,32 @@
 #include "sandwall/scenarios/scenario.hpp"
 
+#include <filesystem>
+
+#include "sandwall/core/error.hpp"
 #include "sandwall/scenarios/triaxial.hpp"
+#include "sandwall/scenarios/wall_shear.hpp"
 
 namespace sandwall {
 
 std::string run_scenario(Config& config, bool check_only, bool progress, bool plots) {
   if (!config.has("scenario"))
-    config.fail("scenario", "missing: say which test this file runs, e.g. scenario = \"triaxial\"");
-  const std::string name = config.choice("scenario", "triaxial", kScenarios);
-  TriaxialOptions options;
-  options.progress = progress;
-  options.plots = plots;
-  return run_triaxial(config, check_only, options);
+    config.fail("scenario", "missing: say which test this file runs, e.g. scenario = \"wall_shear\"");
+  const std::string name = config.choice("scenario", "wall_shear", kScenarios);
+  if (name == "triaxial") return run_triaxial(config, check_only, {progress, plots, false});
+  return run_wall_shear(config, check_only, {progress, plots, false});
 }
 
 std::string resume_scenario(const std::string& run_dir, bool progress, bool plots) {
-  TriaxialOptions options;
-  options.progress = progress;
-  options.plots = plots;
-  return resume_triaxial(run_dir, options);
+  const std::string config_path = run_dir + "/config.effective.toml";
+  if (!std::filesystem::exists(config_path))
+    throw InputError(run_dir + ": not a run directory (no config.effective.toml)");
+  if (std::filesystem::exists(run_dir + "/summary.json") && !std::filesystem::exists(run_dir + "/checkpoint/driver.json"))
+    throw InputError(run_dir + ": this run has finished (summary.json exists); nothing to resume");
+  Config config = Config::from_file(config_path);
+  config.set("run.output=\"" + run_dir + "\"");
+  const std::string name = config.choice("scenario", "wall_shear", kScenarios);
+  if (name == "triaxial") return resume_triaxial(config, run_dir, {progress, plots, true});
+  return resume_wall_shear(config, run_dir, {progress, plots, true});
 }
 
 }  // namespace sandwall

@@ -1,7 +1,6 @@
 #include "sandwall/scenarios/triaxial.hpp"
 
 #include <fmt/core.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -15,7 +14,9 @@
 #include "sandwall/analysis/triaxial_response.hpp"
 #include "sandwall/core/error.hpp"
 #include "sandwall/core/interrupt.hpp"
+#include "sandwall/io/checkpoint.hpp"
 #include "sandwall/io/plotting.hpp"
+#include "sandwall/io/progress.hpp"
 #include "sandwall/io/run_directory.hpp"
 #include "sandwall/scenarios/common_config.hpp"
 #include "sandwall/scenarios/cube_specimen.hpp"
@@ -101,31 +102,6 @@ TriaxialParams read_params(Config& c) {
   return p;
 }
 
-// Progress lines: rewritten in place on a terminal, one per interval in a log.
-class Progress {
- public:
-  Progress(bool enabled, double interval_s)
-      : enabled_(enabled), terminal_(isatty(fileno(stdout)) != 0), interval_(terminal_ ? 1.0 : interval_s) {}
-  void operator()(const std::string& stage, const std::string& text) {
-    if (!enabled_) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (std::chrono::duration<double>(now - last_).count() < interval_ && stage == stage_) return;
-    last_ = now;
-    stage_ = stage;
-    std::printf(terminal_ ? "\r%-24s %s\x1b[K" : "%-24s %s\n", stage.c_str(), text.c_str());
-    std::fflush(stdout);
-  }
-  void end_line() {
-    if (enabled_ && terminal_) std::printf("\n");
-  }
-
- private:
-  bool enabled_, terminal_;
-  double interval_;
-  std::chrono::steady_clock::time_point last_{};
-  std::string stage_;
-};
-
 // The shear stage's own state besides the World: what a checkpoint must hold for the
 // stage to continue exactly where it stopped.
 struct ShearState {
@@ -172,24 +148,6 @@ ShearState shear_state_from(const nlohmann::json& j) {
   return s;
 }
 
-// A checkpoint is checkpoint/driver.json naming a state file. The new state file is
-// written under a new name first, then driver.json is replaced atomically, then the old
-// state file is removed: a crash at any moment leaves a consistent pair.
-void write_checkpoint(const RunDirectory& dir, const World& world, const ShearState& s, long series_bytes) {
-  std::filesystem::create_directories(dir.file("checkpoint"));
-  const std::string name = fmt::format("state-{:012d}.bin", world.step_count());
-  world.save_state(dir.file("checkpoint/" + name));
-  nlohmann::json j = to_json(s);
-  j["stage"] = "shear";
-  j["state_file"] = name;
-  j["series_bytes"] = series_bytes;
-  j["step"] = world.step_count();
-  dir.write_json("checkpoint/driver.json", j);
-  for (const auto& entry : std::filesystem::directory_iterator(dir.file("checkpoint")))
-    if (entry.path().filename().string().rfind("state-", 0) == 0 && entry.path().filename() != name)
-      std::filesystem::remove(entry.path());
-}
-
 std::vector<TriaxialPoint> read_series_points(const std::string& path) {
   std::ifstream in(path);
   std::string line;
@@ -226,11 +184,10 @@ std::string execute(const TriaxialParams& p, const RunDirectory& dir, const Tria
   try {
     if (!resume_from.empty()) {
       // --- resume from a checkpoint ----------------------------------------------------
-      std::ifstream in(resume_from);
-      const nlohmann::json j = nlohmann::json::parse(in);
+      const nlohmann::json j = *read_checkpoint(dir);
       st = shear_state_from(j);
       specimen = make();
-      specimen.world.load_state(dir.file("checkpoint/" + j.at("state_file").get<std::string>()));
+      load_checkpoint_state(dir, j, specimen.world);
       series.emplace(CsvSeries::resume(dir.file("series.csv"), j.at("series_bytes").get<long>()));
       dir.log(fmt::format("resumed from checkpoint at step {}", specimen.world.step_count()));
     } else {
@@ -327,7 +284,9 @@ std::string execute(const TriaxialParams& p, const RunDirectory& dir, const Tria
       const bool due = (world.step_count() - st.step0) % p.checkpoint_steps == 0 ||
                        std::chrono::duration<double>(now - last_checkpoint).count() > 60.0 * p.checkpoint_minutes;
       if (due || interrupt_signal() != 0) {
-        write_checkpoint(dir, world, st, series->bytes());
+        nlohmann::json driver = to_json(st);
+        driver["stage"] = "shear";
+        write_checkpoint(dir, world, driver, series->bytes());
         last_checkpoint = now;
         if (interrupt_signal() != 0)
           throw Interrupted(
@@ -414,17 +373,10 @@ std::string run_triaxial(Config& config, bool check_only, const TriaxialOptions&
   return execute(p, dir, fresh, "");
 }
 
-std::string resume_triaxial(const std::string& run_dir, const TriaxialOptions& options) {
-  const std::string config_path = run_dir + "/config.effective.toml";
-  if (!std::filesystem::exists(config_path))
-    throw InputError(run_dir + ": not a run directory (no config.effective.toml)");
-  Config config = Config::from_file(config_path);
-  config.set("run.output=\"" + run_dir + "\"");
+std::string resume_triaxial(Config& config, const std::string& run_dir, const TriaxialOptions& options) {
   const TriaxialParams p = read_params(config);
   RunDirectory dir(run_dir);
   const std::string driver = dir.file("checkpoint/driver.json");
-  if (std::filesystem::exists(dir.file("summary.json")) && !std::filesystem::exists(driver))
-    throw InputError(run_dir + ": this run has finished (summary.json exists); nothing to resume");
   TriaxialOptions again = options;
   again.reuse_specimen = true;  // without a checkpoint, shear again from the saved specimen
   return execute(p, dir, again, std::filesystem::exists(driver) ? driver : "");

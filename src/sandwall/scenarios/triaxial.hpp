@@ -28,6 +28,7 @@ std::string run_triaxial(Config& config, bool check_only, const TriaxialOptions&
 // Continues an interrupted run in `run_dir` from its last checkpoint (bit-identical to
 // a run that was never interrupted); without a checkpoint, shears again from the saved
 // specimen, and without that, starts over. SIGINT/SIGTERM write a checkpoint and stop.
-std::string resume_triaxial(const std::string& run_dir, const TriaxialOptions& options = {});
+// `config` is the run's config.effective.toml with run.output set to `run_dir`.
+std::string resume_triaxial(Config& config, const std::string& run_dir, const TriaxialOptions& options = {});
 
 }  // namespace sandwall

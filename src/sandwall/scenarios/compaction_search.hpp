@@ -1,0 +1,53 @@
+// The search for the compaction friction μ_c that gives a target void ratio
+// (SCENARIOS.md §1): the settled void ratio e0 rises with μ_c, so μ_c is searched in
+// [0°, 89°] by regula falsi with the Illinois correction on e0(μ_c) − target. Each
+// trial compacts a fresh specimen; the container (cube, shear box) is the caller's.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sandwall/contact/material.hpp"
+
+namespace sandwall {
+
+struct CompactionParams {
+  double stress = 200e3;                    // Pa, target
+  std::optional<double> target_void_ratio;  // -, absent: compact once with `friction`
+  double void_ratio_tolerance = 0.005;      // -
+  double friction = degrees(18.0);          // rad, μ_c when there is no target
+  double unbalanced_force = 0.01;           // -, settled below this…
+  double stress_tolerance = 0.01;           // -, …with every servo wall within this of the target
+  double wall_max_speed = 0.2;              // m/s
+  double servo_gain = 0.2;                  // -
+  std::uint64_t max_steps = 3'000'000;      // per compaction
+  int max_iterations = 12;                  // of the μ_c search
+};
+
+struct CompactionTrial {
+  double friction_deg;
+  double void_ratio;
+  std::uint64_t steps;
+};
+
+struct CompactionResult {
+  double void_ratio = 0.0;    // e0 of the settled specimen
+  double friction_deg = 0.0;  // the μ_c that produced it
+  int iterations = 0;         // compactions run
+  std::vector<CompactionTrial> trials;
+};
+
+// Progress of a long stage: (stage name, a line of numbers).
+using ProgressReport = std::function<void(const std::string&, const std::string&)>;
+
+// `compact_fresh(μ_c in degrees)` compacts a new specimen, keeps it as the current
+// one and returns (e0, steps). The accepted specimen is always the one compacted
+// last. An unreachable target is an InputError naming the range of e0 reached.
+CompactionResult search_compaction_friction(
+    const CompactionParams& p, const std::function<std::pair<double, std::uint64_t>(double)>& compact_fresh,
+    const ProgressReport& progress);
+
+}  // namespace sandwall

@@ -1,0 +1,205 @@
+#include "sandwall/scenarios/shear_box.hpp"
+
+#include <fmt/core.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "sandwall/analysis/balance.hpp"
+#include "sandwall/core/error.hpp"
+#include "sandwall/core/random.hpp"
+
+namespace sandwall {
+namespace {
+
+double sphere_volume(double r) { return 4.0 / 3.0 * std::numbers::pi * r * r * r; }
+
+// A rectangle in the plane x = const over y ∈ [y0, y1], z ∈ [z0, z1], its two
+// triangles wound so that the face normal is `facing`·x̂ (towards the sand).
+TriMesh side_wall_mesh(double x, double y0, double y1, double z0, double z1, double facing, const std::string& name) {
+  const Vec3 a{x, y0, z0}, b{x, y1, z0}, c{x, y1, z1}, d{x, y0, z1};
+  std::vector<std::array<Vec3, 3>> tris;
+  if (facing > 0.0) {
+    tris = {{a, b, c}, {a, c, d}};
+  } else {
+    tris = {{a, c, b}, {a, d, c}};
+  }
+  return TriMesh::from_triangles(tris, name);
+}
+
+}  // namespace
+
+ShearBox ShearBox::place(const ShearBoxGeometry& geometry, const GrainSettings& grains,
+                         const MaterialSettings& material, const WorldSettings& settings, std::uint64_t seed) {
+  ShearBox s;
+  s.geometry = geometry;
+  ShearBoxGeometry& g = s.geometry;
+  World& w = s.world;
+  w.settings = settings;
+  w.settings.local_damping = material.local_damping;
+  w.settings.rolling_limit_radius = material.rolling_limit_radius;
+  w.add_material(material.material);
+
+  const double d_max = grains.distribution.d_max();
+  const double spacing = 1.05 * d_max;
+  const auto nx = static_cast<std::size_t>(std::floor(g.length / spacing));
+  const auto nz = static_cast<std::size_t>(std::floor(g.width / spacing));
+  if (nz < 1)
+    throw InputError(fmt::format("box.width_d50: the periodic width {:.4g} m is narrower than one grid cell "
+                                 "(1.05·d_max = {:.4g} m) of these grains",
+                                 g.width, spacing));
+  if (nx < 2)
+    throw InputError(fmt::format("box.length_d50: the box length {:.4g} m holds fewer than two grains "
+                                 "(grid spacing 1.05·d_max = {:.4g} m)",
+                                 g.length, spacing));
+  if (g.height < 2.0 * d_max)
+    throw InputError(fmt::format("box.height_d50: the specimen height {:.4g} m is less than two grains (d_max = {:.4g} m)",
+                                 g.height, d_max));
+
+  // The bottom wall: whole periods from before the box's start to beyond its end at
+  // the final displacement, with margins for grains pushed past the side walls.
+  SawToothProfile& profile = g.bottom;
+  const double margin = 4.0 * d_max;
+  profile.x_start = -std::ceil(margin / profile.spacing) * profile.spacing;
+  profile.length = g.length + g.travel + margin - profile.x_start;
+  profile.width = g.width;
+  profile.overhang = 2.0 * d_max;
+  const WallSurface bottom_surface{g.bottom_friction, true, 2.0, false};
+  const WallSurface box_surface{g.box_friction, true, 2.0, false};
+  w.add_wall(make_mesh_wall("bottom", make_saw_tooth_mesh(profile, "wall"), bottom_surface));
+
+  // Grains: drawn until their volume fills the box at the estimated void ratio.
+  Random random(seed);
+  std::vector<double> radii;
+  const double target_solid =
+      g.width * (g.length * g.height - profile.area_below(0.0, g.length)) / (1.0 + g.estimated_void_ratio);
+  double solid = 0.0;
+  while (grains.count > 0 ? radii.size() < grains.count : solid < target_solid) {
+    radii.push_back(0.5 * grains.distribution.sample_diameter(random));
+    solid += sphere_volume(radii.back());
+  }
+  s.solid_volume = solid;
+
+  // The grid: whole cells along the periodic width and the length, layers upwards
+  // from above the gap (cells of at least 1.05·d_max, so each leaves room ≥ 0.05·d_max).
+  const double sx = g.length / static_cast<double>(nx), sz = g.width / static_cast<double>(nz);
+  const double y_first = profile.height + g.gap + 0.5 * spacing;
+  const std::size_t per_layer = nx * nz;
+  const std::size_t layers = (radii.size() + per_layer - 1) / per_layer;
+  // Each centre is moved at random within the free room of its cell: on an exact
+  // grid, vertical columns of grains carry the top wall without buckling and the
+  // specimen "settles" at the loose grid density; the room keeps every grain in its
+  // own cell, so there is still no overlap.
+  for (std::size_t i = 0; i < radii.size(); ++i) {
+    const std::size_t ix = i % nx, iz = (i / nx) % nz, iy = i / per_layer;
+    const double d = 2.0 * radii[i];
+    const Vec3 jitter{random.uniform(-0.5, 0.5) * (sx - d), random.uniform(-0.5, 0.5) * (spacing - d),
+                      random.uniform(-0.5, 0.5) * (sz - d)};
+    w.add_sphere(Vec3{(static_cast<double>(ix) + 0.5) * sx, y_first + static_cast<double>(iy) * spacing,
+                      (static_cast<double>(iz) + 0.5) * sz} +
+                     jitter,
+                 radii[i]);
+  }
+  const double y_top = y_first + (static_cast<double>(layers) - 0.5) * spacing;
+
+  // Side walls from the gap's upper edge to above the top wall's highest place.
+  const double y0 = profile.height + g.gap, y1 = y_top + 4.0 * d_max;
+  const double z0 = -profile.overhang, z1 = g.width + profile.overhang;
+  w.add_wall(make_mesh_wall("left", side_wall_mesh(0.0, y0, y1, z0, z1, +1.0, "left wall"), box_surface));
+  w.add_wall(make_mesh_wall("right", side_wall_mesh(g.length, y0, y1, z0, z1, -1.0, "right wall"), box_surface));
+  w.add_wall(make_plane_wall("top", {0.5 * g.length, y_top, 0.5 * g.width}, {0, -1, 0}, box_surface));
+
+  w.domain = {{profile.x_start, 0.0, 0.0}, {profile.x_start + profile.length, y1, g.width}, {false, false, true}};
+  w.sort_spatially();
+  return s;
+}
+
+double ShearBox::shear_displacement() const { return world.walls[left].translation.x; }
+
+double ShearBox::top() const {
+  const Wall& w = world.walls[ShearBoxWall::top];
+  return std::get<PlaneShape>(w.shape).point.y + w.translation.y;
+}
+
+double ShearBox::left_edge() const { return world.walls[left].translation.x; }
+
+double ShearBox::enclosed_volume() const {
+  const double x0 = left_edge(), x1 = x0 + geometry.length;
+  return geometry.width * (geometry.length * top() - geometry.bottom.area_below(x0, x1));
+}
+
+double ShearBox::normal_force() const { return world.walls[ShearBoxWall::top].force.y; }
+
+double ShearBox::shear_force() const {
+  // The sand resists the box moving along +x: its force on the box points along −x.
+  return -(world.walls[left].force.x + world.walls[right].force.x + world.walls[ShearBoxWall::top].force.x);
+}
+
+std::size_t ShearBox::remove_leaked() {
+  const double x0 = left_edge(), x1 = x0 + geometry.length;
+  const ParticleStore& p = world.particles;
+  std::vector<std::uint8_t> outside(p.size(), 0);
+  double volume_out = 0.0;
+  bool any = false;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double x = p.position[i].x, r = p.radius[i];
+    if (x + r < x0 || x - r > x1) {
+      outside[i] = 1;
+      volume_out += sphere_volume(r);
+      any = true;
+    }
+  }
+  if (!any) return 0;
+  const std::size_t n = world.remove_spheres(outside);
+  solid_volume -= volume_out;
+  leaked += n;
+  return n;
+}
+
+StressServo ShearBox::top_servo(double stress, double gain, double max_speed) const {
+  StressServo s;
+  s.wall = ShearBoxWall::top;
+  s.target_stress = stress;
+  s.gain = gain;
+  s.max_speed = max_speed;
+  const double a = area();
+  s.area = [a](const World&) { return a; };
+  return s;
+}
+
+std::uint64_t ShearBox::settle(const CompactionParams& p, const std::string& stage, const ProgressReport& progress) {
+  world.controllers.clear();
+  const StressServo servo = top_servo(p.stress, p.servo_gain, p.wall_max_speed);
+  world.controllers.push_back(servo);
+  const std::uint64_t start = world.step_count();
+  const std::uint64_t check_every = 100;
+  for (;;) {
+    world.step();
+    const std::uint64_t done = world.step_count() - start;
+    if (done % check_every != 0) continue;
+    remove_leaked();
+    const double error = std::abs(servo.measured_stress(world) / p.stress - 1.0);
+    const double ufr = unbalanced_force_ratio(world);
+    if (progress && done % (50 * check_every) == 0)
+      progress(stage, fmt::format("e={:.4f}  h={:.3f} mm  top stress error={:.3f}  unbalanced={:.4f}  steps={}",
+                                  void_ratio(), 1e3 * height(), error, ufr, done));
+    if (error < p.stress_tolerance && ufr < p.unbalanced_force) break;
+    if (done >= p.max_steps)
+      throw InputError(
+          fmt::format("{}: not settled after {} steps (void ratio {:.4f}, top stress error {:.3f}, unbalanced force "
+                      "{:.4f}); raise specimen.max_steps or relax specimen.unbalanced_force / "
+                      "specimen.stress_tolerance",
+                      stage, done, void_ratio(), error, ufr));
+  }
+  world.controllers.clear();
+  for (Wall& w : world.walls) w.velocity = {};
+  return world.step_count() - start;
+}
+
+std::uint64_t ShearBox::compact(const CompactionParams& p, double friction, const ProgressReport& progress) {
+  world.materials[0].friction_angle = friction;
+  world.update_materials();
+  return settle(p, fmt::format("compaction (μ_c = {:.2f}°)", friction * 180.0 / std::numbers::pi), progress);
+}
+
+}  // namespace sandwall

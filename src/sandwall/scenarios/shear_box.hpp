@@ -1,0 +1,78 @@
+// ShearBox: the parallelly guided direct shear box of the wall friction test (paper
+// §4, Fig. 3; SCENARIOS.md §3). Frame: x the shear direction, y up, z periodic.
+//   bottom  the fixed saw-tooth wall (mesh), valley floor at y = 0, peaks at y = h_g,
+//           long enough for the box to travel the whole shear displacement;
+//   left, right  rigid walls at x = 0 and x = l (meshes), stopping a gap above the
+//           peaks, moving with the box;
+//   top     a rigid plane holding σn by servo control, moving with the box.
+// The specimen is prepared in the box itself: grains on a grid above the gap, the top
+// wall servo-compacts them to σn with the compaction friction μ_c, the assembly
+// settles. Grains that pass under a side wall and lie wholly outside the box have
+// left it: they are removed and counted.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "sandwall/control/stress_servo.hpp"
+#include "sandwall/scenarios/common_config.hpp"
+#include "sandwall/scenarios/compaction_search.hpp"
+#include "sandwall/walls/saw_tooth.hpp"
+#include "sandwall/world/world.hpp"
+
+namespace sandwall {
+
+// Wall indices of the box, in the order they are added.
+enum ShearBoxWall : std::size_t { bottom = 0, left, right, top };
+
+struct ShearBoxGeometry {
+  double length = 0.1;              // m, l (x)
+  double height = 0.02;             // m, h (y): the specimen height the grain count is drawn for
+  double width = 0.005;             // m, D (z, periodic)
+  double gap = 0.75e-3;             // m, side walls' lower edge above the groove peaks
+  double travel = 7e-3;             // m, shear displacement the bottom wall must cover
+  SawToothProfile bottom;           // height, spacing, inclination (length and placement are set here)
+  double bottom_friction = degrees(18.0);  // rad, μ_w of the saw-tooth wall
+  double box_friction = 0.0;               // rad, of the side and top walls (smooth)
+  double estimated_void_ratio = 0.55;      // -, for the number of grains that fill l × h × D
+};
+
+class ShearBox {
+ public:
+  // Draws grains (seeded) until their volume fills the box at the estimated void
+  // ratio, unless `grains.count` is set, places them on a grid (spacing ≥ 1.05·d_max)
+  // above the gap and closes the box; an InputError if the box is too small for them.
+  static ShearBox place(const ShearBoxGeometry& geometry, const GrainSettings& grains, const MaterialSettings& material,
+                        const WorldSettings& settings, std::uint64_t seed);
+
+  World world;
+  ShearBoxGeometry geometry;
+  double solid_volume = 0.0;  // m³, of the grains still in the box
+  std::size_t leaked = 0;     // grains removed since the last reset_leaked()
+
+  double shear_displacement() const;  // m, u_x of the box
+  double top() const;                 // m, y of the top wall
+  double left_edge() const;           // m, x of the left wall
+  double area() const { return geometry.length * geometry.width; }  // m², top wall
+  // m³, bounded by the actual wall surfaces: side walls, top wall and the saw-tooth
+  // profile between the side walls (SCENARIOS.md §1).
+  double enclosed_volume() const;
+  double void_ratio() const { return enclosed_volume() / solid_volume - 1.0; }
+  // Specimen height above the valley floor (h for εv).
+  double height() const { return top(); }
+  double normal_force() const;  // N, N: vertical force of the sand on the top wall
+  double shear_force() const;   // N, T: horizontal force of the sand against the box (top + sides)
+
+  // Removes grains wholly outside the box (beyond a side wall's plane by more than
+  // their radius); returns how many.
+  std::size_t remove_leaked();
+
+  StressServo top_servo(double stress, double gain, double max_speed) const;
+
+  // Compacts with friction `friction` (rad) until settled; returns the steps taken.
+  std::uint64_t compact(const CompactionParams& p, double friction, const ProgressReport& progress);
+  // Top-wall servo settling at the current friction; returns the steps taken.
+  std::uint64_t settle(const CompactionParams& p, const std::string& stage, const ProgressReport& progress);
+};
+
+}  // namespace sandwall

@@ -1,0 +1,480 @@
+#include "sandwall/scenarios/wall_shear.hpp"
+
+#include <fmt/core.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <optional>
+#include <sstream>
+
+#include "sandwall/analysis/balance.hpp"
+#include "sandwall/analysis/wall_shear_response.hpp"
+#include "sandwall/core/error.hpp"
+#include "sandwall/core/interrupt.hpp"
+#include "sandwall/io/checkpoint.hpp"
+#include "sandwall/io/plotting.hpp"
+#include "sandwall/io/progress.hpp"
+#include "sandwall/io/run_directory.hpp"
+#include "sandwall/scenarios/common_config.hpp"
+#include "sandwall/scenarios/shear_box.hpp"
+
+namespace sandwall {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+// A normal stress this far (relative) from σn during shearing is worth a warning.
+constexpr double kServoWarning = 0.05;
+// Steps between checks for grains that left the box.
+constexpr std::uint64_t kLeakCheckSteps = 100;
+
+// Everything the wall shear test reads from its configuration, defaults written once.
+struct WallShearParams {
+  RunSettings run;
+  MaterialSettings material;
+  GrainSettings grains;
+  WorldSettings world;
+  CompactionParams compaction;
+  ShearBoxGeometry geometry;
+  std::string specimen_file;  // a saved specimen to start from (skips preparation)
+  double roughness = 1.0;     // -, R_n (when no groove type is given)
+  int groove_type = 0;        // 1–5 (Fig. 26), 0: the roughness series
+  double normal_stress = 100e3;           // Pa, σn
+  double velocity = 0.0;                  // m/s, of the box along +x
+  double displacement = 7e-3;             // m, final u_x
+  double record_displacement = 1e-5;      // m, between records
+  double ramp_displacement = 5e-5;        // m, u_x over which the box reaches its velocity
+  double residual_from = 3e-3;            // m, φw,res averaged over u_x ≥ this
+  double servo_max_speed = 0.2;           // m/s, of the top wall while shearing
+  double servo_gain = 0.5;                // -, of the top wall while shearing
+  std::uint64_t checkpoint_steps = 200000;
+  double checkpoint_minutes = 10.0;
+};
+
+WallShearParams read_params(Config& c) {
+  WallShearParams p;
+  c.choice("scenario", "wall_shear", {"wall_shear"});
+  const std::string stem = std::filesystem::path(c.name()).stem().string();
+  p.run = read_run(c, "runs/" + (stem.empty() ? std::string("wall_shear") : stem));
+  p.material = read_material(c);
+  p.grains = read_grains(c, 0.25e-3, 0.75e-3, 0);
+  read_time(c, p.world);
+  p.world.threads = p.run.threads;
+  const double d50 = p.grains.distribution.nominal_d50();
+  const double d_max = p.grains.distribution.d_max();
+
+  ShearBoxGeometry& g = p.geometry;
+  g.length = d50 * c.real("box.length_d50", 200.0, Bounds::positive(), "d50 (paper: 100 mm = 200·d50)");
+  g.height = d50 * c.real("box.height_d50", 40.0, Bounds::positive(), "d50 (paper: 20 mm = 40·d50)");
+  g.width = d50 * c.real("box.width_d50", 10.0, Bounds::positive(), "d50, periodic (paper: 5 mm = 10·d50)");
+  // The neighbour grid needs three cells across a periodic width (cells of
+  // 2·R_max + skin; the skin defaults to a tenth of the mean radius ≈ d50/20).
+  const double min_width = 3.0 * (d_max + (p.world.skin > 0.0 ? p.world.skin : 0.05 * d50));
+  if (g.width < min_width)
+    c.fail("box.width_d50", fmt::format("the periodic width {:.4g} m is below 3 × (d_max + skin) = {:.4g} m "
+                                        "({:.2f}·d50) that the periodic neighbour search needs",
+                                        g.width, min_width, min_width / d50));
+  g.gap = d_max * c.real("box.gap_dmax", 1.0, Bounds::non_negative(), "d_max, side walls above the groove peaks");
+  // The box's side and top walls are smooth by default: the paper gives a wall
+  // friction only between grains and grooves, and in a box this short a rough side
+  // wall adds its own shear to T (docs/engine.md "Shear box").
+  g.box_friction =
+      degrees(c.real("box.wall_friction_deg", 0.0, Bounds::half_open(0.0, 90.0), "degrees, side and top walls"));
+
+  const bool has_type = c.has("wall.groove_type");
+  if (has_type && c.has("wall.roughness"))
+    c.fail("wall.groove_type", "give wall.roughness (the R_n series) or wall.groove_type (Fig. 26), not both");
+  if (has_type && c.has("wall.spacing_d50"))
+    c.fail("wall.spacing_d50", "a groove type fixes its own spacing; drop wall.spacing_d50");
+  try {
+    if (has_type) {
+      p.groove_type = static_cast<int>(c.integer("wall.groove_type", 1, 1, 5));
+      g.bottom = SawToothProfile::groove_type(p.groove_type, d50);
+      p.roughness = g.bottom.height / d50;
+    } else {
+      p.roughness = c.real("wall.roughness", 1.0, Bounds::closed(0.0, 10.0), "R_n = h_g/d50");
+      const double spacing = c.real("wall.spacing_d50", 2.0, Bounds::positive(), "s_g/d50");
+      g.bottom = SawToothProfile::from_roughness(p.roughness, d50, spacing);
+    }
+  } catch (const InputError& e) {
+    c.fail(has_type ? "wall.groove_type" : "wall.roughness", e.what());
+  }
+  g.bottom_friction = degrees(c.real("wall.friction_deg", 18.0, Bounds::half_open(0.0, 90.0), "degrees, μ_w"));
+
+  p.normal_stress = c.real("shear.normal_stress", 100e3, Bounds::positive(), "Pa, σn");
+  CompactionParams& k = p.compaction;
+  k.stress = p.normal_stress;
+  if (c.has("specimen.target_void_ratio"))
+    k.target_void_ratio = c.real("specimen.target_void_ratio", 0.55, Bounds::positive(), "-");
+  k.void_ratio_tolerance = c.real("specimen.void_ratio_tolerance", 0.005, Bounds::positive(), "-");
+  k.friction = degrees(c.real("specimen.compaction_friction_deg", p.material.material.friction_angle * kRadToDeg,
+                              Bounds::closed(0.0, 89.0), "degrees, used without a target void ratio"));
+  if (k.target_void_ratio && c.has("specimen.compaction_friction_deg"))
+    c.fail("specimen.compaction_friction_deg",
+           "give either specimen.target_void_ratio (μ_c is then searched) or a fixed compaction friction, not both");
+  k.unbalanced_force = c.real("specimen.unbalanced_force", 0.01, Bounds::positive(), "-, settled below");
+  k.stress_tolerance = c.real("specimen.stress_tolerance", 0.01, Bounds::positive(), "-, relative");
+  k.wall_max_speed = c.real("specimen.wall_max_speed", 1.0, Bounds::positive(), "m/s, top wall while compacting");
+  k.servo_gain = c.real("specimen.servo_gain", 0.2, Bounds{0.0, 1.0, true, false}, "-");
+  k.max_steps = static_cast<std::uint64_t>(c.integer("specimen.max_steps", 5'000'000, 1, 1'000'000'000));
+  k.max_iterations = static_cast<int>(c.integer("specimen.max_iterations", 12, 2, 100));
+  p.specimen_file = c.text("specimen.load", "");
+  g.estimated_void_ratio = k.target_void_ratio.value_or(0.55);
+
+  const bool has_v = c.has("shear.velocity"), has_i = c.has("shear.inertial_number");
+  if (has_v && has_i) c.fail("shear.inertial_number", "give shear.velocity or shear.inertial_number, not both");
+  if (has_v) {
+    p.velocity = c.real("shear.velocity", 0.01, Bounds::positive(), "m/s");
+  } else {
+    // I = γ̇·d50·√(ρ/σn) with γ̇ = v/h, the box velocity over the specimen height
+    // (PHYSICS.md "Quasi-static control"; h from box.height_d50).
+    const double inertial = c.real("shear.inertial_number", 1e-4, Bounds::positive(), "-, γ̇ = v/h");
+    p.velocity = inertial * g.height / (d50 * std::sqrt(p.material.material.density / p.normal_stress));
+  }
+  p.displacement = c.real("shear.displacement", 7e-3, Bounds::positive(), "m, final u_x");
+  g.travel = p.displacement;
+  p.record_displacement = c.real("shear.record_displacement", 1e-5, Bounds::positive(), "m");
+  p.ramp_displacement = c.real("shear.ramp_displacement", 0.1 * d50, Bounds::non_negative(),
+                               "m, u_x over which the box speeds up to its velocity");
+  p.residual_from = c.real("shear.residual_from", 3e-3, Bounds::non_negative(), "m");
+  if (p.residual_from >= p.displacement)
+    c.fail("shear.residual_from", "must be smaller than shear.displacement (" + std::to_string(p.displacement) + " m)");
+  p.servo_max_speed = c.real("shear.servo_max_speed", 0.2, Bounds::positive(), "m/s, top wall while shearing");
+  // A gain of 1 corrects the whole force error against the top contacts' own
+  // stiffness, an upper bound of the specimen's: no overshoot, and the lag behind a
+  // dilating specimen is v_h·ΣK·dt/g, so a higher gain than compaction's holds σn closer.
+  p.servo_gain = c.real("shear.servo_gain", 0.5, Bounds{0.0, 1.0, true, false}, "-, top wall while shearing");
+  p.checkpoint_steps = static_cast<std::uint64_t>(c.integer("checkpoint.every_steps", 200'000, 1, 1'000'000'000'000));
+  p.checkpoint_minutes = c.real("checkpoint.every_minutes", 10.0, Bounds::positive(), "minutes of wall time");
+  c.reject_unknown();
+  return p;
+}
+
+// The shear stage's own state besides the World: what a checkpoint must hold for the
+// stage to continue exactly where it stopped.
+struct ShearState {
+  double h0 = 0.0;  // m, specimen height when shearing began
+  double e0 = 0.0;
+  double next_record = 0.0;  // m, u_x of the next record
+  double max_sigma_n_error = 0.0;
+  double sigma_n_error_sum = 0.0;
+  double inertial_sum = 0.0;
+  std::int64_t record_count = 0;
+  std::uint64_t step0 = 0;  // World step at which shearing began
+  double time0 = 0.0;       // s, World time at which shearing began
+  std::int64_t leaked_preparation = 0;
+  std::int64_t leaked_shear = 0;
+  CompactionResult compaction;
+  bool from_saved_specimen = false;
+};
+
+nlohmann::json to_json(const ShearState& s) {
+  return {{"h0", s.h0},
+          {"e0", s.e0},
+          {"next_record", s.next_record},
+          {"max_sigma_n_error", s.max_sigma_n_error},
+          {"sigma_n_error_sum", s.sigma_n_error_sum},
+          {"inertial_sum", s.inertial_sum},
+          {"record_count", s.record_count},
+          {"step0", s.step0},
+          {"time0", s.time0},
+          {"leaked_preparation", s.leaked_preparation},
+          {"leaked_shear", s.leaked_shear},
+          {"mu_c_deg", s.compaction.friction_deg},
+          {"compaction_iterations", s.compaction.iterations},
+          {"compaction_void_ratio", s.compaction.void_ratio},
+          {"from_saved_specimen", s.from_saved_specimen}};
+}
+
+ShearState shear_state_from(const nlohmann::json& j) {
+  ShearState s;
+  s.h0 = j.at("h0");
+  s.e0 = j.at("e0");
+  s.next_record = j.at("next_record");
+  s.max_sigma_n_error = j.at("max_sigma_n_error");
+  s.sigma_n_error_sum = j.at("sigma_n_error_sum");
+  s.inertial_sum = j.at("inertial_sum");
+  s.record_count = j.at("record_count");
+  s.step0 = j.at("step0");
+  s.time0 = j.at("time0");
+  s.leaked_preparation = j.at("leaked_preparation");
+  s.leaked_shear = j.at("leaked_shear");
+  s.compaction.friction_deg = j.at("mu_c_deg");
+  s.compaction.iterations = j.at("compaction_iterations");
+  s.compaction.void_ratio = j.at("compaction_void_ratio");
+  s.from_saved_specimen = j.at("from_saved_specimen");
+  return s;
+}
+
+const char* kSeriesHeader =
+    "step,time_s,u_x_m,N_N,T_N,phi_w_deg,sigma_n_Pa,tau_Pa,eps_v,h_m,void_ratio,coordination_number,leaked,"
+    "inertial_number,unbalanced_force_ratio,T_bottom_N,N_bottom_N,spheres";
+
+std::vector<WallShearPoint> read_series_points(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<WallShearPoint> points;
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    std::stringstream cells(line);
+    std::string cell;
+    while (std::getline(cells, cell, ',')) v.push_back(std::stod(cell));
+    if (v.size() >= 9) points.push_back({v[2], v[5] / kRadToDeg, v[8]});
+  }
+  return points;
+}
+
+// Everything after the configuration is read: prepare (or load), shear, summarise.
+std::string execute(const WallShearParams& p, const RunDirectory& dir, const WallShearOptions& options,
+                    bool resume) {
+  install_interrupt_handlers();
+  Progress progress(options.progress, p.run.progress_interval);
+  const auto report = [&](const std::string& stage, const std::string& text) {
+    if (interrupt_signal() != 0) throw Interrupted("interrupted during " + stage);
+    progress(stage, text);
+  };
+  const auto make = [&] { return ShearBox::place(p.geometry, p.grains, p.material, p.world, p.run.seed); };
+  ShearBox box;
+  ShearState st;
+  std::optional<CsvSeries> series;
+  const std::optional<nlohmann::json> checkpoint = resume ? read_checkpoint(dir) : std::nullopt;
+  try {
+    if (checkpoint) {
+      st = shear_state_from(*checkpoint);
+      box = make();
+      load_checkpoint_state(dir, *checkpoint, box.world);
+      box.solid_volume = checkpoint->at("solid_volume");
+      series.emplace(CsvSeries::resume(dir.file("series.csv"), checkpoint->at("series_bytes").get<long>()));
+      dir.log(fmt::format("resumed from checkpoint at step {}", box.world.step_count()));
+    } else {
+      const std::string saved = !p.specimen_file.empty() ? p.specimen_file
+                                : std::filesystem::exists(dir.file("specimen.state")) && options.reuse_specimen
+                                    ? dir.file("specimen.state")
+                                    : std::string();
+      if (!saved.empty()) {
+        box = make();  // same walls as the run that saved it
+        box.world.load_state(saved);
+        // The state holds the walls' surfaces as they were; this run's configuration
+        // decides them (e.g. a specimen reused with another wall friction).
+        const ShearBox fresh = make();
+        for (std::size_t w = 0; w < fresh.world.walls.size(); ++w) box.world.walls[w].surface = fresh.world.walls[w].surface;
+        box.world.update_materials();
+        std::ifstream in(saved + ".json");
+        if (!in) throw InputError(saved + ".json: missing (the specimen's solid volume and leak count)");
+        const nlohmann::json meta = nlohmann::json::parse(in);
+        box.solid_volume = meta.at("solid_volume");
+        st.leaked_preparation = meta.at("leaked");
+        st.compaction.friction_deg = meta.at("mu_c_deg");
+        st.compaction.iterations = meta.at("compaction_iterations");
+        st.compaction.void_ratio = meta.at("compaction_void_ratio");
+        st.from_saved_specimen = true;
+        dir.log("loaded specimen " + saved);
+      } else {
+        dir.log(fmt::format("preparing the specimen ({}, d = {:.3g}–{:.3g} m) in a box {:.4g} × {:.4g} × {:.4g} m "
+                            "at σn = {:.0f} kPa",
+                            p.grains.distribution.describe(), p.grains.distribution.d_min(),
+                            p.grains.distribution.d_max(), p.geometry.length, p.geometry.height, p.geometry.width,
+                            p.normal_stress / 1e3));
+        st.compaction = search_compaction_friction(
+            p.compaction,
+            [&](double friction_deg) {
+              box = make();
+              const std::uint64_t steps = box.compact(p.compaction, degrees(friction_deg), report);
+              return std::make_pair(box.void_ratio(), steps);
+            },
+            report);
+        progress.end_line();
+        dir.log(fmt::format("compacted: μ_c = {:.3f}°, e = {:.4f} after {} compaction(s)", st.compaction.friction_deg,
+                            st.compaction.void_ratio, st.compaction.iterations));
+        // --- normal: the test friction, settled again at σn ------------------------
+        box.world.materials[0].friction_angle = p.material.material.friction_angle;
+        box.world.update_materials();
+        box.settle(p.compaction, "normal load", report);
+        progress.end_line();
+        st.leaked_preparation = static_cast<std::int64_t>(box.leaked);
+        box.world.save_state(dir.file("specimen.state"));
+        dir.write_json("specimen.state.json", {{"solid_volume", box.solid_volume},
+                                               {"leaked", st.leaked_preparation},
+                                               {"mu_c_deg", st.compaction.friction_deg},
+                                               {"compaction_iterations", st.compaction.iterations},
+                                               {"compaction_void_ratio", st.compaction.void_ratio}});
+      }
+      box.world.particles.reset_displacement();
+      st.h0 = box.height();
+      st.e0 = box.void_ratio();
+      st.step0 = box.world.step_count();
+      st.time0 = box.world.time();
+      series.emplace(dir.file("series.csv"), kSeriesHeader);
+    }
+    World& world = box.world;
+    const double d50 = p.grains.distribution.nominal_d50();
+    dir.log(fmt::format("specimen: {} grains, e0 = {:.4f}, h0 = {:.3f} mm, R_n = {:.2f} (h_g = {:.3g} m, s_g = {:.3g} m, "
+                        "α_g = {:.1f}°), {} grains left the box during preparation",
+                        world.particles.size(), st.e0, 1e3 * st.h0, p.roughness, p.geometry.bottom.height,
+                        p.geometry.bottom.spacing, p.geometry.bottom.inclination * kRadToDeg, st.leaked_preparation));
+
+    // --- shear -----------------------------------------------------------------------
+    world.controllers.clear();
+    const StressServo servo = box.top_servo(p.normal_stress, p.servo_gain, p.servo_max_speed);
+    world.controllers.push_back(servo);
+    // The box speeds up linearly in time over the ramp (a sudden start would add the
+    // specimen's inertia to T as a spurious early peak), then keeps its velocity.
+    // The servo sets the top wall's normal velocity; the box carries it along x.
+    const double ramp_time = 2.0 * p.ramp_displacement / p.velocity;
+    const double time0 = st.time0;
+    world.controllers.push_back([v = p.velocity, ramp_time, time0](World& w) {
+      const double ramp = ramp_time > 0.0 ? std::min(1.0, (w.time() - time0 + w.time_step()) / ramp_time) : 1.0;
+      for (std::size_t wall : {left, right, top}) w.walls[wall].velocity.x = ramp * v;
+    });
+
+    const double area = box.area();
+    const auto start = std::chrono::steady_clock::now();
+    auto last_checkpoint = start;
+    const std::uint64_t resumed_at = world.step_count();
+    for (;;) {
+      const double u = box.shear_displacement();
+      if (u >= st.next_record || u >= p.displacement) {
+        const double n = box.normal_force(), t = box.shear_force();
+        const double sigma_n = n / area;
+        const double h = box.height();
+        const double ev = (h - st.h0) / st.h0;
+        const double inertial =
+            p.velocity / h * d50 * std::sqrt(p.material.material.density / std::max(sigma_n, 1e-30));
+        if (world.step_count() > st.step0) {
+          const double error = std::abs(sigma_n / p.normal_stress - 1.0);
+          if (error > kServoWarning && st.max_sigma_n_error <= kServoWarning)
+            dir.log(fmt::format("warning: the top wall servo is {:.1f} % off σn at u_x = {:.3f} mm; lower the shear "
+                                "rate (shear.inertial_number) or raise shear.servo_max_speed",
+                                100.0 * error, 1e3 * u));
+          st.max_sigma_n_error = std::max(st.max_sigma_n_error, error);
+          st.sigma_n_error_sum += error;
+          st.inertial_sum += inertial;
+          ++st.record_count;
+        }
+        const double phi = std::atan2(t, n) * kRadToDeg;
+        series->row(fmt::format(
+            "{},{:.9e},{:.9e},{:.9e},{:.9e},{:.6f},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.6f},{},{:.6e},{:.6e},{:.9e},{:.9e},{}",
+            world.step_count(), world.time(), u, n, t, phi, sigma_n, t / area, ev, h, box.void_ratio(),
+            coordination_number(world), st.leaked_shear, inertial, unbalanced_force_ratio(world),
+            world.walls[bottom].force.x, -world.walls[bottom].force.y, world.particles.size()));
+        while (st.next_record <= u) st.next_record += p.record_displacement;
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const double steps_per_s = static_cast<double>(world.step_count() - resumed_at) / std::max(elapsed, 1e-9);
+        const double remaining = (p.displacement - u) / (p.velocity * world.time_step());  // steps
+        progress("shear", fmt::format("u_x={:.3f} mm  φw={:.1f}°  σn={:.1f} kPa  εv={:+.3f} %  leaked={}  {:.0f} "
+                                      "steps/s  ETA {:.0f} s",
+                                      1e3 * u, phi, sigma_n / 1e3, 100.0 * ev, st.leaked_shear, steps_per_s,
+                                      steps_per_s > 0 ? remaining / steps_per_s : 0.0));
+        if (u >= p.displacement) break;
+      }
+      world.step();
+      if ((world.step_count() - st.step0) % kLeakCheckSteps == 0)
+        st.leaked_shear += static_cast<std::int64_t>(box.remove_leaked());
+      // A checkpoint between steps: resuming re-enters the loop at its top.
+      const auto now = std::chrono::steady_clock::now();
+      const bool due = (world.step_count() - st.step0) % p.checkpoint_steps == 0 ||
+                       std::chrono::duration<double>(now - last_checkpoint).count() > 60.0 * p.checkpoint_minutes;
+      if (due || interrupt_signal() != 0) {
+        nlohmann::json driver = to_json(st);
+        driver["stage"] = "shear";
+        driver["solid_volume"] = box.solid_volume;
+        write_checkpoint(dir, world, driver, series->bytes());
+        last_checkpoint = now;
+        if (interrupt_signal() != 0)
+          throw Interrupted(fmt::format("interrupted at step {} (u_x = {:.3f} mm); checkpoint written — continue "
+                                        "with `sandwall resume {}`",
+                                        world.step_count(), 1e3 * box.shear_displacement(), dir.path()));
+      }
+    }
+    progress.end_line();
+    series.reset();
+
+    // The analysis reads the recorded series, so a resumed run and an uninterrupted
+    // one derive their numbers from the same digits.
+    const WallShearResponse r = analyse_wall_shear(read_series_points(dir.file("series.csv")), p.residual_from);
+    char hash[17];
+    std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(world.state_hash()));
+    const auto records = static_cast<double>(std::max<std::int64_t>(st.record_count, 1));
+    nlohmann::json summary = {
+        {"scenario", "wall_shear"},
+        {"spheres", world.particles.size()},
+        {"box_m", {p.geometry.length, st.h0, p.geometry.width}},
+        {"d50_m", d50},
+        {"roughness_Rn", p.roughness},
+        {"groove_type", p.groove_type},
+        {"groove",
+         {{"height_m", p.geometry.bottom.height},
+          {"spacing_m", p.geometry.bottom.spacing},
+          {"inclination_deg", p.geometry.bottom.inclination * kRadToDeg}}},
+        {"normal_stress_kPa", p.normal_stress / 1e3},
+        {"e0", st.e0},
+        {"h0_m", st.h0},
+        {"compaction",
+         {{"mu_c_deg", st.compaction.friction_deg},
+          {"iterations", st.compaction.iterations},
+          {"void_ratio_after_compaction", st.compaction.void_ratio},
+          {"from_saved_specimen", st.from_saved_specimen}}},
+        {"phi_w_max_deg", r.peak_friction * kRadToDeg},
+        {"u_x_at_peak_mm", 1e3 * r.displacement_at_peak},
+        {"phi_w_res_deg", r.residual_friction * kRadToDeg},
+        {"phi_w_res_range_deg", {r.residual_min * kRadToDeg, r.residual_max * kRadToDeg}},
+        {"residual_from_mm", 1e3 * r.residual_from},
+        {"eps_v_final_pct", 100.0 * r.final_volumetric_strain},
+        {"leaked", st.leaked_shear},
+        {"leaked_preparation", st.leaked_preparation},
+        {"shear_velocity_m_per_s", p.velocity},
+        {"inertial_number", st.inertial_sum / records},
+        {"sigma_n_max_relative_error", st.max_sigma_n_error},
+        {"sigma_n_mean_relative_error", st.sigma_n_error_sum / records},
+        {"time_step_s", world.time_step()},
+        {"time_step_fraction_of_critical", world.time_step() / world.critical_time_step()},
+        {"shear_steps", world.step_count() - st.step0},
+        {"final_displacement_mm", 1e3 * p.displacement},
+        {"state_hash", hash},
+    };
+    dir.write_json("summary.json", summary);
+    std::filesystem::remove_all(dir.file("checkpoint"));  // finished: nothing left to resume
+    if (options.plots) dir.log(run_plot_script("wall_shear.py", "'" + dir.path() + "'"));
+    dir.log(fmt::format("φw,max = {:.1f}° at u_x = {:.2f} mm, φw,res = {:.1f}° (u_x ≥ {:.1f} mm), εv = {:+.2f} %, "
+                        "{} grains leaked; results in {}/",
+                        r.peak_friction * kRadToDeg, 1e3 * r.displacement_at_peak, r.residual_friction * kRadToDeg,
+                        1e3 * r.residual_from, 100.0 * r.final_volumetric_strain, st.leaked_shear, dir.path()));
+  } catch (const NumericalError& e) {
+    if (box.world.particles.size() > 0) box.world.save_state(dir.file("failure.state"));
+    dir.log(std::string("numerical failure: ") + e.what());
+    throw;
+  } catch (const Interrupted& e) {
+    progress.end_line();
+    dir.log(e.what());
+    throw;
+  }
+  return dir.path();
+}
+
+}  // namespace
+
+std::string run_wall_shear(Config& config, bool check_only, const WallShearOptions& options) {
+  const WallShearParams p = read_params(config);
+  if (check_only) return p.run.output;
+  RunDirectory dir(p.run.output);
+  dir.write_text("config.effective.toml", config.effective());
+  std::filesystem::remove(dir.file("log.txt"));
+  std::filesystem::remove_all(dir.file("checkpoint"));
+  std::filesystem::remove(dir.file("summary.json"));
+  WallShearOptions fresh = options;
+  fresh.reuse_specimen = false;
+  return execute(p, dir, fresh, false);
+}
+
+std::string resume_wall_shear(Config& config, const std::string& run_dir, const WallShearOptions& options) {
+  const WallShearParams p = read_params(config);
+  RunDirectory dir(run_dir);
+  WallShearOptions again = options;
+  again.reuse_specimen = true;  // without a checkpoint, shear again from the saved specimen
+  return execute(p, dir, again, true);
+}
+
+}  // namespace sandwall

@@ -1,0 +1,33 @@
+// The direct wall shear test (paper §4–5, Figs. 3–9, 26–27; SCENARIOS.md §3): sand
+// sheared along a saw-tooth rough wall in a parallelly guided shear box under
+// constant normal stress. Stages, each a part of the driver:
+//   prepare  grid placement in the box, the top wall servo-compacts to σn with μ_c
+//            (searched for a target e0), settling; or a saved specimen loaded;
+//   normal   friction set to μ, settled again at σn (the specimen is saved here);
+//   shear    the box (side and top walls) moves along +x at constant velocity to the
+//            final displacement while the top wall holds σn; leaked grains removed.
+// Writes series.csv, summary.json, specimen.state, log.txt, plots and the effective
+// configuration into the run directory; checkpoints as the triaxial test does.
+#pragma once
+
+#include <string>
+
+#include "sandwall/io/config.hpp"
+
+namespace sandwall {
+
+struct WallShearOptions {
+  bool progress = true;
+  bool plots = true;            // run tools/plot/wall_shear.py at the end
+  bool reuse_specimen = false;  // (resume) start from the run directory's specimen.state
+};
+
+// Reads every key from `config` (rejecting unknown ones), then runs unless `check_only`.
+// Returns the run directory.
+std::string run_wall_shear(Config& config, bool check_only, const WallShearOptions& options = {});
+
+// Continues an interrupted run from its last checkpoint (bit-identical to a run that
+// was never interrupted); without one, shears again from the saved specimen.
+std::string resume_wall_shear(Config& config, const std::string& run_dir, const WallShearOptions& options = {});
+
+}  // namespace sandwall

@@ -1,0 +1,70 @@
+#!/usr/bin/python3
+"""Plots of wall shear runs (paper Fig. 7): mobilized wall friction angle φw and
+volumetric strain εv against the horizontal shear displacement u_x.
+
+    wall_shear.py RUN_DIR [RUN_DIR ...] [--out DIR] [--labels a,b,...] [--name NAME]
+
+With one run the picture goes to RUN_DIR/plots/; with several, one picture compares
+them (written to --out, default the current directory). Needs matplotlib (Debian's
+python3-matplotlib, run with /usr/bin/python3).
+"""
+import argparse
+import csv
+import json
+import os
+import sys
+
+try:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+except ImportError:
+    sys.exit("wall_shear.py: matplotlib is not installed (apt-get install python3-matplotlib); no plots written")
+
+
+def load(run):
+    with open(os.path.join(run, "series.csv")) as f:
+        rows = list(csv.DictReader(f))
+    summary = {}
+    path = os.path.join(run, "summary.json")
+    if os.path.exists(path):
+        with open(path) as f:
+            summary = json.load(f)
+    col = lambda k: [float(r[k]) for r in rows]
+    return {"u": [1e3 * v for v in col("u_x_m")], "phi": col("phi_w_deg"), "ev": [100 * v for v in col("eps_v")],
+            "sn": [v / 1e3 for v in col("sigma_n_Pa")], "summary": summary}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("runs", nargs="+")
+    ap.add_argument("--out", default=None)
+    ap.add_argument("--labels", default=None)
+    ap.add_argument("--name", default="wall_shear")
+    a = ap.parse_args()
+    labels = a.labels.split(",") if a.labels else [os.path.basename(os.path.normpath(r)) for r in a.runs]
+    out = a.out or (os.path.join(a.runs[0], "plots") if len(a.runs) == 1 else ".")
+    os.makedirs(out, exist_ok=True)
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.2))
+    for run, label in zip(a.runs, labels):
+        d = load(run)
+        s = d["summary"]
+        extra = f" (φw,max={s['phi_w_max_deg']:.1f}°, φw,res={s['phi_w_res_deg']:.1f}°)" if "phi_w_max_deg" in s else ""
+        ax1.plot(d["u"], d["phi"], lw=1, label=label + extra)
+        ax2.plot(d["u"], d["ev"], lw=1, label=label)
+    ax1.set_xlabel("shear displacement u_x [mm]")
+    ax1.set_ylabel("mobilized wall friction angle φw [°]")
+    ax1.set_ylim(bottom=0)
+    ax1.grid(alpha=0.3)
+    ax1.legend(fontsize=7)
+    ax2.set_xlabel("shear displacement u_x [mm]")
+    ax2.set_ylabel("volumetric strain εv [%] (dilation positive)")
+    ax2.grid(alpha=0.3)
+    fig.tight_layout()
+    path = os.path.join(out, a.name + ".png")
+    fig.savefig(path, dpi=120)
+    print(path)
+
+
+if __name__ == "__main__":
+    main()
