@@ -1,5 +1,6 @@
-// The sandwall command line: `sandwall` runs the built-in default scenario,
-// `sandwall bench` the throughput benchmark. Input errors print one clear line and
+// The sandwall command line: `sandwall` runs the quick wall shear test (R_n = 1),
+// `run`/`resume`/`check` a configuration file, `sweep` a list of variants of one,
+// `bench` the throughput benchmark, `settle` a small gravity settling demo. Input errors print one clear line and
 // exit with status 2; numerical failures exit with status 3.
 #include <fmt/core.h>
 
@@ -13,6 +14,7 @@
 #include "sandwall/io/config.hpp"
 #include "sandwall/scenarios/scenario.hpp"
 #include "sandwall/scenarios/settle_box.hpp"
+#include "sandwall/scenarios/sweep.hpp"
 #include "sandwall/scenarios/throughput_bench.hpp"
 
 #ifndef SANDWALL_SOURCE_DIR
@@ -21,13 +23,24 @@
 
 namespace {
 
-std::string default_bench_packing() {
-  std::string local = "bench/packing_5000.txt";
-  if (std::filesystem::exists(local)) return local;
-  return std::string(SANDWALL_SOURCE_DIR) + "/bench/packing_5000.txt";
+std::string source_file(const std::string& relative) {
+  if (std::filesystem::exists(relative)) return relative;
+  return std::string(SANDWALL_SOURCE_DIR) + "/" + relative;
 }
 
-int run_default(const sandwall::SettleOptions& options) {
+// The quick wall shear test of examples/quick/ (R_n = 1), into runs/quick_wall_shear.
+int run_default(int threads) {
+  const std::string file = source_file("examples/quick/wall_shear_Rn1.toml");
+  sandwall::Config config = sandwall::Config::from_file(file);
+  config.set("run.output=\"runs/quick_wall_shear\"");
+  if (threads >= 0) config.set("run.threads=" + std::to_string(threads));
+  fmt::print("sandwall: the quick direct wall shear test (R_n = 1, a reduced box) from {}\n", file);
+  const std::string dir = sandwall::run_scenario(config, false, true, true);
+  fmt::print("results: {}/ (series.csv, summary.json, log.txt); plots: {}/plots/\n", dir, dir);
+  return 0;
+}
+
+int run_settle(const sandwall::SettleOptions& options) {
   fmt::print("sandwall: settling {} sand grains (d = {:.2f}–{:.2f} mm) under gravity in a walled box\n",
              options.spheres, options.d_min * 1e3, options.d_max * 1e3);
   const auto r = sandwall::run_settle_box(options);
@@ -43,12 +56,16 @@ int main(int argc, char** argv) try {
   CLI::App app{"sandwall: discrete element simulation of sand against structures"};
   app.require_subcommand(0, 1);
 
+  int default_threads = -1;
+  app.add_option("--threads", default_threads, "OpenMP threads of the default quick test (0: all cores)");
+
   sandwall::SettleOptions settle;
-  app.add_option("--threads", settle.threads, "OpenMP threads (0: all cores)");
-  app.add_option("--output", settle.run_directory, "run directory (default runs/settle-<date-time>)");
+  auto* settle_cmd = app.add_subcommand("settle", "a small demo: grains settling under gravity in a walled box");
+  settle_cmd->add_option("--threads", settle.threads, "OpenMP threads (0: all cores)");
+  settle_cmd->add_option("--output", settle.run_directory, "run directory (default runs/settle-<date-time>)");
 
   sandwall::BenchOptions bench;
-  bench.packing = default_bench_packing();
+  bench.packing = source_file("bench/packing_5000.txt");
   auto* bench_cmd = app.add_subcommand("bench", "throughput benchmark on a packing (particle-steps per second)");
   bench_cmd->add_option("--packing", bench.packing, "packing file ('# box Lx Ly Lz', then 'x y z r' per line, SI)");
   bench_cmd->add_option("--steps", bench.steps, "timed steps")->check(CLI::PositiveNumber);
@@ -76,6 +93,16 @@ int main(int argc, char** argv) try {
   bool print_effective = false;
   check_cmd->add_flag("--effective", print_effective, "print the effective configuration (every default filled in)");
 
+  sandwall::SweepOptions sweep;
+  std::vector<std::string> vary;
+  auto* sweep_cmd = app.add_subcommand("sweep", "run variants of a configuration and tabulate their results");
+  sweep_cmd->add_option("config", sweep.config_file, "configuration file (TOML)")->required();
+  sweep_cmd->add_option("--vary", vary, "key=v1,v2,... (repeatable: every combination runs)")->required();
+  sweep_cmd->add_option("--set", sweep.overrides, "override a setting in every variant (repeatable)");
+  sweep_cmd->add_option("--output", sweep.output, "sweep directory (default runs/sweep-<config name>)");
+  sweep_cmd->add_option("--jobs", sweep.jobs, "runs at once (default: one per core)")->check(CLI::PositiveNumber);
+  sweep_cmd->add_flag("--quiet", quiet, "fewer lines");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -100,6 +127,13 @@ int main(int argc, char** argv) try {
       }
       return 0;
     }
+    if (sweep_cmd->parsed()) {
+      for (const auto& v : vary) sweep.axes.push_back(sandwall::parse_sweep_axis(v));
+      sweep.progress = !quiet;
+      sandwall::run_sweep(sweep);
+      return 0;
+    }
+    if (settle_cmd->parsed()) return run_settle(settle);
     if (bench_cmd->parsed()) {
       const auto r = sandwall::run_throughput_bench(bench);
       fmt::print(
@@ -109,7 +143,7 @@ int main(int argc, char** argv) try {
           r.state_hash, r.particle_steps_per_s);
       return 0;
     }
-    return run_default(settle);
+    return run_default(default_threads);
   } catch (const sandwall::Interrupted& e) {
     std::fprintf(stderr, "sandwall: %s\n", e.what());
     return 130;

@@ -1,0 +1,230 @@
+#include "sandwall/scenarios/sweep.hpp"
+
+#include <fmt/core.h>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "sandwall/core/error.hpp"
+#include "sandwall/io/config.hpp"
+#include "sandwall/io/plotting.hpp"
+#include "sandwall/io/run_directory.hpp"
+#include "sandwall/scenarios/scenario.hpp"
+
+extern char** environ;
+
+namespace sandwall {
+namespace {
+
+struct Variant {
+  std::vector<std::string> assignments;  // key=value, one per axis
+  std::string name;                      // its run directory's name
+  std::string directory;
+  std::string effective;  // its effective configuration
+  bool done = false;      // finished before, with the same configuration
+  int status = 0;         // exit status of its run
+};
+
+// The summary keys of each scenario that go into the table, in order.
+const std::map<std::string, std::vector<std::string>> kTableColumns{
+    {"wall_shear",
+     {"e0", "phi_w_max_deg", "u_x_at_peak_mm", "phi_w_res_deg", "eps_v_final_pct", "leaked", "inertial_number",
+      "spheres"}},
+    {"triaxial", {"e0", "E_MPa", "nu", "phi_max_deg", "psi_deg", "inertial_number", "spheres"}},
+};
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A value as a directory-name component: letters, digits, '.', '-', '+' kept.
+std::string name_part(const std::string& value) {
+  std::string out;
+  for (char ch : value) out += (std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' || ch == '-' || ch == '+') ? ch : '_';
+  return out;
+}
+
+std::vector<Variant> expand(const std::vector<SweepAxis>& axes) {
+  std::vector<Variant> variants{Variant{}};
+  for (const SweepAxis& axis : axes) {
+    std::vector<Variant> next;
+    for (const Variant& v : variants)
+      for (const std::string& value : axis.values) {
+        Variant w = v;
+        w.assignments.push_back(axis.key + "=" + value);
+        const std::string leaf = axis.key.substr(axis.key.rfind('.') + 1);
+        w.name += (w.name.empty() ? "" : "_") + leaf + "=" + name_part(value);
+        next.push_back(w);
+      }
+    variants = std::move(next);
+  }
+  return variants;
+}
+
+std::string self_executable() {
+  std::error_code ec;
+  const auto path = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) throw InputError("sweep: cannot find the sandwall executable (/proc/self/exe)");
+  return path.string();
+}
+
+pid_t spawn_run(const std::string& exe, const SweepOptions& o, const Variant& v, int threads) {
+  std::vector<std::string> args{exe, "run", o.config_file, "--quiet", "--output", v.directory, "--threads",
+                                std::to_string(threads)};
+  for (const auto& s : o.overrides) args.insert(args.end(), {"--set", s});
+  for (const auto& s : v.assignments) args.insert(args.end(), {"--set", s});
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  const std::string log = v.directory + "/stdout.txt";
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) throw InputError("sweep: cannot start " + exe + " for variant " + v.name);
+  return pid;
+}
+
+std::string cell(const nlohmann::json& summary, const std::string& key) {
+  if (!summary.contains(key)) return "";
+  const auto& v = summary[key];
+  if (v.is_number_float()) return fmt::format("{:.4g}", v.get<double>());
+  return v.dump();
+}
+
+}  // namespace
+
+SweepAxis parse_sweep_axis(const std::string& argument) {
+  const auto eq = argument.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == argument.size())
+    throw InputError("--vary '" + argument + "': expected key=v1,v2,... (e.g. wall.roughness=2.0,1.0,0.5)");
+  SweepAxis axis{argument.substr(0, eq), {}};
+  std::stringstream values(argument.substr(eq + 1));
+  std::string value;
+  while (std::getline(values, value, ','))
+    if (!value.empty()) axis.values.push_back(value);
+  if (axis.values.empty()) throw InputError("--vary '" + argument + "': no values");
+  return axis;
+}
+
+std::string run_sweep(const SweepOptions& o) {
+  if (o.axes.empty()) throw InputError("sweep: give at least one --vary key=v1,v2,...");
+  std::vector<Variant> variants = expand(o.axes);
+  const std::string stem = std::filesystem::path(o.config_file).stem().string();
+  const std::string root = o.output.empty() ? "runs/sweep-" + stem : o.output;
+  RunDirectory dir(root);
+
+  // Validate every variant before anything runs.
+  std::string scenario;
+  for (Variant& v : variants) {
+    v.directory = root + "/" + v.name;
+    Config config = Config::from_file(o.config_file);
+    for (const auto& s : o.overrides) config.set(s);
+    for (const auto& s : v.assignments) config.set(s);
+    config.set("run.output=\"" + v.directory + "\"");
+    try {
+      run_scenario(config, true, false, false);
+    } catch (const InputError& e) {
+      throw InputError("sweep variant " + v.name + ": " + e.what());
+    }
+    scenario = config.choice("scenario", "wall_shear", kScenarios);
+    v.effective = config.effective();
+    std::filesystem::create_directories(v.directory);
+    v.done = std::filesystem::exists(v.directory + "/summary.json") &&
+             read_text(v.directory + "/config.effective.toml") == v.effective;
+  }
+
+  // Run: as many at once as there are cores (or --jobs), each with its share of them.
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const auto pending = static_cast<int>(std::count_if(variants.begin(), variants.end(), [](const Variant& v) { return !v.done; }));
+  const int jobs = std::max(1, std::min(o.jobs > 0 ? o.jobs : cores, std::max(pending, 1)));
+  const int threads = std::max(1, cores / jobs);
+  dir.log(fmt::format("sweep: {} variants ({} to run, {} finished before), {} at a time with {} thread(s) each",
+                      variants.size(), pending, variants.size() - pending, jobs, threads));
+  const std::string exe = self_executable();
+  std::map<pid_t, std::size_t> running;
+  std::size_t next = 0;
+  auto wait_one = [&] {
+    int status = 0;
+    const pid_t pid = waitpid(-1, &status, 0);
+    if (pid <= 0) return;
+    Variant& v = variants[running.at(pid)];
+    v.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    running.erase(pid);
+    dir.log(fmt::format("sweep: {} {} (see {}/log.txt)", v.name, v.status == 0 ? "finished" : fmt::format("failed with status {}", v.status), v.directory));
+  };
+  while (next < variants.size() || !running.empty()) {
+    if (next < variants.size() && static_cast<int>(running.size()) < jobs) {
+      Variant& v = variants[next];
+      if (!v.done) {
+        running[spawn_run(exe, o, v, threads)] = next;
+        if (o.progress) dir.log("sweep: started " + v.name);
+      }
+      ++next;
+      continue;
+    }
+    wait_one();
+  }
+
+  // The table.
+  const std::vector<std::string>& columns = kTableColumns.at(scenario);
+  std::string csv, md;
+  std::vector<std::string> head;
+  for (const SweepAxis& a : o.axes) head.push_back(a.key);
+  head.insert(head.end(), columns.begin(), columns.end());
+  head.push_back("status");
+  for (std::size_t k = 0; k < head.size(); ++k) {
+    csv += (k ? "," : "") + head[k];
+    md += "| " + head[k] + " ";
+  }
+  csv += "\n";
+  md += "|\n";
+  for (std::size_t k = 0; k < head.size(); ++k) md += "|---";
+  md += "|\n";
+  int failed = 0;
+  nlohmann::json runs = nlohmann::json::array();
+  for (const Variant& v : variants) {
+    nlohmann::json summary = nlohmann::json::object();
+    const std::string path = v.directory + "/summary.json";
+    if (v.status == 0 && std::filesystem::exists(path)) summary = nlohmann::json::parse(read_text(path));
+    const bool ok = v.status == 0 && !summary.empty();
+    failed += ok ? 0 : 1;
+    std::vector<std::string> row;
+    for (const std::string& a : v.assignments) row.push_back(a.substr(a.find('=') + 1));
+    for (const std::string& c : columns) row.push_back(cell(summary, c));
+    row.push_back(ok ? "ok" : fmt::format("failed ({})", v.status));
+    for (std::size_t k = 0; k < row.size(); ++k) {
+      csv += (k ? "," : "") + row[k];
+      md += "| " + row[k] + " ";
+    }
+    csv += "\n";
+    md += "|\n";
+    runs.push_back({{"name", v.name}, {"directory", v.directory}, {"assignments", v.assignments}, {"ok", ok}});
+  }
+  dir.write_text("table.csv", csv);
+  dir.write_text("table.md", md);
+  dir.write_json("sweep.json", {{"config", o.config_file}, {"scenario", scenario}, {"runs", runs}});
+  if (scenario == "wall_shear") dir.log(run_plot_script("sweep.py", "'" + root + "'"));
+  dir.log(fmt::format("sweep: table in {}/table.md ({} of {} runs ok)", root, variants.size() - failed, variants.size()));
+  if (failed > 0)
+    throw InputError(fmt::format("sweep: {} of {} runs failed; their log.txt and stdout.txt say why", failed,
+                                 variants.size()));
+  return root;
+}
+
+}  // namespace sandwall

@@ -1,0 +1,85 @@
+#!/usr/bin/python3
+"""Plots of a wall shear sweep (paper Figs. 7, 8): φw and εv against u_x for every
+variant, and the trends of φw,max, φw,res and εv against the first varied key.
+
+    sweep.py SWEEP_DIR
+
+Reads SWEEP_DIR/sweep.json (written by `sandwall sweep`) and each run's summary.json
+and series.csv; writes SWEEP_DIR/plots/curves.png and SWEEP_DIR/plots/trend.png.
+Needs matplotlib (Debian's python3-matplotlib, run with /usr/bin/python3).
+"""
+import csv
+import json
+import os
+import sys
+
+try:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+except ImportError:
+    sys.exit("sweep.py: matplotlib is not installed (apt-get install python3-matplotlib); no plots written")
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    root = sys.argv[1]
+    with open(os.path.join(root, "sweep.json")) as f:
+        sweep = json.load(f)
+    runs = [r for r in sweep["runs"] if r["ok"]]
+    if not runs:
+        sys.exit("sweep.py: no finished runs")
+    out = os.path.join(root, "plots")
+    os.makedirs(out, exist_ok=True)
+
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.2))
+    points = []
+    for r in runs:
+        with open(os.path.join(r["directory"], "series.csv")) as f:
+            rows = list(csv.DictReader(f))
+        with open(os.path.join(r["directory"], "summary.json")) as f:
+            s = json.load(f)
+        label = ", ".join(a.split(".")[-1] for a in r["assignments"])
+        u = [1e3 * float(x["u_x_m"]) for x in rows]
+        ax1.plot(u, [float(x["phi_w_deg"]) for x in rows], lw=1, label=label)
+        ax2.plot(u, [100 * float(x["eps_v"]) for x in rows], lw=1, label=label)
+        first = r["assignments"][0].split("=", 1)[1]
+        try:
+            points.append((float(first), s["phi_w_max_deg"], s["phi_w_res_deg"], s["eps_v_final_pct"]))
+        except ValueError:
+            pass
+    ax1.set_xlabel("shear displacement u_x [mm]")
+    ax1.set_ylabel("mobilized wall friction angle φw [°]")
+    ax1.set_ylim(bottom=0)
+    ax1.grid(alpha=0.3)
+    ax1.legend(fontsize=7)
+    ax2.set_xlabel("shear displacement u_x [mm]")
+    ax2.set_ylabel("volumetric strain εv [%] (dilation positive)")
+    ax2.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "curves.png"), dpi=120)
+    print(os.path.join(out, "curves.png"))
+
+    if points:
+        points.sort()
+        key = runs[0]["assignments"][0].split("=", 1)[0]
+        fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.2))
+        x = [p[0] for p in points]
+        ax1.plot(x, [p[1] for p in points], "o-", label="φw,max")
+        ax1.plot(x, [p[2] for p in points], "s--", label="φw,res")
+        ax1.set_xlabel(f"{key} [-]")
+        ax1.set_ylabel("wall friction angle [°]")
+        ax1.grid(alpha=0.3)
+        ax1.legend()
+        ax2.plot(x, [p[3] for p in points], "o-")
+        ax2.set_xlabel(f"{key} [-]")
+        ax2.set_ylabel("final volumetric strain εv [%] (dilation positive)")
+        ax2.grid(alpha=0.3)
+        fig.tight_layout()
+        fig.savefig(os.path.join(out, "trend.png"), dpi=120)
+        print(os.path.join(out, "trend.png"))
+
+
+if __name__ == "__main__":
+    main()
