@@ -1,6 +1,6 @@
-// Nothing lost: a triaxial run killed with SIGKILL mid-shear, or stopped with SIGINT,
-// and resumed ends with the same series.csv (byte for byte) and the same state hash
-// as a run that was never interrupted.
+// Nothing lost: a triaxial or wall shear run killed with SIGKILL mid-shear, or
+// stopped with SIGINT, and resumed ends with the same series.csv (byte for byte) and
+// the same state hash as a run that was never interrupted.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
+#include <vector>
 
 #include "test_support.hpp"
 
@@ -22,12 +23,27 @@ namespace {
 
 const std::string kQuick = std::string(SANDWALL_SOURCE_DIR) + "/examples/triaxial/quick.toml";
 
-// Starts `sandwall run` on the quick triaxial test in the background.
-pid_t start_run(const std::string& dir) {
+const std::vector<std::string> kQuickTriaxial{kQuick, "--set", "grains.count=400"};
+
+// A wall shear run from a saved specimen of a 16 × 10 × 5 d50 box, 0.4 mm of shear.
+std::vector<std::string> wall_shear_from(const std::string& specimen) {
+  return {std::string(SANDWALL_SOURCE_DIR) + "/examples/quick/wall_shear_Rn1.toml",
+          "--set", "box.length_d50=16", "--set", "box.height_d50=10", "--set", "box.width_d50=5",
+          "--set", "shear.inertial_number=2e-3", "--set", "shear.displacement=0.4e-3",
+          "--set", "shear.residual_from=0.2e-3", "--set", "specimen.load=\"" + specimen + "\""};
+}
+
+// Starts `sandwall run` in the background (default: the quick triaxial test).
+pid_t start_run(const std::string& dir, const std::vector<std::string>& run = kQuickTriaxial) {
+  std::vector<std::string> args{SANDWALL_BINARY, "run"};
+  args.insert(args.end(), run.begin(), run.end());
+  args.insert(args.end(), {"--output", dir, "--quiet", "--threads", "2", "--set", "checkpoint.every_steps=2000"});
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
   const pid_t pid = fork();
   if (pid == 0) {
-    execl(SANDWALL_BINARY, SANDWALL_BINARY, "run", kQuick.c_str(), "--output", dir.c_str(), "--quiet", "--threads", "2",
-          "--set", "grains.count=400", "--set", "checkpoint.every_steps=2000", static_cast<char*>(nullptr));
+    execv(SANDWALL_BINARY, argv.data());
     _exit(127);
   }
   return pid;
@@ -103,3 +119,29 @@ TEST(Resume, InterruptWritesACheckpointStopsCleanlyAndResumesBitForBit) {
 }
 
 TEST(Resume, FinishedOrForeignDirectoryIsAClearError) { EXPECT_EQ(run_to_end("resume /nonexistent/run"), 2); }
+
+// The wall shear test resumes bit for bit too (its checkpoint also holds the solid
+// volume, the leak counts and the box's start time).
+TEST(Resume, KilledWallShearRunResumesBitForBit) {
+  const std::string base = temp_path("resume_wall_specimen");
+  std::filesystem::remove_all(base);
+  std::vector<std::string> prepare = wall_shear_from("");
+  prepare.resize(prepare.size() - 2);  // no specimen.load: prepare one
+  prepare.insert(prepare.end(), {"--set", "shear.displacement=0.05e-3", "--set", "shear.residual_from=0"});
+  ASSERT_EQ(wait_exit(start_run(base, prepare)), 0);
+  const std::vector<std::string> run = wall_shear_from(base + "/specimen.state");
+  const std::string ref_dir = temp_path("resume_wall_reference");
+  std::filesystem::remove_all(ref_dir);
+  ASSERT_EQ(wait_exit(start_run(ref_dir, run)), 0);
+
+  const std::string dir = temp_path("resume_wall_killed");
+  std::filesystem::remove_all(dir);
+  const pid_t pid = start_run(dir, run);
+  ASSERT_TRUE(wait_for_checkpoint(dir)) << "no checkpoint was written";
+  kill(pid, SIGKILL);
+  EXPECT_EQ(wait_exit(pid), -SIGKILL) << "the run finished before it could be killed";
+  ASSERT_EQ(run_to_end("resume " + dir + " --quiet"), 0);
+  EXPECT_EQ(read_all(dir + "/series.csv"), read_all(ref_dir + "/series.csv"));
+  EXPECT_EQ(nlohmann::json::parse(read_all(dir + "/summary.json"))["state_hash"],
+            nlohmann::json::parse(read_all(ref_dir + "/summary.json"))["state_hash"]);
+}

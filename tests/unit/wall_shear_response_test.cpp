@@ -37,3 +37,24 @@ TEST(WallShearResponse, ResidualWindowBeyondTheSeriesIsAnError) {
   EXPECT_THROW(analyse_wall_shear(s, 2e-3), InputError);
   EXPECT_THROW(analyse_wall_shear({}, 0.0), InputError);
 }
+
+// A single burst above a broad peak: the raw maximum is the burst, the window mean
+// (0.2 mm wide, 21 records) is the broad peak, found at its centre.
+TEST(WallShearResponse, WindowMeanFindsTheBroadPeakNotABurst) {
+  std::vector<WallShearPoint> s;
+  for (int k = 0; k <= 400; ++k) {
+    const double u = k * 1e-5;
+    double phi = 0.8 - 4e5 * (u - 1e-3) * (u - 1e-3);  // broad peak 0.8 rad at 1 mm
+    if (k == 300) phi = 1.2;                           // a burst at 3 mm
+    s.push_back({u, phi, 0.0});
+  }
+  const WallShearResponse raw = analyse_wall_shear(s, 2e-3, 0.0);
+  EXPECT_DOUBLE_EQ(raw.peak_friction, 1.2);
+  const WallShearResponse r = analyse_wall_shear(s, 2e-3, 0.2e-3);
+  EXPECT_NEAR(r.displacement_at_peak, 1e-3, 1e-9);
+  // The mean of the 21 records of the parabola within ±0.1 mm:
+  double expected = 0.0;
+  for (int j = -10; j <= 10; ++j) expected += 0.8 - 4e5 * (j * 1e-5) * (j * 1e-5);
+  EXPECT_NEAR(r.peak_friction, expected / 21.0, 1e-12);
+  EXPECT_DOUBLE_EQ(r.raw_peak_friction, 1.2);
+}

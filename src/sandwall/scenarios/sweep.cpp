@@ -81,8 +81,9 @@ std::string self_executable() {
 }
 
 pid_t spawn_run(const std::string& exe, const SweepOptions& o, const Variant& v, int threads) {
-  std::vector<std::string> args{exe, "run", o.config_file, "--quiet", "--output", v.directory, "--threads",
-                                std::to_string(threads)};
+  // Threads through the environment, not run.threads, so that the run's effective
+  // configuration is the one validated (and compared on the next sweep).
+  std::vector<std::string> args{exe, "run", o.config_file, "--quiet", "--output", v.directory};
   for (const auto& s : o.overrides) args.insert(args.end(), {"--set", s});
   for (const auto& s : v.assignments) args.insert(args.end(), {"--set", s});
   std::vector<char*> argv;
@@ -93,8 +94,14 @@ pid_t spawn_run(const std::string& exe, const SweepOptions& o, const Variant& v,
   const std::string log = v.directory + "/stdout.txt";
   posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  std::vector<std::string> env{"OMP_NUM_THREADS=" + std::to_string(threads)};
+  for (char** e = environ; *e != nullptr; ++e)
+    if (std::string(*e).rfind("OMP_NUM_THREADS=", 0) != 0) env.emplace_back(*e);
+  std::vector<char*> envp;
+  for (auto& e : env) envp.push_back(e.data());
+  envp.push_back(nullptr);
   pid_t pid = 0;
-  const int rc = posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv.data(), environ);
+  const int rc = posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv.data(), envp.data());
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0) throw InputError("sweep: cannot start " + exe + " for variant " + v.name);
   return pid;

@@ -47,6 +47,7 @@ struct WallShearParams {
   double record_displacement = 1e-5;      // m, between records
   double ramp_displacement = 5e-5;        // m, u_x over which the box reaches its velocity
   double residual_from = 3e-3;            // m, φw,res averaged over u_x ≥ this
+  double peak_window = 2.5e-4;            // m, φw,max from window means of this width
   double servo_max_speed = 0.2;           // m/s, of the top wall while shearing
   double servo_gain = 0.5;                // -, of the top wall while shearing
   std::uint64_t checkpoint_steps = 200000;
@@ -139,6 +140,8 @@ WallShearParams read_params(Config& c) {
   p.ramp_displacement = c.real("shear.ramp_displacement", 0.1 * d50, Bounds::non_negative(),
                                "m, u_x over which the box speeds up to its velocity");
   p.residual_from = c.real("shear.residual_from", 3e-3, Bounds::non_negative(), "m");
+  p.peak_window = c.real("shear.peak_window", 0.5 * d50, Bounds::non_negative(),
+                         "m of u_x over which φw is averaged to find φw,max (0: raw records)");
   if (p.residual_from >= p.displacement)
     c.fail("shear.residual_from", "must be smaller than shear.displacement (" + std::to_string(p.displacement) + " m)");
   p.servo_max_speed = c.real("shear.servo_max_speed", 0.2, Bounds::positive(), "m/s, top wall while shearing");
@@ -394,7 +397,7 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
 
     // The analysis reads the recorded series, so a resumed run and an uninterrupted
     // one derive their numbers from the same digits.
-    const WallShearResponse r = analyse_wall_shear(read_series_points(dir.file("series.csv")), p.residual_from);
+    const WallShearResponse r = analyse_wall_shear(read_series_points(dir.file("series.csv")), p.residual_from, p.peak_window);
     char hash[17];
     std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(world.state_hash()));
     const auto records = static_cast<double>(std::max<std::int64_t>(st.record_count, 1));
@@ -419,6 +422,8 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
           {"from_saved_specimen", st.from_saved_specimen}}},
         {"phi_w_max_deg", r.peak_friction * kRadToDeg},
         {"u_x_at_peak_mm", 1e3 * r.displacement_at_peak},
+        {"phi_w_max_window_mm", 1e3 * r.peak_window},
+        {"phi_w_max_raw_deg", r.raw_peak_friction * kRadToDeg},
         {"phi_w_res_deg", r.residual_friction * kRadToDeg},
         {"phi_w_res_range_deg", {r.residual_min * kRadToDeg, r.residual_max * kRadToDeg}},
         {"residual_from_mm", 1e3 * r.residual_from},

@@ -1,0 +1,58 @@
+// `sandwall sweep`: variants run as separate processes and land in one table with a
+// row each; a bad variant is refused before anything runs.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "test_support.hpp"
+
+using sandwall::testing::read_all;
+using sandwall::testing::temp_path;
+
+namespace {
+
+int run(const std::string& args) {
+  const std::string cmd = std::string(SANDWALL_BINARY) + " " + args + " > /dev/null 2>&1";
+  const int raw = std::system(cmd.c_str());
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
+const std::string kTiny = std::string(SANDWALL_SOURCE_DIR) +
+                          "/examples/quick/wall_shear_Rn1.toml --set box.length_d50=16 --set box.height_d50=10 "
+                          "--set box.width_d50=5 --set shear.inertial_number=2e-3 --set shear.displacement=0.2e-3 "
+                          "--set shear.residual_from=0.1e-3";
+
+}  // namespace
+
+TEST(Sweep, TwoValuesGiveATableWithBothRows) {
+  const std::string dir = temp_path("sweep_two");
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(run("sweep " + kTiny + " --vary wall.roughness=1.0,0.5 --output " + dir + " --quiet"), 0);
+  std::stringstream csv(read_all(dir + "/table.csv"));
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(csv, line);) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[0].rfind("wall.roughness,e0,phi_w_max_deg,", 0), 0u) << lines[0];
+  EXPECT_EQ(lines[1].rfind("1.0,", 0), 0u) << lines[1];
+  EXPECT_EQ(lines[2].rfind("0.5,", 0), 0u) << lines[2];
+  for (int k : {1, 2}) EXPECT_NE(lines[k].find(",ok"), std::string::npos) << lines[k];
+  // Each row is its run's summary.
+  const auto s = nlohmann::json::parse(read_all(dir + "/roughness=0.5/summary.json"));
+  EXPECT_DOUBLE_EQ(s["roughness_Rn"].get<double>(), 0.5);
+  EXPECT_NE(read_all(dir + "/table.md").find("| 0.5 "), std::string::npos);
+  // Run again: both variants are finished with the same configuration, so nothing reruns.
+  const auto before = std::filesystem::last_write_time(dir + "/roughness=1.0/summary.json");
+  ASSERT_EQ(run("sweep " + kTiny + " --vary wall.roughness=1.0,0.5 --output " + dir + " --quiet"), 0);
+  EXPECT_EQ(std::filesystem::last_write_time(dir + "/roughness=1.0/summary.json"), before);
+}
+
+TEST(Sweep, AnInvalidVariantIsRefusedBeforeAnythingRuns) {
+  const std::string dir = temp_path("sweep_bad");
+  std::filesystem::remove_all(dir);
+  EXPECT_EQ(run("sweep " + kTiny + " --vary wall.roughness=1.0,-2 --output " + dir), 2);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/roughness=1.0/series.csv"));
+  EXPECT_EQ(run("sweep " + kTiny + " --vary wall.roughness --output " + dir), 2);
+}

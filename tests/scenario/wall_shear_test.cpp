@@ -1,0 +1,136 @@
+// Small but real runs of the direct wall shear test: a 24 × 12 × 5 d50 box (~1,300
+// grains), densest specimen (μ_c = 0°), σn = 100 kPa, sheared at I = 2e-3 to
+// u_x = 2.5 mm. Fast rather than quasi-static; the bounds below leave room for that
+// and are stated with what was measured when they were set.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "sandwall/core/error.hpp"
+#include "sandwall/io/config.hpp"
+#include "sandwall/scenarios/scenario.hpp"
+#include "test_support.hpp"
+
+using namespace sandwall;
+using sandwall::testing::read_all;
+using sandwall::testing::temp_path;
+
+namespace {
+
+Config small_box(const std::string& dir, const std::vector<std::string>& extra) {
+  Config c = Config::from_file(std::string(SANDWALL_SOURCE_DIR) + "/examples/quick/wall_shear_Rn1.toml");
+  for (const char* s : {"box.length_d50=24", "box.height_d50=12", "box.width_d50=5", "shear.inertial_number=2e-3",
+                        "shear.displacement=2.5e-3", "shear.residual_from=1.5e-3", "shear.record_displacement=2e-5",
+                        "run.threads=2"})
+    c.set(s);
+  c.set("run.output=\"" + dir + "\"");
+  for (const auto& e : extra) c.set(e);
+  return c;
+}
+
+struct ShearRun {
+  nlohmann::json summary;
+  std::vector<std::map<std::string, double>> series;
+};
+
+ShearRun run_small(const std::string& name, const std::vector<std::string>& extra) {
+  const std::string dir = temp_path(name);
+  std::filesystem::remove_all(dir);
+  Config c = small_box(dir, extra);
+  run_scenario(c, false, false, false);
+  ShearRun r;
+  r.summary = nlohmann::json::parse(read_all(dir + "/summary.json"));
+  std::ifstream in(dir + "/series.csv");
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> head;
+  std::stringstream hs(line);
+  for (std::string cell; std::getline(hs, cell, ',');) head.push_back(cell);
+  while (std::getline(in, line)) {
+    std::stringstream cells(line);
+    std::map<std::string, double> row;
+    std::size_t k = 0;
+    for (std::string cell; std::getline(cells, cell, ','); ++k) row[head.at(k)] = std::stod(cell);
+    r.series.push_back(row);
+  }
+  return r;
+}
+
+const ShearRun& rough() {
+  static const ShearRun r = run_small("wall_shear_rough", {"wall.roughness=1.0"});
+  return r;
+}
+const ShearRun& flat() {
+  static const ShearRun r = run_small("wall_shear_flat", {"wall.roughness=0.01"});
+  return r;
+}
+
+}  // namespace
+
+// σn is held by the top-wall servo: on average within 3 % and never beyond 10 %
+// (measured 1.2 % and 6.7 % on the rough wall: a box 24 grains long sheds its load in
+// bursts, and each burst leaves the servo a few hundred steps behind).
+TEST(WallShear, NormalStressHeldWithinTheBand) {
+  for (const ShearRun* r : {&rough(), &flat()}) {
+    EXPECT_LT(r->summary["sigma_n_mean_relative_error"].get<double>(), 0.03);
+    EXPECT_LT(r->summary["sigma_n_max_relative_error"].get<double>(), 0.10);
+    for (const auto& row : r->series) EXPECT_NEAR(row.at("sigma_n_Pa") / 100e3, 1.0, 0.10) << "u_x " << row.at("u_x_m");
+  }
+}
+
+// A flat wall (R_n = 0.01) slides: φw is the wall friction angle μ_w = 18° (measured
+// residual 18.1°, peak 19.8° at the start) and the specimen neither dilates nor
+// contracts (measured 0.01 %).
+TEST(WallShear, FlatWallMobilizesTheWallFrictionAngle) {
+  const nlohmann::json& s = flat().summary;
+  EXPECT_NEAR(s["phi_w_res_deg"].get<double>(), 18.0, 2.0);
+  EXPECT_LT(s["phi_w_max_deg"].get<double>(), 22.0);
+  EXPECT_NEAR(s["eps_v_final_pct"].get<double>(), 0.0, 0.5);
+}
+
+// A rough wall (R_n = 1) shears the sand itself: a clearly higher peak (measured
+// 49.8°), softening to a residual at least 5° lower (measured 30°), and the dense
+// specimen dilates (measured +4 %).
+TEST(WallShear, RoughWallPeaksSoftensAndDilates) {
+  const nlohmann::json& s = rough().summary;
+  EXPECT_GT(s["phi_w_max_deg"].get<double>(), 40.0);
+  EXPECT_GT(s["phi_w_max_deg"].get<double>(), flat().summary["phi_w_max_deg"].get<double>() + 15.0);
+  EXPECT_LT(s["u_x_at_peak_mm"].get<double>(), 1.0);
+  EXPECT_GT(s["phi_w_max_deg"].get<double>() - s["phi_w_res_deg"].get<double>(), 5.0);
+  EXPECT_GT(s["eps_v_final_pct"].get<double>(), 1.0);
+}
+
+// Leaked grains are counted and gone: the sphere count falls by exactly the count.
+TEST(WallShear, LeakedGrainsAreCountedAndRemoved) {
+  for (const ShearRun* r : {&rough(), &flat()}) {
+    const auto& first = r->series.front();
+    const auto& last = r->series.back();
+    EXPECT_EQ(first.at("spheres") - last.at("spheres"), last.at("leaked"));
+    EXPECT_EQ(r->summary["leaked"].get<double>(), last.at("leaked"));
+    EXPECT_EQ(r->summary["spheres"].get<double>(), last.at("spheres"));
+    for (std::size_t k = 1; k < r->series.size(); ++k)
+      EXPECT_GE(r->series[k].at("leaked"), r->series[k - 1].at("leaked"));
+  }
+}
+
+// Configuration rules of the shear box, each naming its key.
+TEST(WallShear, ConfigurationRulesNameTheirKey) {
+  const auto rejects = [](const std::vector<std::string>& extra, const std::string& key) {
+    Config c = small_box(temp_path("wall_shear_check"), extra);
+    try {
+      run_scenario(c, true, false, false);
+      ADD_FAILURE() << "accepted: " << key;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  };
+  rejects({"box.width_d50=4"}, "box.width_d50");  // below 3 × (d_max + skin) for the periodic grid
+  rejects({"wall.groove_type=2"}, "wall.groove_type");  // with wall.roughness in the file
+  rejects({"shear.residual_from=3e-3"}, "shear.residual_from");
+  rejects({"shear.velocity=0.1"}, "shear.inertial_number");
+  rejects({"box.gap_dmax=-1"}, "box.gap_dmax");
+}
