@@ -28,9 +28,20 @@ const std::vector<std::string> kQuickTriaxial{kQuick, "--set", "grains.count=400
 // A wall shear run from a saved specimen of a 16 × 10 × 5 d50 box, 0.4 mm of shear.
 std::vector<std::string> wall_shear_from(const std::string& specimen) {
   return {std::string(SANDWALL_SOURCE_DIR) + "/examples/quick/wall_shear_Rn1.toml",
-          "--set", "box.length_d50=16", "--set", "box.height_d50=10", "--set", "box.width_d50=5",
-          "--set", "shear.inertial_number=2e-3", "--set", "shear.displacement=0.4e-3",
-          "--set", "shear.residual_from=0.2e-3", "--set", "specimen.load=\"" + specimen + "\""};
+          "--set",
+          "box.length_d50=16",
+          "--set",
+          "box.height_d50=10",
+          "--set",
+          "box.width_d50=5",
+          "--set",
+          "shear.inertial_number=2e-3",
+          "--set",
+          "shear.displacement=0.4e-3",
+          "--set",
+          "shear.residual_from=0.2e-3",
+          "--set",
+          "specimen.load=\"" + specimen + "\""};
 }
 
 // Starts `sandwall run` in the background (default: the quick triaxial test).

@@ -23,9 +23,9 @@ namespace {
 
 Config small_box(const std::string& dir, const std::vector<std::string>& extra) {
   Config c = Config::from_file(std::string(SANDWALL_SOURCE_DIR) + "/examples/quick/wall_shear_Rn1.toml");
-  for (const char* s : {"box.length_d50=24", "box.height_d50=12", "box.width_d50=5", "shear.inertial_number=2e-3",
-                        "shear.displacement=2.5e-3", "shear.residual_from=1.5e-3", "shear.record_displacement=2e-5",
-                        "run.threads=2"})
+  for (const char* s :
+       {"box.length_d50=24", "box.height_d50=12", "box.width_d50=5", "shear.inertial_number=2e-3",
+        "shear.displacement=2.5e-3", "shear.residual_from=1.5e-3", "shear.record_displacement=2e-5", "run.threads=2"})
     c.set(s);
   c.set("run.output=\"" + dir + "\"");
   for (const auto& e : extra) c.set(e);
@@ -128,7 +128,7 @@ TEST(WallShear, ConfigurationRulesNameTheirKey) {
       EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
     }
   };
-  rejects({"box.width_d50=4"}, "box.width_d50");  // below 3 × (d_max + skin) for the periodic grid
+  rejects({"box.width_d50=4"}, "box.width_d50");        // below 3 × (d_max + skin) for the periodic grid
   rejects({"wall.groove_type=2"}, "wall.groove_type");  // with wall.roughness in the file
   rejects({"shear.residual_from=3e-3"}, "shear.residual_from");
   rejects({"shear.velocity=0.1"}, "shear.inertial_number");

@@ -157,14 +157,15 @@ TEST(SawTooth, AreaBelowTheProfileMatchesTheMesh) {
                  (line[i + 1].second - line[i].second) * (x - line[i].first) / (line[i + 1].first - line[i].first);
       return 0.0;
     };
-    for (const auto& [x0, x1] : {std::pair{-1.3e-3, -1.3e-3 + 4 * p.spacing}, std::pair{0.0, 1.7e-3},
-                                 std::pair{0.123e-3, 2.9e-3}}) {
+    for (const auto& [x0, x1] :
+         {std::pair{-1.3e-3, -1.3e-3 + 4 * p.spacing}, std::pair{0.0, 1.7e-3}, std::pair{0.123e-3, 2.9e-3}}) {
       // Midpoint rule on a piecewise-linear function: exact to round-off once the
       // steps resolve every kink; 2e5 steps leave an error below 1e-6 of the area.
       const int steps = 200000;
       double area = 0.0;
       for (int k = 0; k < steps; ++k) area += y_at(x0 + (k + 0.5) * (x1 - x0) / steps) * (x1 - x0) / steps;
-      EXPECT_NEAR(p.area_below(x0, x1), area, 1e-6 * area + 1e-15) << "h_g " << p.height << " [" << x0 << ", " << x1 << "]";
+      EXPECT_NEAR(p.area_below(x0, x1), area, 1e-6 * area + 1e-15)
+          << "h_g " << p.height << " [" << x0 << ", " << x1 << "]";
     }
   }
   EXPECT_EQ(sized(SawToothProfile::from_roughness(0.0, kD50)).area_below(0.0, 1e-3), 0.0);

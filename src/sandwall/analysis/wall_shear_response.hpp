@@ -20,15 +20,15 @@ struct WallShearPoint {
 };
 
 struct WallShearResponse {
-  double peak_friction = 0.0;             // rad, φw,max (window-averaged)
-  double displacement_at_peak = 0.0;      // m
-  double raw_peak_friction = 0.0;         // rad, the largest single record
-  double peak_window = 0.0;               // m
-  double residual_friction = 0.0;         // rad, φw,res
+  double peak_friction = 0.0;                     // rad, φw,max (window-averaged)
+  double displacement_at_peak = 0.0;              // m
+  double raw_peak_friction = 0.0;                 // rad, the largest single record
+  double peak_window = 0.0;                       // m
+  double residual_friction = 0.0;                 // rad, φw,res
   double residual_min = 0.0, residual_max = 0.0;  // rad, range of φw over the residual window
   int residual_points = 0;
-  double residual_from = 0.0;             // m
-  double final_volumetric_strain = 0.0;   // -
+  double residual_from = 0.0;            // m
+  double final_volumetric_strain = 0.0;  // -
 };
 
 // An InputError when the series is empty or no record reaches residual_from.

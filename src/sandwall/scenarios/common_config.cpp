@@ -47,7 +47,8 @@ GrainSettings read_grains(Config& c, double default_d_min, double default_d_max,
   }
   // A default of 0: the count is optional (the container decides how many fill it).
   if (default_count > 0 || c.has("grains.count"))
-    g.count = static_cast<std::size_t>(c.integer("grains.count", std::max<std::int64_t>(default_count, 1), 1, 100'000'000));
+    g.count =
+        static_cast<std::size_t>(c.integer("grains.count", std::max<std::int64_t>(default_count, 1), 1, 100'000'000));
   return g;
 }
 

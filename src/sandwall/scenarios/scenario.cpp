@@ -20,7 +20,8 @@ std::string resume_scenario(const std::string& run_dir, bool progress, bool plot
   const std::string config_path = run_dir + "/config.effective.toml";
   if (!std::filesystem::exists(config_path))
     throw InputError(run_dir + ": not a run directory (no config.effective.toml)");
-  if (std::filesystem::exists(run_dir + "/summary.json") && !std::filesystem::exists(run_dir + "/checkpoint/driver.json"))
+  if (std::filesystem::exists(run_dir + "/summary.json") &&
+      !std::filesystem::exists(run_dir + "/checkpoint/driver.json"))
     throw InputError(run_dir + ": this run has finished (summary.json exists); nothing to resume");
   Config config = Config::from_file(config_path);
   config.set("run.output=\"" + run_dir + "\"");

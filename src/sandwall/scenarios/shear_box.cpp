@@ -45,16 +45,18 @@ ShearBox ShearBox::place(const ShearBoxGeometry& geometry, const GrainSettings& 
   const auto nx = static_cast<std::size_t>(std::floor(g.length / spacing));
   const auto nz = static_cast<std::size_t>(std::floor(g.width / spacing));
   if (nz < 1)
-    throw InputError(fmt::format("box.width_d50: the periodic width {:.4g} m is narrower than one grid cell "
-                                 "(1.05·d_max = {:.4g} m) of these grains",
-                                 g.width, spacing));
+    throw InputError(
+        fmt::format("box.width_d50: the periodic width {:.4g} m is narrower than one grid cell "
+                    "(1.05·d_max = {:.4g} m) of these grains",
+                    g.width, spacing));
   if (nx < 2)
-    throw InputError(fmt::format("box.length_d50: the box length {:.4g} m holds fewer than two grains "
-                                 "(grid spacing 1.05·d_max = {:.4g} m)",
-                                 g.length, spacing));
+    throw InputError(
+        fmt::format("box.length_d50: the box length {:.4g} m holds fewer than two grains "
+                    "(grid spacing 1.05·d_max = {:.4g} m)",
+                    g.length, spacing));
   if (g.height < 2.0 * d_max)
-    throw InputError(fmt::format("box.height_d50: the specimen height {:.4g} m is less than two grains (d_max = {:.4g} m)",
-                                 g.height, d_max));
+    throw InputError(fmt::format(
+        "box.height_d50: the specimen height {:.4g} m is less than two grains (d_max = {:.4g} m)", g.height, d_max));
 
   // The bottom wall: whole periods from before the box's start to beyond its end at
   // the final displacement, with margins for grains pushed past the side walls.

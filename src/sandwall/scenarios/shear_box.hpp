@@ -26,12 +26,12 @@ namespace sandwall {
 enum ShearBoxWall : std::size_t { bottom = 0, left, right, top };
 
 struct ShearBoxGeometry {
-  double length = 0.1;              // m, l (x)
-  double height = 0.02;             // m, h (y): the specimen height the grain count is drawn for
-  double width = 0.005;             // m, D (z, periodic)
-  double gap = 0.75e-3;             // m, side walls' lower edge above the groove peaks
-  double travel = 7e-3;             // m, shear displacement the bottom wall must cover
-  SawToothProfile bottom;           // height, spacing, inclination (length and placement are set here)
+  double length = 0.1;                     // m, l (x)
+  double height = 0.02;                    // m, h (y): the specimen height the grain count is drawn for
+  double width = 0.005;                    // m, D (z, periodic)
+  double gap = 0.75e-3;                    // m, side walls' lower edge above the groove peaks
+  double travel = 7e-3;                    // m, shear displacement the bottom wall must cover
+  SawToothProfile bottom;                  // height, spacing, inclination (length and placement are set here)
   double bottom_friction = degrees(18.0);  // rad, μ_w of the saw-tooth wall
   double box_friction = 0.0;               // rad, of the side and top walls (smooth)
   double estimated_void_ratio = 0.55;      // -, for the number of grains that fill l × h × D
@@ -50,9 +50,9 @@ class ShearBox {
   double solid_volume = 0.0;  // m³, of the grains still in the box
   std::size_t leaked = 0;     // grains removed since the last reset_leaked()
 
-  double shear_displacement() const;  // m, u_x of the box
-  double top() const;                 // m, y of the top wall
-  double left_edge() const;           // m, x of the left wall
+  double shear_displacement() const;                                // m, u_x of the box
+  double top() const;                                               // m, y of the top wall
+  double left_edge() const;                                         // m, x of the left wall
   double area() const { return geometry.length * geometry.width; }  // m², top wall
   // m³, bounded by the actual wall surfaces: side walls, top wall and the saw-tooth
   // profile between the side walls (SCENARIOS.md §1).

@@ -1,7 +1,7 @@
 #include "sandwall/scenarios/sweep.hpp"
 
-#include <fmt/core.h>
 #include <fcntl.h>
+#include <fmt/core.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -52,7 +52,8 @@ std::string read_text(const std::string& path) {
 // A value as a directory-name component: letters, digits, '.', '-', '+' kept.
 std::string name_part(const std::string& value) {
   std::string out;
-  for (char ch : value) out += (std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' || ch == '-' || ch == '+') ? ch : '_';
+  for (char ch : value)
+    out += (std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' || ch == '-' || ch == '+') ? ch : '_';
   return out;
 }
 
@@ -158,7 +159,8 @@ std::string run_sweep(const SweepOptions& o) {
 
   // Run: as many at once as there are cores (or --jobs), each with its share of them.
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const auto pending = static_cast<int>(std::count_if(variants.begin(), variants.end(), [](const Variant& v) { return !v.done; }));
+  const auto pending =
+      static_cast<int>(std::count_if(variants.begin(), variants.end(), [](const Variant& v) { return !v.done; }));
   const int jobs = std::max(1, std::min(o.jobs > 0 ? o.jobs : cores, std::max(pending, 1)));
   const int threads = std::max(1, cores / jobs);
   dir.log(fmt::format("sweep: {} variants ({} to run, {} finished before), {} at a time with {} thread(s) each",
@@ -173,7 +175,8 @@ std::string run_sweep(const SweepOptions& o) {
     Variant& v = variants[running.at(pid)];
     v.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     running.erase(pid);
-    dir.log(fmt::format("sweep: {} {} (see {}/log.txt)", v.name, v.status == 0 ? "finished" : fmt::format("failed with status {}", v.status), v.directory));
+    dir.log(fmt::format("sweep: {} {} (see {}/log.txt)", v.name,
+                        v.status == 0 ? "finished" : fmt::format("failed with status {}", v.status), v.directory));
   };
   while (next < variants.size() || !running.empty()) {
     if (next < variants.size() && static_cast<int>(running.size()) < jobs) {
@@ -227,10 +230,11 @@ std::string run_sweep(const SweepOptions& o) {
   dir.write_text("table.md", md);
   dir.write_json("sweep.json", {{"config", o.config_file}, {"scenario", scenario}, {"runs", runs}});
   if (scenario == "wall_shear") dir.log(run_plot_script("sweep.py", "'" + root + "'"));
-  dir.log(fmt::format("sweep: table in {}/table.md ({} of {} runs ok)", root, variants.size() - failed, variants.size()));
+  dir.log(
+      fmt::format("sweep: table in {}/table.md ({} of {} runs ok)", root, variants.size() - failed, variants.size()));
   if (failed > 0)
-    throw InputError(fmt::format("sweep: {} of {} runs failed; their log.txt and stdout.txt say why", failed,
-                                 variants.size()));
+    throw InputError(
+        fmt::format("sweep: {} of {} runs failed; their log.txt and stdout.txt say why", failed, variants.size()));
   return root;
 }
 

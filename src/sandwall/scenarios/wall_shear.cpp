@@ -38,18 +38,18 @@ struct WallShearParams {
   WorldSettings world;
   CompactionParams compaction;
   ShearBoxGeometry geometry;
-  std::string specimen_file;  // a saved specimen to start from (skips preparation)
-  double roughness = 1.0;     // -, R_n (when no groove type is given)
-  int groove_type = 0;        // 1–5 (Fig. 26), 0: the roughness series
-  double normal_stress = 100e3;           // Pa, σn
-  double velocity = 0.0;                  // m/s, of the box along +x
-  double displacement = 7e-3;             // m, final u_x
-  double record_displacement = 1e-5;      // m, between records
-  double ramp_displacement = 5e-5;        // m, u_x over which the box reaches its velocity
-  double residual_from = 3e-3;            // m, φw,res averaged over u_x ≥ this
-  double peak_window = 2.5e-4;            // m, φw,max from window means of this width
-  double servo_max_speed = 0.2;           // m/s, of the top wall while shearing
-  double servo_gain = 0.5;                // -, of the top wall while shearing
+  std::string specimen_file;          // a saved specimen to start from (skips preparation)
+  double roughness = 1.0;             // -, R_n (when no groove type is given)
+  int groove_type = 0;                // 1–5 (Fig. 26), 0: the roughness series
+  double normal_stress = 100e3;       // Pa, σn
+  double velocity = 0.0;              // m/s, of the box along +x
+  double displacement = 7e-3;         // m, final u_x
+  double record_displacement = 1e-5;  // m, between records
+  double ramp_displacement = 5e-5;    // m, u_x over which the box reaches its velocity
+  double residual_from = 3e-3;        // m, φw,res averaged over u_x ≥ this
+  double peak_window = 2.5e-4;        // m, φw,max from window means of this width
+  double servo_max_speed = 0.2;       // m/s, of the top wall while shearing
+  double servo_gain = 0.5;            // -, of the top wall while shearing
   std::uint64_t checkpoint_steps = 200000;
   double checkpoint_minutes = 10.0;
 };
@@ -231,8 +231,7 @@ std::vector<WallShearPoint> read_series_points(const std::string& path) {
 }
 
 // Everything after the configuration is read: prepare (or load), shear, summarise.
-std::string execute(const WallShearParams& p, const RunDirectory& dir, const WallShearOptions& options,
-                    bool resume) {
+std::string execute(const WallShearParams& p, const RunDirectory& dir, const WallShearOptions& options, bool resume) {
   install_interrupt_handlers();
   Progress progress(options.progress, p.run.progress_interval);
   const auto report = [&](const std::string& stage, const std::string& text) {
@@ -263,7 +262,8 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
         // The state holds the walls' surfaces as they were; this run's configuration
         // decides them (e.g. a specimen reused with another wall friction).
         const ShearBox fresh = make();
-        for (std::size_t w = 0; w < fresh.world.walls.size(); ++w) box.world.walls[w].surface = fresh.world.walls[w].surface;
+        for (std::size_t w = 0; w < fresh.world.walls.size(); ++w)
+          box.world.walls[w].surface = fresh.world.walls[w].surface;
         box.world.update_materials();
         std::ifstream in(saved + ".json");
         if (!in) throw InputError(saved + ".json: missing (the specimen's solid volume and leak count)");
@@ -276,11 +276,11 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
         st.from_saved_specimen = true;
         dir.log("loaded specimen " + saved);
       } else {
-        dir.log(fmt::format("preparing the specimen ({}, d = {:.3g}–{:.3g} m) in a box {:.4g} × {:.4g} × {:.4g} m "
-                            "at σn = {:.0f} kPa",
-                            p.grains.distribution.describe(), p.grains.distribution.d_min(),
-                            p.grains.distribution.d_max(), p.geometry.length, p.geometry.height, p.geometry.width,
-                            p.normal_stress / 1e3));
+        dir.log(
+            fmt::format("preparing the specimen ({}, d = {:.3g}–{:.3g} m) in a box {:.4g} × {:.4g} × {:.4g} m "
+                        "at σn = {:.0f} kPa",
+                        p.grains.distribution.describe(), p.grains.distribution.d_min(), p.grains.distribution.d_max(),
+                        p.geometry.length, p.geometry.height, p.geometry.width, p.normal_stress / 1e3));
         st.compaction = search_compaction_friction(
             p.compaction,
             [&](double friction_deg) {
@@ -314,10 +314,11 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
     }
     World& world = box.world;
     const double d50 = p.grains.distribution.nominal_d50();
-    dir.log(fmt::format("specimen: {} grains, e0 = {:.4f}, h0 = {:.3f} mm, R_n = {:.2f} (h_g = {:.3g} m, s_g = {:.3g} m, "
-                        "α_g = {:.1f}°), {} grains left the box during preparation",
-                        world.particles.size(), st.e0, 1e3 * st.h0, p.roughness, p.geometry.bottom.height,
-                        p.geometry.bottom.spacing, p.geometry.bottom.inclination * kRadToDeg, st.leaked_preparation));
+    dir.log(
+        fmt::format("specimen: {} grains, e0 = {:.4f}, h0 = {:.3f} mm, R_n = {:.2f} (h_g = {:.3g} m, s_g = {:.3g} m, "
+                    "α_g = {:.1f}°), {} grains left the box during preparation",
+                    world.particles.size(), st.e0, 1e3 * st.h0, p.roughness, p.geometry.bottom.height,
+                    p.geometry.bottom.spacing, p.geometry.bottom.inclination * kRadToDeg, st.leaked_preparation));
 
     // --- shear -----------------------------------------------------------------------
     world.controllers.clear();
@@ -349,20 +350,22 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
         if (world.step_count() > st.step0) {
           const double error = std::abs(sigma_n / p.normal_stress - 1.0);
           if (error > kServoWarning && st.max_sigma_n_error <= kServoWarning)
-            dir.log(fmt::format("warning: the top wall servo is {:.1f} % off σn at u_x = {:.3f} mm; lower the shear "
-                                "rate (shear.inertial_number) or raise shear.servo_max_speed",
-                                100.0 * error, 1e3 * u));
+            dir.log(
+                fmt::format("warning: the top wall servo is {:.1f} % off σn at u_x = {:.3f} mm; lower the shear "
+                            "rate (shear.inertial_number) or raise shear.servo_max_speed",
+                            100.0 * error, 1e3 * u));
           st.max_sigma_n_error = std::max(st.max_sigma_n_error, error);
           st.sigma_n_error_sum += error;
           st.inertial_sum += inertial;
           ++st.record_count;
         }
         const double phi = std::atan2(t, n) * kRadToDeg;
-        series->row(fmt::format(
-            "{},{:.9e},{:.9e},{:.9e},{:.9e},{:.6f},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.6f},{},{:.6e},{:.6e},{:.9e},{:.9e},{}",
-            world.step_count(), world.time(), u, n, t, phi, sigma_n, t / area, ev, h, box.void_ratio(),
-            coordination_number(world), st.leaked_shear, inertial, unbalanced_force_ratio(world),
-            world.walls[bottom].force.x, -world.walls[bottom].force.y, world.particles.size()));
+        series->row(
+            fmt::format("{},{:.9e},{:.9e},{:.9e},{:.9e},{:.6f},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.6f},{},{:.6e},{:."
+                        "6e},{:.9e},{:.9e},{}",
+                        world.step_count(), world.time(), u, n, t, phi, sigma_n, t / area, ev, h, box.void_ratio(),
+                        coordination_number(world), st.leaked_shear, inertial, unbalanced_force_ratio(world),
+                        world.walls[bottom].force.x, -world.walls[bottom].force.y, world.particles.size()));
         while (st.next_record <= u) st.next_record += p.record_displacement;
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         const double steps_per_s = static_cast<double>(world.step_count() - resumed_at) / std::max(elapsed, 1e-9);
@@ -387,9 +390,10 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
         write_checkpoint(dir, world, driver, series->bytes());
         last_checkpoint = now;
         if (interrupt_signal() != 0)
-          throw Interrupted(fmt::format("interrupted at step {} (u_x = {:.3f} mm); checkpoint written — continue "
-                                        "with `sandwall resume {}`",
-                                        world.step_count(), 1e3 * box.shear_displacement(), dir.path()));
+          throw Interrupted(
+              fmt::format("interrupted at step {} (u_x = {:.3f} mm); checkpoint written — continue "
+                          "with `sandwall resume {}`",
+                          world.step_count(), 1e3 * box.shear_displacement(), dir.path()));
       }
     }
     progress.end_line();
@@ -397,7 +401,8 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
 
     // The analysis reads the recorded series, so a resumed run and an uninterrupted
     // one derive their numbers from the same digits.
-    const WallShearResponse r = analyse_wall_shear(read_series_points(dir.file("series.csv")), p.residual_from, p.peak_window);
+    const WallShearResponse r =
+        analyse_wall_shear(read_series_points(dir.file("series.csv")), p.residual_from, p.peak_window);
     char hash[17];
     std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(world.state_hash()));
     const auto records = static_cast<double>(std::max<std::int64_t>(st.record_count, 1));
@@ -443,10 +448,11 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
     dir.write_json("summary.json", summary);
     std::filesystem::remove_all(dir.file("checkpoint"));  // finished: nothing left to resume
     if (options.plots) dir.log(run_plot_script("wall_shear.py", "'" + dir.path() + "'"));
-    dir.log(fmt::format("φw,max = {:.1f}° at u_x = {:.2f} mm, φw,res = {:.1f}° (u_x ≥ {:.1f} mm), εv = {:+.2f} %, "
-                        "{} grains leaked; results in {}/",
-                        r.peak_friction * kRadToDeg, 1e3 * r.displacement_at_peak, r.residual_friction * kRadToDeg,
-                        1e3 * r.residual_from, 100.0 * r.final_volumetric_strain, st.leaked_shear, dir.path()));
+    dir.log(
+        fmt::format("φw,max = {:.1f}° at u_x = {:.2f} mm, φw,res = {:.1f}° (u_x ≥ {:.1f} mm), εv = {:+.2f} %, "
+                    "{} grains leaked; results in {}/",
+                    r.peak_friction * kRadToDeg, 1e3 * r.displacement_at_peak, r.residual_friction * kRadToDeg,
+                    1e3 * r.residual_from, 100.0 * r.final_volumetric_strain, st.leaked_shear, dir.path()));
   } catch (const NumericalError& e) {
     if (box.world.particles.size() > 0) box.world.save_state(dir.file("failure.state"));
     dir.log(std::string("numerical failure: ") + e.what());
