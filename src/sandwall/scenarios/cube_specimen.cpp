@@ -33,7 +33,8 @@ CubeSpecimen CubeSpecimen::place(const GrainSettings& grains, const MaterialSett
     s.solid_volume += 4.0 / 3.0 * std::numbers::pi * r * r * r;
   }
   // The top layer may be partly filled: close the box over the grains only.
-  const double height_z = static_cast<double>((n + per_side * per_side - 1) / (per_side * per_side)) * spacing;
+  const std::size_t layers = (n + per_side * per_side - 1) / (per_side * per_side);  // ceil
+  const double height_z = static_cast<double>(layers) * spacing;
   const WallSurface smooth{0.0, false, 2.0, false};  // rigid smooth walls (paper §3)
   w.add_wall(make_plane_wall("x-", {0, 0, 0}, {1, 0, 0}, smooth));
   w.add_wall(make_plane_wall("x+", {side, 0, 0}, {-1, 0, 0}, smooth));

@@ -88,6 +88,7 @@ pid_t spawn_run(const std::string& exe, const SweepOptions& o, const Variant& v,
   for (const auto& s : o.overrides) args.insert(args.end(), {"--set", s});
   for (const auto& s : v.assignments) args.insert(args.end(), {"--set", s});
   std::vector<char*> argv;
+  argv.reserve(args.size() + 1);
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   posix_spawn_file_actions_t actions;
@@ -99,6 +100,7 @@ pid_t spawn_run(const std::string& exe, const SweepOptions& o, const Variant& v,
   for (char** e = environ; *e != nullptr; ++e)
     if (std::string(*e).rfind("OMP_NUM_THREADS=", 0) != 0) env.emplace_back(*e);
   std::vector<char*> envp;
+  envp.reserve(env.size() + 1);
   for (auto& e : env) envp.push_back(e.data());
   envp.push_back(nullptr);
   pid_t pid = 0;
@@ -134,7 +136,7 @@ std::string run_sweep(const SweepOptions& o) {
   if (o.axes.empty()) throw InputError("sweep: give at least one --vary key=v1,v2,...");
   std::vector<Variant> variants = expand(o.axes);
   const std::string stem = std::filesystem::path(o.config_file).stem().string();
-  const std::string root = o.output.empty() ? "runs/sweep-" + stem : o.output;
+  std::string root = o.output.empty() ? "runs/sweep-" + stem : o.output;
   RunDirectory dir(root);
 
   // Validate every variant before anything runs.
