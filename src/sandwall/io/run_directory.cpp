@@ -14,8 +14,8 @@ RunDirectory::RunDirectory(std::string path) : path_(std::move(path)) {
     throw InputError(path_ + ": cannot create the run directory (" + ec.message() + ")");
 }
 
-void RunDirectory::write_text(const std::string& name, const std::string& text) const {
-  const std::string target = file(name), tmp = target + ".tmp";
+void write_file_atomically(const std::string& target, const std::string& text) {
+  const std::string tmp = target + ".tmp";
   {
     std::ofstream out(tmp, std::ios::trunc);
     out << text;
@@ -28,6 +28,10 @@ void RunDirectory::write_text(const std::string& name, const std::string& text) 
   std::error_code ec;
   std::filesystem::rename(tmp, target, ec);
   if (ec) throw InputError(target + ": cannot rename into place (" + ec.message() + ")");
+}
+
+void RunDirectory::write_text(const std::string& name, const std::string& text) const {
+  write_file_atomically(file(name), text);
 }
 
 void RunDirectory::write_json(const std::string& name, const nlohmann::json& value) const {

@@ -9,6 +9,10 @@
 
 namespace sandwall {
 
+// Writes `text` to a temporary file next to `path`, then renames it into place; an
+// InputError naming the file when the disk is full or the place not writable.
+void write_file_atomically(const std::string& path, const std::string& text);
+
 class RunDirectory {
  public:
   // Creates `path` (and parents); an InputError if that is impossible.

@@ -19,6 +19,7 @@
 #include "sandwall/io/progress.hpp"
 #include "sandwall/io/run_directory.hpp"
 #include "sandwall/scenarios/common_config.hpp"
+#include "sandwall/scenarios/run_outputs.hpp"
 #include "sandwall/scenarios/shear_box.hpp"
 
 namespace sandwall {
@@ -50,6 +51,7 @@ struct WallShearParams {
   double peak_window = 2.5e-4;        // m, φw,max from window means of this width
   double servo_max_speed = 0.2;       // m/s, of the top wall while shearing
   double servo_gain = 0.5;            // -, of the top wall while shearing
+  RunOutputSettings outputs;
   std::uint64_t checkpoint_steps = 200000;
   double checkpoint_minutes = 10.0;
 };
@@ -149,6 +151,12 @@ WallShearParams read_params(Config& c) {
   // stiffness, an upper bound of the specimen's: no overshoot, and the lag behind a
   // dilating specimen is v_h·ΣK·dt/g, so a higher gain than compaction's holds σn closer.
   p.servo_gain = c.real("shear.servo_gain", 0.5, Bounds{0.0, 1.0, true, false}, "-, top wall while shearing");
+  RunOutputSettings& o = p.outputs;
+  o.snapshot_peak = c.boolean("output.snapshot_peak", true);
+  o.snapshot_end = c.boolean("output.snapshot_end", true);
+  o.snapshot_displacements = c.reals("output.snapshots", {}, Bounds::non_negative(), "m of u_x");
+  o.peak_window = p.peak_window;
+  o.vtk_interval = c.real("output.vtk_interval", 1e-3, Bounds::non_negative(), "m of u_x; 0: no ParaView output");
   p.checkpoint_steps = static_cast<std::uint64_t>(c.integer("checkpoint.every_steps", 200'000, 1, 1'000'000'000'000));
   p.checkpoint_minutes = c.real("checkpoint.every_minutes", 10.0, Bounds::positive(), "minutes of wall time");
   c.reject_unknown();
@@ -334,6 +342,8 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
       for (std::size_t wall : {left, right, top}) w.walls[wall].velocity.x = ramp * v;
     });
 
+    RunOutputs outputs(dir, p.outputs);
+    if (checkpoint) outputs.from_json(checkpoint->at("outputs"));
     const double area = box.area();
     const auto start = std::chrono::steady_clock::now();
     auto last_checkpoint = start;
@@ -366,6 +376,7 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
                         world.step_count(), world.time(), u, n, t, phi, sigma_n, t / area, ev, h, box.void_ratio(),
                         coordination_number(world), st.leaked_shear, inertial, unbalanced_force_ratio(world),
                         world.walls[bottom].force.x, -world.walls[bottom].force.y, world.particles.size()));
+        outputs.record(world, u, phi / kRadToDeg, u >= p.displacement);
         while (st.next_record <= u) st.next_record += p.record_displacement;
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         const double steps_per_s = static_cast<double>(world.step_count() - resumed_at) / std::max(elapsed, 1e-9);
@@ -387,6 +398,7 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
         nlohmann::json driver = to_json(st);
         driver["stage"] = "shear";
         driver["solid_volume"] = box.solid_volume;
+        driver["outputs"] = outputs.to_json();
         write_checkpoint(dir, world, driver, series->bytes());
         last_checkpoint = now;
         if (interrupt_signal() != 0)
@@ -475,6 +487,8 @@ std::string run_wall_shear(Config& config, bool check_only, const WallShearOptio
   std::filesystem::remove(dir.file("log.txt"));
   std::filesystem::remove_all(dir.file("checkpoint"));
   std::filesystem::remove(dir.file("summary.json"));
+  std::filesystem::remove_all(dir.file("snapshots"));
+  std::filesystem::remove_all(dir.file("vtk"));
   WallShearOptions fresh = options;
   fresh.reuse_specimen = false;
   return execute(p, dir, fresh, false);

@@ -1,0 +1,73 @@
+// ParaView output of a wall shear run loads in VTK's own reader (Debian python3-vtk9)
+// with the expected number of points, cells and arrays; snapshots are written at the
+// peak and the end.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "test_support.hpp"
+
+using sandwall::testing::read_all;
+using sandwall::testing::temp_path;
+
+namespace {
+
+std::string capture(const std::string& cmd) {
+  std::string out;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return out;
+  char buf[4096];
+  while (fgets(buf, sizeof buf, pipe)) out += buf;
+  pclose(pipe);
+  return out;
+}
+
+}  // namespace
+
+TEST(VtkOutput, FramesLoadInVtkWithTheirArrays) {
+  const std::string dir = temp_path("vtk_run");
+  std::filesystem::remove_all(dir);
+  const std::string cmd = std::string(SANDWALL_BINARY) + " run " + SANDWALL_SOURCE_DIR +
+                          "/examples/quick/wall_shear_Rn1.toml --set box.length_d50=16 --set box.height_d50=10 "
+                          "--set box.width_d50=5 --set shear.inertial_number=2e-3 --set shear.displacement=0.2e-3 "
+                          "--set shear.residual_from=0.1e-3 --set output.vtk_interval=0.1e-3 "
+                          "--set output.snapshots=[0.15e-3] --threads 2 --quiet --output " +
+                          dir + " > /dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const auto summary = nlohmann::json::parse(read_all(dir + "/summary.json"));
+
+  const std::string out = capture("/usr/bin/python3 " + std::string(SANDWALL_SOURCE_DIR) + "/tests/data/check_vtk.py " +
+                                  dir + "/vtk 2>&1");
+  std::map<std::string, std::vector<std::string>> rows;
+  std::stringstream lines(out);
+  for (std::string line; std::getline(lines, line);) {
+    std::stringstream cells(line);
+    std::vector<std::string> v;
+    for (std::string c; cells >> c;) v.push_back(c);
+    if (v.size() == 5) rows[v[0]] = v;
+  }
+  ASSERT_EQ(rows.size(), 3u) << "VTK reader output:\n" << out;
+  // Frames at u_x = 0, 0.1 and 0.2 mm (the last record).
+  for (const auto& [series, v] : rows) EXPECT_EQ(v[1], "3") << series;
+  const std::string spheres = std::to_string(summary["spheres"].get<int>());
+  EXPECT_EQ(rows["spheres"][2], spheres);
+  EXPECT_EQ(rows["spheres"][3], spheres);  // one vertex cell per sphere
+  EXPECT_EQ(rows["spheres"][4],
+            "angular_velocity_rad_per_s,coordination,displacement_m,id,radius_m,rotation_rad,velocity_m_per_s");
+  EXPECT_GT(std::stoi(rows["contacts"][3]), std::stoi(spheres));  // a dense packing: more contacts than grains
+  EXPECT_EQ(std::stoi(rows["contacts"][2]), 2 * std::stoi(rows["contacts"][3]));  // two points per line
+  EXPECT_EQ(rows["contacts"][4], "force_N,normal_force_N,tangential_force_N");
+  EXPECT_EQ(rows["walls"][4], "contact_count,wall,wall_force_N");
+
+  const auto index = nlohmann::json::parse(read_all(dir + "/snapshots/index.json"));
+  for (const char* label : {"peak", "end", "u_0.150mm"}) {
+    ASSERT_TRUE(index.contains(label)) << label;
+    EXPECT_TRUE(std::filesystem::exists(dir + "/snapshots/" + index[label]["file"].get<std::string>()));
+  }
+  EXPECT_NEAR(index["end"]["u_x_m"].get<double>(), 0.2e-3, 1e-6);
+}
