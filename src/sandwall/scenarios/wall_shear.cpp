@@ -241,6 +241,7 @@ std::vector<WallShearPoint> read_series_points(const std::string& path) {
 // Everything after the configuration is read: prepare (or load), shear, summarise.
 std::string execute(const WallShearParams& p, const RunDirectory& dir, const WallShearOptions& options, bool resume) {
   install_interrupt_handlers();
+  const auto process_start = std::chrono::steady_clock::now();
   Progress progress(options.progress, p.run.progress_interval);
   const auto report = [&](const std::string& stage, const std::string& text) {
     if (interrupt_signal() != 0) throw Interrupted("interrupted during " + stage);
@@ -456,6 +457,13 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
         {"shear_steps", world.step_count() - st.step0},
         {"final_displacement_mm", 1e3 * p.displacement},
         {"state_hash", hash},
+        // Wall-clock time spent by this process (a resumed run counts from its resume).
+        {"wall_clock_s",
+         {{"preparation", std::chrono::duration<double>(start - process_start).count()},
+          {"shear", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}}},
+        {"particle_steps_per_s", static_cast<double>(world.step_count() - resumed_at) *
+                                     static_cast<double>(world.particles.size()) /
+                                     std::max(1e-9, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count())},
     };
     dir.write_json("summary.json", summary);
     std::filesystem::remove_all(dir.file("checkpoint"));  // finished: nothing left to resume

@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Every wall shear experiment of the seed paper at its size (100 × 20 × 5 mm, ~80,000
+# grains, I = 1e-4): Table 2 / Fig. 8 (R_n series), the loose specimen (Fig. 7B), the
+# pressure series (Fig. 9) and the groove types (Figs. 26–27). Each run takes many
+# hours on a small machine (docs/validation.md §3 gives the measured cost); a sweep
+# runs as many at once as there are cores, and running this script again continues
+# where it stopped (finished variants are kept, unfinished ones restart; a single
+# interrupted run continues with `sandwall resume RUN_DIR`).
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+sandwall=${SANDWALL:-build/release/sandwall}
+$sandwall sweep examples/paper/wall_shear_dense.toml --vary wall.roughness=2.0,1.0,0.75,0.5,0.25,0.1,0.01 \
+  --output runs/paper/table2
+$sandwall run examples/paper/wall_shear_loose.toml --output runs/paper/loose
+$sandwall sweep examples/paper/wall_shear_dense.toml --vary shear.normal_stress=50e3,200e3,500e3 \
+  --output runs/paper/normal_stress
+$sandwall sweep examples/paper/wall_shear_groove_type.toml --vary wall.groove_type=2,3,4,5 \
+  --output runs/paper/groove_types
