@@ -41,8 +41,8 @@ TEST(VtkOutput, FramesLoadInVtkWithTheirArrays) {
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   const auto summary = nlohmann::json::parse(read_all(dir + "/summary.json"));
 
-  const std::string out = capture("/usr/bin/python3 " + std::string(SANDWALL_SOURCE_DIR) + "/tests/data/check_vtk.py " +
-                                  dir + "/vtk 2>&1");
+  const std::string out =
+      capture("/usr/bin/python3 " + std::string(SANDWALL_SOURCE_DIR) + "/tests/data/check_vtk.py " + dir + "/vtk 2>&1");
   std::map<std::string, std::vector<std::string>> rows;
   std::stringstream lines(out);
   for (std::string line; std::getline(lines, line);) {

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "sandwall/core/error.hpp"
 
@@ -28,6 +29,12 @@ void write_file_atomically(const std::string& target, const std::string& text) {
   std::error_code ec;
   std::filesystem::rename(tmp, target, ec);
   if (ec) throw InputError(target + ": cannot rename into place (" + ec.message() + ")");
+}
+
+void RunDirectory::start_fresh(const std::string& effective_config) const {
+  write_text("config.effective.toml", effective_config);
+  for (const char* old : {"log.txt", "summary.json", "checkpoint", "snapshots", "vtk"})
+    std::filesystem::remove_all(file(old));
 }
 
 void RunDirectory::write_text(const std::string& name, const std::string& text) const {
@@ -72,6 +79,21 @@ CsvSeries::~CsvSeries() {
 void CsvSeries::row(const std::string& line) {
   if (std::fputs(line.c_str(), file_) < 0 || std::fputc('\n', file_) == EOF || std::fflush(file_) != 0)
     throw InputError(path_ + ": writing failed (disk full?)");
+}
+
+std::vector<std::vector<double>> read_csv_rows(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot be read");
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    std::stringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) v.push_back(std::stod(cell));
+    rows.push_back(std::move(v));
+  }
+  return rows;
 }
 
 }  // namespace sandwall

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 namespace sandwall {
 
@@ -20,6 +21,10 @@ class RunDirectory {
 
   const std::string& path() const { return path_; }
   std::string file(const std::string& name) const { return path_ + "/" + name; }
+
+  // A new run in this directory: writes its effective configuration and removes what
+  // an earlier run left (log, checkpoint, summary, snapshots, ParaView frames).
+  void start_fresh(const std::string& effective_config) const;
 
   void write_text(const std::string& name, const std::string& text) const;
   void write_json(const std::string& name, const nlohmann::json& value) const;
@@ -51,5 +56,10 @@ class CsvSeries {
   std::FILE* file_ = nullptr;
   std::string path_;
 };
+
+// The rows of a CSV series as numbers (the header line skipped): what the analysis
+// of a finished run reads back, so that a resumed run and an uninterrupted one
+// derive their results from the same digits.
+std::vector<std::vector<double>> read_csv_rows(const std::string& path);
 
 }  // namespace sandwall

@@ -20,9 +20,10 @@ void add(std::string& s, double v) { s += fmt::format("{:.9g} ", v); }
 void add(std::string& s, const Vec3& v) { s += fmt::format("{:.9g} {:.9g} {:.9g} ", v.x, v.y, v.z); }
 
 std::string data_array(const Array& a, const char* type = "Float64") {
-  return fmt::format("        <DataArray type=\"{}\" Name=\"{}\" NumberOfComponents=\"{}\" format=\"ascii\">\n{}\n"
-                     "        </DataArray>\n",
-                     type, a.name, a.components, a.values);
+  return fmt::format(
+      "        <DataArray type=\"{}\" Name=\"{}\" NumberOfComponents=\"{}\" format=\"ascii\">\n{}\n"
+      "        </DataArray>\n",
+      type, a.name, a.components, a.values);
 }
 
 // An unstructured grid of `points` with cells given by their connectivity, offsets
@@ -30,9 +31,10 @@ std::string data_array(const Array& a, const char* type = "Float64") {
 std::string unstructured_grid(const std::string& points, std::size_t point_count, const std::string& connectivity,
                               const std::string& offsets, const std::string& types, std::size_t cell_count,
                               const std::vector<Array>& point_data, const std::vector<Array>& cell_data) {
-  std::string s = "<?xml version=\"1.0\"?>\n"
-                  "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
-                  "header_type=\"UInt64\">\n  <UnstructuredGrid>\n";
+  std::string s =
+      "<?xml version=\"1.0\"?>\n"
+      "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
+      "header_type=\"UInt64\">\n  <UnstructuredGrid>\n";
   s += fmt::format("    <Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n", point_count, cell_count);
   s += "      <PointData>\n";
   for (const Array& a : point_data) s += data_array(a);
@@ -106,8 +108,8 @@ void write_contacts_vtu(const World& world, const std::string& path) {
     add(tangential.values, norm(f - fn * n));
     add(force.values, f);
   }
-  write_file_atomically(path, unstructured_grid(points, 2 * lines, conn, offsets, types, lines, {},
-                                                {normal, tangential, force}));
+  write_file_atomically(
+      path, unstructured_grid(points, 2 * lines, conn, offsets, types, lines, {}, {normal, tangential, force}));
 }
 
 void write_walls_vtu(const World& world, const std::string& path) {
@@ -149,8 +151,8 @@ void write_walls_vtu(const World& world, const std::string& path) {
     triangle(p0, p1, p2, w);
     triangle(p0, p2, p3, w);
   }
-  write_file_atomically(path, unstructured_grid(points, point_count, conn, offsets, types, cells, {},
-                                                {index, contacts, force}));
+  write_file_atomically(
+      path, unstructured_grid(points, point_count, conn, offsets, types, cells, {}, {index, contacts, force}));
 }
 
 void write_pvd(const std::string& path, const std::vector<PvdFrame>& frames) {

@@ -1,6 +1,7 @@
 #include "sandwall/scenarios/common_config.hpp"
 
 #include <algorithm>
+#include <numbers>
 
 #include "sandwall/core/error.hpp"
 
@@ -50,6 +51,30 @@ GrainSettings read_grains(Config& c, double default_d_min, double default_d_max,
     g.count =
         static_cast<std::size_t>(c.integer("grains.count", std::max<std::int64_t>(default_count, 1), 1, 100'000'000));
   return g;
+}
+
+CompactionParams read_compaction(Config& c, double stress, double test_friction, const CompactionParams& defaults) {
+  CompactionParams k = defaults;
+  k.stress = stress;
+  if (c.has("specimen.target_void_ratio"))
+    k.target_void_ratio = c.real("specimen.target_void_ratio", 0.55, Bounds::positive(), "-");
+  k.void_ratio_tolerance =
+      c.real("specimen.void_ratio_tolerance", defaults.void_ratio_tolerance, Bounds::positive(), "-");
+  k.friction = degrees(c.real("specimen.compaction_friction_deg", test_friction * 180.0 / std::numbers::pi,
+                              Bounds::closed(0.0, 89.0), "degrees, used without a target void ratio"));
+  if (k.target_void_ratio && c.has("specimen.compaction_friction_deg"))
+    c.fail("specimen.compaction_friction_deg",
+           "give either specimen.target_void_ratio (μ_c is then searched) or a fixed compaction friction, not both");
+  k.unbalanced_force =
+      c.real("specimen.unbalanced_force", defaults.unbalanced_force, Bounds::positive(), "-, settled below");
+  k.stress_tolerance =
+      c.real("specimen.stress_tolerance", defaults.stress_tolerance, Bounds::positive(), "-, relative");
+  k.wall_max_speed = c.real("specimen.wall_max_speed", defaults.wall_max_speed, Bounds::positive(), "m/s");
+  k.servo_gain = c.real("specimen.servo_gain", defaults.servo_gain, Bounds{0.0, 1.0, true, false}, "-");
+  k.max_steps = static_cast<std::uint64_t>(
+      c.integer("specimen.max_steps", static_cast<std::int64_t>(defaults.max_steps), 1, 1'000'000'000));
+  k.max_iterations = static_cast<int>(c.integer("specimen.max_iterations", defaults.max_iterations, 2, 100));
+  return k;
 }
 
 void read_time(Config& c, WorldSettings& s) {

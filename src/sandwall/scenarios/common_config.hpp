@@ -2,6 +2,7 @@
 // defaults (seed paper Table 1) and allowed ranges:
 //   [material]  grain contact parameters and damping
 //   [grains]    grain size distribution and number of grains
+//   [specimen]  preparation: the compaction stress, μ_c or a target void ratio, settling
 //   [time]      time step
 //   [run]       output directory, threads, seed
 #pragma once
@@ -12,6 +13,7 @@
 #include "sandwall/contact/material.hpp"
 #include "sandwall/io/config.hpp"
 #include "sandwall/particles/grain_size_distribution.hpp"
+#include "sandwall/scenarios/compaction_search.hpp"
 #include "sandwall/world/world.hpp"
 
 namespace sandwall {
@@ -37,6 +39,9 @@ struct RunSettings {
 MaterialSettings read_material(Config& c);
 // default_count 0: grains.count is optional and 0 when absent.
 GrainSettings read_grains(Config& c, double default_d_min, double default_d_max, std::int64_t default_count);
+// The [specimen] preparation keys, with the scenario's defaults; `stress` is the
+// compaction target, `test_friction` (rad) the default μ_c without a target.
+CompactionParams read_compaction(Config& c, double stress, double test_friction, const CompactionParams& defaults);
 void read_time(Config& c, WorldSettings& s);
 RunSettings read_run(Config& c, const std::string& default_output);
 

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,6 +40,9 @@ struct CompactionResult {
   int iterations = 0;         // compactions run
   std::vector<CompactionTrial> trials;
 };
+
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CompactionTrial, friction_deg, void_ratio, steps)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CompactionResult, void_ratio, friction_deg, iterations, trials)
 
 // Progress of a long stage: (stage name, a line of numbers).
 using ProgressReport = std::function<void(const std::string&, const std::string&)>;

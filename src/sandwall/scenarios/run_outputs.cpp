@@ -72,7 +72,10 @@ nlohmann::json RunOutputs::to_json() const {
   for (const PvdFrame& f : frames_) frames.push_back({f.key, f.file});
   nlohmann::json window = nlohmann::json::array();
   for (const auto& [u, f] : window_) window.push_back({u, f});
-  return {{"window", window}, {"best", best_}, {"next_snapshot", next_snapshot_}, {"next_vtk", next_vtk_},
+  return {{"window", window},
+          {"best", best_},
+          {"next_snapshot", next_snapshot_},
+          {"next_vtk", next_vtk_},
           {"frames", frames}};
 }
 

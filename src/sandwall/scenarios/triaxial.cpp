@@ -59,22 +59,7 @@ TriaxialParams read_params(Config& c) {
   p.world.threads = p.run.threads;
 
   p.confining_stress = c.real("triaxial.confining_stress", 200e3, Bounds::positive(), "Pa");
-  CompactionParams& k = p.compaction;
-  k.stress = p.confining_stress;
-  if (c.has("specimen.target_void_ratio"))
-    k.target_void_ratio = c.real("specimen.target_void_ratio", 0.53, Bounds::positive(), "-");
-  k.void_ratio_tolerance = c.real("specimen.void_ratio_tolerance", 0.005, Bounds::positive(), "-");
-  k.friction = degrees(c.real("specimen.compaction_friction_deg", p.material.material.friction_angle * kRadToDeg,
-                              Bounds::closed(0.0, 89.0), "degrees, used without a target void ratio"));
-  if (k.target_void_ratio && c.has("specimen.compaction_friction_deg"))
-    c.fail("specimen.compaction_friction_deg",
-           "give either specimen.target_void_ratio (μ_c is then searched) or a fixed compaction friction, not both");
-  k.unbalanced_force = c.real("specimen.unbalanced_force", 0.01, Bounds::positive(), "-, settled below");
-  k.stress_tolerance = c.real("specimen.stress_tolerance", 0.01, Bounds::positive(), "-, relative");
-  k.wall_max_speed = c.real("specimen.wall_max_speed", 0.2, Bounds::positive(), "m/s");
-  k.servo_gain = c.real("specimen.servo_gain", 0.2, Bounds{0.0, 1.0, true, false}, "-");
-  k.max_steps = static_cast<std::uint64_t>(c.integer("specimen.max_steps", 3'000'000, 1, 1'000'000'000));
-  k.max_iterations = static_cast<int>(c.integer("specimen.max_iterations", 12, 2, 100));
+  p.compaction = read_compaction(c, p.confining_stress, p.material.material.friction_angle, CompactionParams{});
   p.specimen_file = c.text("specimen.load", "");
 
   const double d50 = p.grains.distribution.nominal_d50();
@@ -116,50 +101,14 @@ struct ShearState {
   bool from_saved_specimen = false;
 };
 
-nlohmann::json to_json(const ShearState& s) {
-  return {{"h0", s.h0},
-          {"v0", s.v0},
-          {"e0", s.e0},
-          {"next_record", s.next_record},
-          {"max_sigma3_error", s.max_sigma3_error},
-          {"inertial_sum", s.inertial_sum},
-          {"inertial_count", s.inertial_count},
-          {"step0", s.step0},
-          {"mu_c_deg", s.compaction.friction_deg},
-          {"compaction_iterations", s.compaction.iterations},
-          {"compaction_void_ratio", s.compaction.void_ratio},
-          {"from_saved_specimen", s.from_saved_specimen}};
-}
-
-ShearState shear_state_from(const nlohmann::json& j) {
-  ShearState s;
-  s.h0 = j.at("h0");
-  s.v0 = j.at("v0");
-  s.e0 = j.at("e0");
-  s.next_record = j.at("next_record");
-  s.max_sigma3_error = j.at("max_sigma3_error");
-  s.inertial_sum = j.at("inertial_sum");
-  s.inertial_count = j.at("inertial_count");
-  s.step0 = j.at("step0");
-  s.compaction.friction_deg = j.at("mu_c_deg");
-  s.compaction.iterations = j.at("compaction_iterations");
-  s.compaction.void_ratio = j.at("compaction_void_ratio");
-  s.from_saved_specimen = j.at("from_saved_specimen");
-  return s;
-}
+// Checkpoints carry it as JSON, one field list for both directions.
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(ShearState, h0, v0, e0, next_record, max_sigma3_error, inertial_sum, inertial_count,
+                                   step0, compaction, from_saved_specimen)
 
 std::vector<TriaxialPoint> read_series_points(const std::string& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);  // header
   std::vector<TriaxialPoint> points;
-  while (std::getline(in, line)) {
-    std::vector<double> v;
-    std::stringstream cells(line);
-    std::string cell;
-    while (std::getline(cells, cell, ',')) v.push_back(std::stod(cell));
+  for (const auto& v : read_csv_rows(path))
     if (v.size() >= 8) points.push_back({v[2], v[3], v[4], v[7]});
-  }
   return points;
 }
 
@@ -185,7 +134,7 @@ std::string execute(const TriaxialParams& p, const RunDirectory& dir, const Tria
     if (!resume_from.empty()) {
       // --- resume from a checkpoint ----------------------------------------------------
       const nlohmann::json j = *read_checkpoint(dir);
-      st = shear_state_from(j);
+      st = j.get<ShearState>();
       specimen = make();
       load_checkpoint_state(dir, j, specimen.world);
       series.emplace(CsvSeries::resume(dir.file("series.csv"), j.at("series_bytes").get<long>()));
@@ -284,7 +233,7 @@ std::string execute(const TriaxialParams& p, const RunDirectory& dir, const Tria
       const bool due = (world.step_count() - st.step0) % p.checkpoint_steps == 0 ||
                        std::chrono::duration<double>(now - last_checkpoint).count() > 60.0 * p.checkpoint_minutes;
       if (due || interrupt_signal() != 0) {
-        nlohmann::json driver = to_json(st);
+        nlohmann::json driver = st;
         driver["stage"] = "shear";
         write_checkpoint(dir, world, driver, series->bytes());
         last_checkpoint = now;
@@ -365,9 +314,7 @@ std::string run_triaxial(Config& config, bool check_only, const TriaxialOptions&
   const TriaxialParams p = read_params(config);
   if (check_only) return p.run.output;
   RunDirectory dir(p.run.output);
-  dir.write_text("config.effective.toml", config.effective());
-  std::filesystem::remove(dir.file("log.txt"));
-  std::filesystem::remove_all(dir.file("checkpoint"));
+  dir.start_fresh(config.effective());
   TriaxialOptions fresh = options;
   fresh.reuse_specimen = false;
   return execute(p, dir, fresh, "");

@@ -107,24 +107,14 @@ WallShearParams read_params(Config& c) {
   g.bottom_friction = degrees(c.real("wall.friction_deg", 18.0, Bounds::half_open(0.0, 90.0), "degrees, μ_w"));
 
   p.normal_stress = c.real("shear.normal_stress", 100e3, Bounds::positive(), "Pa, σn");
-  CompactionParams& k = p.compaction;
-  k.stress = p.normal_stress;
-  if (c.has("specimen.target_void_ratio"))
-    k.target_void_ratio = c.real("specimen.target_void_ratio", 0.55, Bounds::positive(), "-");
-  k.void_ratio_tolerance = c.real("specimen.void_ratio_tolerance", 0.005, Bounds::positive(), "-");
-  k.friction = degrees(c.real("specimen.compaction_friction_deg", p.material.material.friction_angle * kRadToDeg,
-                              Bounds::closed(0.0, 89.0), "degrees, used without a target void ratio"));
-  if (k.target_void_ratio && c.has("specimen.compaction_friction_deg"))
-    c.fail("specimen.compaction_friction_deg",
-           "give either specimen.target_void_ratio (μ_c is then searched) or a fixed compaction friction, not both");
-  k.unbalanced_force = c.real("specimen.unbalanced_force", 0.01, Bounds::positive(), "-, settled below");
-  k.stress_tolerance = c.real("specimen.stress_tolerance", 0.01, Bounds::positive(), "-, relative");
-  k.wall_max_speed = c.real("specimen.wall_max_speed", 1.0, Bounds::positive(), "m/s, top wall while compacting");
-  k.servo_gain = c.real("specimen.servo_gain", 0.2, Bounds{0.0, 1.0, true, false}, "-");
-  k.max_steps = static_cast<std::uint64_t>(c.integer("specimen.max_steps", 5'000'000, 1, 1'000'000'000));
-  k.max_iterations = static_cast<int>(c.integer("specimen.max_iterations", 12, 2, 100));
+  // In the shear box only the top wall moves, through ~4 times the final height:
+  // a faster wall and more steps than the cube's.
+  CompactionParams box_defaults;
+  box_defaults.wall_max_speed = 1.0;
+  box_defaults.max_steps = 5'000'000;
+  p.compaction = read_compaction(c, p.normal_stress, p.material.material.friction_angle, box_defaults);
   p.specimen_file = c.text("specimen.load", "");
-  g.estimated_void_ratio = k.target_void_ratio.value_or(0.55);
+  g.estimated_void_ratio = p.compaction.target_void_ratio.value_or(0.55);
 
   const bool has_v = c.has("shear.velocity"), has_i = c.has("shear.inertial_number");
   if (has_v && has_i) c.fail("shear.inertial_number", "give shear.velocity or shear.inertial_number, not both");
@@ -181,60 +171,19 @@ struct ShearState {
   bool from_saved_specimen = false;
 };
 
-nlohmann::json to_json(const ShearState& s) {
-  return {{"h0", s.h0},
-          {"e0", s.e0},
-          {"next_record", s.next_record},
-          {"max_sigma_n_error", s.max_sigma_n_error},
-          {"sigma_n_error_sum", s.sigma_n_error_sum},
-          {"inertial_sum", s.inertial_sum},
-          {"record_count", s.record_count},
-          {"step0", s.step0},
-          {"time0", s.time0},
-          {"leaked_preparation", s.leaked_preparation},
-          {"leaked_shear", s.leaked_shear},
-          {"mu_c_deg", s.compaction.friction_deg},
-          {"compaction_iterations", s.compaction.iterations},
-          {"compaction_void_ratio", s.compaction.void_ratio},
-          {"from_saved_specimen", s.from_saved_specimen}};
-}
-
-ShearState shear_state_from(const nlohmann::json& j) {
-  ShearState s;
-  s.h0 = j.at("h0");
-  s.e0 = j.at("e0");
-  s.next_record = j.at("next_record");
-  s.max_sigma_n_error = j.at("max_sigma_n_error");
-  s.sigma_n_error_sum = j.at("sigma_n_error_sum");
-  s.inertial_sum = j.at("inertial_sum");
-  s.record_count = j.at("record_count");
-  s.step0 = j.at("step0");
-  s.time0 = j.at("time0");
-  s.leaked_preparation = j.at("leaked_preparation");
-  s.leaked_shear = j.at("leaked_shear");
-  s.compaction.friction_deg = j.at("mu_c_deg");
-  s.compaction.iterations = j.at("compaction_iterations");
-  s.compaction.void_ratio = j.at("compaction_void_ratio");
-  s.from_saved_specimen = j.at("from_saved_specimen");
-  return s;
-}
+// Checkpoints carry it as JSON, one field list for both directions.
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(ShearState, h0, e0, next_record, max_sigma_n_error, sigma_n_error_sum, inertial_sum,
+                                   record_count, step0, time0, leaked_preparation, leaked_shear, compaction,
+                                   from_saved_specimen)
 
 const char* kSeriesHeader =
     "step,time_s,u_x_m,N_N,T_N,phi_w_deg,sigma_n_Pa,tau_Pa,eps_v,h_m,void_ratio,coordination_number,leaked,"
     "inertial_number,unbalanced_force_ratio,T_bottom_N,N_bottom_N,spheres";
 
 std::vector<WallShearPoint> read_series_points(const std::string& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);  // header
   std::vector<WallShearPoint> points;
-  while (std::getline(in, line)) {
-    std::vector<double> v;
-    std::stringstream cells(line);
-    std::string cell;
-    while (std::getline(cells, cell, ',')) v.push_back(std::stod(cell));
+  for (const auto& v : read_csv_rows(path))
     if (v.size() >= 9) points.push_back({v[2], v[5] / kRadToDeg, v[8]});
-  }
   return points;
 }
 
@@ -254,7 +203,7 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
   const std::optional<nlohmann::json> checkpoint = resume ? read_checkpoint(dir) : std::nullopt;
   try {
     if (checkpoint) {
-      st = shear_state_from(*checkpoint);
+      st = checkpoint->get<ShearState>();
       box = make();
       load_checkpoint_state(dir, *checkpoint, box.world);
       box.solid_volume = checkpoint->at("solid_volume");
@@ -279,9 +228,7 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
         const nlohmann::json meta = nlohmann::json::parse(in);
         box.solid_volume = meta.at("solid_volume");
         st.leaked_preparation = meta.at("leaked");
-        st.compaction.friction_deg = meta.at("mu_c_deg");
-        st.compaction.iterations = meta.at("compaction_iterations");
-        st.compaction.void_ratio = meta.at("compaction_void_ratio");
+        st.compaction = meta.at("compaction").get<CompactionResult>();
         st.from_saved_specimen = true;
         dir.log("loaded specimen " + saved);
       } else {
@@ -308,11 +255,9 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
         progress.end_line();
         st.leaked_preparation = static_cast<std::int64_t>(box.leaked);
         box.world.save_state(dir.file("specimen.state"));
-        dir.write_json("specimen.state.json", {{"solid_volume", box.solid_volume},
-                                               {"leaked", st.leaked_preparation},
-                                               {"mu_c_deg", st.compaction.friction_deg},
-                                               {"compaction_iterations", st.compaction.iterations},
-                                               {"compaction_void_ratio", st.compaction.void_ratio}});
+        dir.write_json(
+            "specimen.state.json",
+            {{"solid_volume", box.solid_volume}, {"leaked", st.leaked_preparation}, {"compaction", st.compaction}});
       }
       box.world.particles.reset_displacement();
       st.h0 = box.height();
@@ -396,7 +341,7 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
       const bool due = (world.step_count() - st.step0) % p.checkpoint_steps == 0 ||
                        std::chrono::duration<double>(now - last_checkpoint).count() > 60.0 * p.checkpoint_minutes;
       if (due || interrupt_signal() != 0) {
-        nlohmann::json driver = to_json(st);
+        nlohmann::json driver = st;
         driver["stage"] = "shear";
         driver["solid_volume"] = box.solid_volume;
         driver["outputs"] = outputs.to_json();
@@ -461,9 +406,9 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
         {"wall_clock_s",
          {{"preparation", std::chrono::duration<double>(start - process_start).count()},
           {"shear", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}}},
-        {"particle_steps_per_s", static_cast<double>(world.step_count() - resumed_at) *
-                                     static_cast<double>(world.particles.size()) /
-                                     std::max(1e-9, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count())},
+        {"particle_steps_per_s",
+         static_cast<double>(world.step_count() - resumed_at) * static_cast<double>(world.particles.size()) /
+             std::max(1e-9, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count())},
     };
     dir.write_json("summary.json", summary);
     std::filesystem::remove_all(dir.file("checkpoint"));  // finished: nothing left to resume
@@ -491,12 +436,7 @@ std::string run_wall_shear(Config& config, bool check_only, const WallShearOptio
   const WallShearParams p = read_params(config);
   if (check_only) return p.run.output;
   RunDirectory dir(p.run.output);
-  dir.write_text("config.effective.toml", config.effective());
-  std::filesystem::remove(dir.file("log.txt"));
-  std::filesystem::remove_all(dir.file("checkpoint"));
-  std::filesystem::remove(dir.file("summary.json"));
-  std::filesystem::remove_all(dir.file("snapshots"));
-  std::filesystem::remove_all(dir.file("vtk"));
+  dir.start_fresh(config.effective());
   WallShearOptions fresh = options;
   fresh.reuse_specimen = false;
   return execute(p, dir, fresh, false);
