@@ -1,0 +1,100 @@
+#include "sandwall/analysis/cell_average.hpp"
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "sandwall/analysis/sphere_box_volume.hpp"
+
+namespace sandwall {
+namespace {
+
+bool inside(const Vec3& x, const Vec3& lo, const Vec3& hi) {
+  return x.x >= lo.x && x.x < hi.x && x.y >= lo.y && x.y < hi.y && x.z >= lo.z && x.z < hi.z;
+}
+
+void add_outer(Tensor3& t, const Vec3& a, const Vec3& b, double scale) {
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) t[i][j] += scale * a[i] * b[j];
+}
+
+}  // namespace
+
+CellAverage average_cell(const World& world, const Vec3& lower, const Vec3& upper) {
+  const ParticleStore& p = world.particles;
+  CellAverage c;
+  const Vec3 size = upper - lower;
+  c.volume = size.x * size.y * size.z;
+
+  // Periodic images that may reach into the cell.
+  std::vector<Vec3> shifts{{0, 0, 0}};
+  for (int k = 0; k < 3; ++k)
+    if (world.domain.periodic[k]) {
+      const std::size_t n = shifts.size();
+      for (std::size_t s = 0; s < n; ++s)
+        for (double sign : {-1.0, 1.0}) {
+          Vec3 v = shifts[s];
+          v[k] += sign * world.domain.length()[k];
+          shifts.push_back(v);
+        }
+    }
+
+  std::vector<std::uint8_t> member(p.size(), 0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (const Vec3& s : shifts) {
+      const Vec3 x = p.position[i] + s;
+      c.solid_volume += sphere_box_volume(x, p.radius[i], lower, upper);
+      if (inside(x, lower, upper)) member[i] = 1;
+    }
+    if (member[i]) {
+      ++c.spheres;
+      c.displacement += p.displacement[i];
+      c.rotation += p.rotation[i];
+    }
+  }
+  if (c.spheres > 0) {
+    c.displacement = (1.0 / static_cast<double>(c.spheres)) * c.displacement;
+    c.rotation = (1.0 / static_cast<double>(c.spheres)) * c.rotation;
+  }
+  c.void_ratio = c.solid_volume > 0.0 ? c.volume / c.solid_volume - 1.0 : std::numeric_limits<double>::infinity();
+
+  const double inv_v = 1.0 / c.volume;
+  const PairTable& t = world.pairs;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    if (!t.touching[k]) continue;
+    const std::uint32_t a = t.first[k], b = t.second[k];
+    if (!member[a] && !member[b]) continue;
+    const Vec3 d = p.position[b] + t.shift[k] - p.position[a];
+    const double dist = norm(d);
+    const Vec3 n = (1.0 / dist) * d;
+    const double overlap = p.radius[a] + p.radius[b] - dist;
+    const double arm_a = p.radius[a] - 0.5 * overlap, arm_b = p.radius[b] - 0.5 * overlap;
+    const Vec3 f_b = t.force_on_second[k];
+    // The torque on B is (x_c − x_B) × F + M = −arm_b·(n × F) + M.
+    const Vec3 m_b = t.torque_on_second[k] + arm_b * cross(n, f_b);
+    if (member[a]) {  // branch arm_a·n, force −F, moment −M
+      add_outer(c.stress, arm_a * n, f_b, inv_v);
+      add_outer(c.couple_stress, arm_a * n, m_b, -inv_v);
+    }
+    if (member[b]) {  // branch −arm_b·n, force F, moment M
+      add_outer(c.stress, arm_b * n, f_b, inv_v);
+      add_outer(c.couple_stress, -arm_b * n, m_b, inv_v);
+    }
+  }
+  const WallContactTable& w = world.wall_contacts;
+  for (std::size_t cand = 0; cand < w.candidate_count(); ++cand) {
+    const std::uint32_t s = w.sphere[cand];
+    if (!member[s]) continue;
+    for (std::uint32_t slot = w.slot_start[cand]; slot < w.slot_start[cand + 1]; ++slot) {
+      if (w.feature[slot] == kNoFeature) continue;
+      const Vec3 branch = w.contact_point[slot] - p.position[s];
+      const Vec3 f = -1.0 * w.force_on_wall[slot];
+      const Vec3 m = w.torque_on_sphere[slot] - cross(branch, f);
+      add_outer(c.stress, branch, f, -inv_v);
+      add_outer(c.couple_stress, branch, m, inv_v);
+    }
+  }
+  return c;
+}
+
+}  // namespace sandwall
