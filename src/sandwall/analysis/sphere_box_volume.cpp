@@ -37,14 +37,12 @@ double quadrant_area(double r, double x, double y) {
 }
 
 // 20-point Gauss–Legendre nodes and weights on [−1, 1] (positive half).
-constexpr std::array<double, 10> kNodes{0.0765265211334973, 0.2277858511416451, 0.3737060887154195,
-                                        0.5108670019508271, 0.6360536807265150, 0.7463319064601508,
-                                        0.8391169718222188, 0.9122344282513259, 0.9639719272779138,
-                                        0.9931285991850949};
-constexpr std::array<double, 10> kWeights{0.1527533871307258, 0.1491729864726037, 0.1420961093183820,
-                                          0.1316886384491766, 0.1181945319615184, 0.1019301198172404,
-                                          0.0832767415767048, 0.0626720483341091, 0.0406014298003869,
-                                          0.0176140071391521};
+constexpr std::array<double, 10> kNodes{0.0765265211334973, 0.2277858511416451, 0.3737060887154195, 0.5108670019508271,
+                                        0.6360536807265150, 0.7463319064601508, 0.8391169718222188, 0.9122344282513259,
+                                        0.9639719272779138, 0.9931285991850949};
+constexpr std::array<double, 10> kWeights{
+    0.1527533871307258, 0.1491729864726037, 0.1420961093183820, 0.1316886384491766, 0.1181945319615184,
+    0.1019301198172404, 0.0832767415767048, 0.0626720483341091, 0.0406014298003869, 0.0176140071391521};
 
 }  // namespace
 
@@ -88,7 +86,8 @@ double sphere_box_volume(const Vec3& c, double r, const Vec3& lower, const Vec3&
         const double phi = sign * 0.5 * std::numbers::pi * kNodes[q];
         const double z = mid + half * std::sin(phi);
         const double rho = std::sqrt(std::max(0.0, r * r - z * z));
-        volume += kWeights[q] * 0.5 * std::numbers::pi * half * std::cos(phi) * disk_rectangle_area(rho, x0, x1, y0, y1);
+        volume +=
+            kWeights[q] * 0.5 * std::numbers::pi * half * std::cos(phi) * disk_rectangle_area(rho, x0, x1, y0, y1);
       }
   }
   return volume;

@@ -16,6 +16,7 @@
 #include "sandwall/scenarios/settle_box.hpp"
 #include "sandwall/scenarios/sweep.hpp"
 #include "sandwall/scenarios/throughput_bench.hpp"
+#include "sandwall/scenarios/wall_shear_analysis.hpp"
 
 #ifndef SANDWALL_SOURCE_DIR
 #define SANDWALL_SOURCE_DIR "."
@@ -93,6 +94,12 @@ int main(int argc, char** argv) try {
   bool print_effective = false;
   check_cmd->add_flag("--effective", print_effective, "print the effective configuration (every default filled in)");
 
+  std::string analyze_dir;
+  std::vector<std::string> analyze_labels;
+  auto* analyze_cmd = app.add_subcommand("analyze", "micro-scale analysis of a wall shear run from its snapshots");
+  analyze_cmd->add_option("run_dir", analyze_dir, "run directory of a wall shear test")->required();
+  analyze_cmd->add_option("--at", analyze_labels, "snapshot label (peak, end, u_<mm>mm; repeatable; default all)");
+
   sandwall::SweepOptions sweep;
   std::vector<std::string> vary;
   auto* sweep_cmd = app.add_subcommand("sweep", "run variants of a configuration and tabulate their results");
@@ -131,6 +138,12 @@ int main(int argc, char** argv) try {
       for (const auto& v : vary) sweep.axes.push_back(sandwall::parse_sweep_axis(v));
       sweep.progress = !quiet;
       sandwall::run_sweep(sweep);
+      return 0;
+    }
+    if (analyze_cmd->parsed()) {
+      for (const auto& label : sandwall::analyze_wall_shear(analyze_dir, analyze_labels))
+        fmt::print("analysis of snapshot '{}': {}/analysis/{}.json (profile, map, fabric CSVs beside it)\n", label,
+                   analyze_dir, label);
       return 0;
     }
     if (settle_cmd->parsed()) return run_settle(settle);

@@ -26,6 +26,7 @@ namespace sandwall {
 enum ShearBoxWall : std::size_t { bottom = 0, left, right, top };
 
 struct ShearBoxGeometry {
+  double d50 = 0.5e-3;                     // m, the size unit of the box and of its analysis
   double length = 0.1;                     // m, l (x)
   double height = 0.02;                    // m, h (y): the specimen height the grain count is drawn for
   double width = 0.005;                    // m, D (z, periodic)

@@ -69,6 +69,7 @@ WallShearParams read_params(Config& c) {
   const double d_max = p.grains.distribution.d_max();
 
   ShearBoxGeometry& g = p.geometry;
+  g.d50 = d50;
   g.length = d50 * c.real("box.length_d50", 200.0, Bounds::positive(), "d50 (paper: 100 mm = 200·d50)");
   g.height = d50 * c.real("box.height_d50", 40.0, Bounds::positive(), "d50 (paper: 20 mm = 40·d50)");
   g.width = d50 * c.real("box.width_d50", 10.0, Bounds::positive(), "d50, periodic (paper: 5 mm = 10·d50)");
@@ -431,6 +432,11 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
 }
 
 }  // namespace
+
+ShearBox wall_shear_box(Config& config) {
+  const WallShearParams p = read_params(config);
+  return ShearBox::place(p.geometry, p.grains, p.material, p.world, p.run.seed);
+}
 
 std::string run_wall_shear(Config& config, bool check_only, const WallShearOptions& options) {
   const WallShearParams p = read_params(config);

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "sandwall/io/config.hpp"
+#include "sandwall/scenarios/shear_box.hpp"
 
 namespace sandwall {
 
@@ -29,5 +30,9 @@ std::string run_wall_shear(Config& config, bool check_only, const WallShearOptio
 // Continues an interrupted run from its last checkpoint (bit-identical to a run that
 // was never interrupted); without one, shears again from the saved specimen.
 std::string resume_wall_shear(Config& config, const std::string& run_dir, const WallShearOptions& options = {});
+
+// The shear box a configuration describes, as it is before preparation (the walls
+// and grains a saved state of that run is loaded into).
+ShearBox wall_shear_box(Config& config);
 
 }  // namespace sandwall

@@ -1,9 +1,10 @@
 // ParaView output of a wall shear run loads in VTK's own reader (Debian python3-vtk9)
 // with the expected number of points, cells and arrays; snapshots are written at the
-// peak and the end.
+// peak and the end, and `sandwall analyze` reproduces its analysis from them.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -29,7 +30,7 @@ std::string capture(const std::string& cmd) {
 
 }  // namespace
 
-TEST(VtkOutput, FramesLoadInVtkWithTheirArrays) {
+TEST(RunOutputs, VtkFramesSnapshotsAndTheirAnalysis) {
   const std::string dir = temp_path("vtk_run");
   std::filesystem::remove_all(dir);
   const std::string cmd = std::string(SANDWALL_BINARY) + " run " + SANDWALL_SOURCE_DIR +
@@ -70,4 +71,20 @@ TEST(VtkOutput, FramesLoadInVtkWithTheirArrays) {
     EXPECT_TRUE(std::filesystem::exists(dir + "/snapshots/" + index[label]["file"].get<std::string>()));
   }
   EXPECT_NEAR(index["end"]["u_x_m"].get<double>(), 0.2e-3, 1e-6);
+
+  // The analysis from the snapshots: the summary keys appear, and a second analysis
+  // writes the same files.
+  const std::string analyze = std::string(SANDWALL_BINARY) + " analyze " + dir + " > /dev/null 2>&1";
+  ASSERT_EQ(std::system(analyze.c_str()), 0);
+  const std::string profile = read_all(dir + "/analysis/profile_end.csv");
+  const std::string map = read_all(dir + "/analysis/map_peak.csv");
+  const auto analysed = nlohmann::json::parse(read_all(dir + "/summary.json"));
+  for (const char* key : {"shear_zone_thickness_d50", "wall_slip_fraction", "rotation_slip_ratio",
+                          "wall_force_moment_ratio", "contact_force_orientation_deg"})
+    EXPECT_TRUE(analysed.contains(key)) << key;
+  EXPECT_EQ(analysed["phi_w_max_deg"], summary["phi_w_max_deg"]) << "the run's own keys are kept";
+  ASSERT_EQ(std::system(analyze.c_str()), 0);
+  EXPECT_EQ(read_all(dir + "/analysis/profile_end.csv"), profile);
+  EXPECT_EQ(read_all(dir + "/analysis/map_peak.csv"), map);
+  EXPECT_GT(std::count(profile.begin(), profile.end(), '\n'), 8);  // h0 ≈ 10 d50: a cell per d50
 }

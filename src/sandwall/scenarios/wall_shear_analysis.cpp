@@ -1,0 +1,166 @@
+#include "sandwall/scenarios/wall_shear_analysis.hpp"
+
+#include <fmt/core.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "sandwall/analysis/cell_average.hpp"
+#include "sandwall/analysis/shear_zone.hpp"
+#include "sandwall/core/error.hpp"
+#include "sandwall/io/config.hpp"
+#include "sandwall/io/run_directory.hpp"
+#include "sandwall/scenarios/wall_shear.hpp"
+
+namespace sandwall {
+namespace {
+
+nlohmann::json read_json(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot be read");
+  return nlohmann::json::parse(in);
+}
+
+struct WallLoads {
+  double normal = 0.0, tangential = 0.0, moment = 0.0;  // N, N, N·m
+};
+
+// Bottom-wall contacts whose contact point lies in x ∈ [x0, x1].
+WallLoads bottom_loads(const World& world, double x0, double x1) {
+  WallLoads l;
+  const WallContactTable& w = world.wall_contacts;
+  const ParticleStore& p = world.particles;
+  for (std::size_t c = 0; c < w.candidate_count(); ++c) {
+    if (w.wall[c] != ShearBoxWall::bottom) continue;
+    for (std::uint32_t slot = w.slot_start[c]; slot < w.slot_start[c + 1]; ++slot) {
+      if (w.feature[slot] == kNoFeature) continue;
+      const Vec3 xc = w.contact_point[slot];
+      if (xc.x < x0 || xc.x > x1) continue;
+      const Vec3 f_wall = w.force_on_wall[slot];
+      // The pure contact moment on the sphere: its torque less the lever arm's part;
+      // the wall receives the opposite.
+      const Vec3 f_sphere = -1.0 * f_wall;
+      const Vec3 m_sphere = w.torque_on_sphere[slot] - cross(xc - p.position[w.sphere[c]], f_sphere);
+      l.normal -= f_wall.y;
+      l.tangential += f_wall.x;
+      l.moment -= m_sphere.z;
+    }
+  }
+  return l;
+}
+
+}  // namespace
+
+std::vector<std::string> analyze_wall_shear(const std::string& run_dir, const std::vector<std::string>& wanted) {
+  RunDirectory dir(run_dir);
+  const std::string index_path = dir.file("snapshots/index.json");
+  if (!std::filesystem::exists(index_path))
+    throw InputError(run_dir + ": no snapshots (snapshots/index.json); run the test with output.snapshot_end = true");
+  const nlohmann::json index = read_json(index_path);
+  std::vector<std::string> labels = wanted;
+  if (labels.empty())
+    for (const auto& [label, entry] : index.items()) labels.push_back(label);
+  for (const std::string& l : labels)
+    if (!index.contains(l)) throw InputError(run_dir + ": no snapshot '" + l + "' (see snapshots/index.json)");
+
+  Config config = Config::from_file(dir.file("config.effective.toml"));
+  std::filesystem::create_directories(dir.file("analysis"));
+  nlohmann::json results = nlohmann::json::object();
+  for (const std::string& label : labels) {
+    ShearBox box = wall_shear_box(config);
+    box.world.load_state(dir.file("snapshots/" + index[label].at("file").get<std::string>()));
+    const World& world = box.world;
+    const ShearBoxGeometry& g = box.geometry;
+    const double d50 = g.d50;
+    const double x0 = box.left_edge(), mid = x0 + 0.5 * g.length;
+    const double u_box = box.shear_displacement();
+    const double zw = std::min(5.0 * d50, g.width);
+    const double z0 = 0.5 * (g.width - zw), z1 = z0 + zw;
+
+    // Profile across the height at mid-length.
+    std::string profile =
+        "h_over_d50,u_x_m,omega_z_rad,void_ratio,sigma11_Pa,sigma22_Pa,sigma12_Pa,sigma21_Pa,m13_N_per_m,m23_N_per_m,"
+        "omega_d50_over_u\n";
+    std::vector<ProfilePoint> rotation_profile;
+    std::size_t wall_cell = static_cast<std::size_t>(-1);
+    std::vector<CellAverage> cells;
+    std::vector<double> heights;
+    for (int k = 0; (k + 1) * d50 <= box.top(); ++k) {
+      const double y0 = k * d50;
+      cells.push_back(average_cell(world, {mid - 2.5 * d50, y0, z0}, {mid + 2.5 * d50, y0 + d50, z1}));
+      heights.push_back(y0 + 0.5 * d50);
+    }
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+      const CellAverage& c = cells[k];
+      const double ratio = c.displacement.x != 0.0 ? c.rotation.z * d50 / c.displacement.x : 0.0;
+      profile +=
+          fmt::format("{:.6g},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e}\n",
+                      heights[k] / d50, c.displacement.x, c.rotation.z, c.void_ratio, c.stress[0][0], c.stress[1][1],
+                      c.stress[0][1], c.stress[1][0], c.couple_stress[0][2], c.couple_stress[1][2], ratio);
+      if (c.spheres > 0) rotation_profile.push_back({heights[k], c.rotation.z});
+      // The wall cell: the lowest holding grains whose lower edge is at the peaks or above.
+      if (wall_cell == static_cast<std::size_t>(-1) && heights[k] - 0.5 * d50 >= g.bottom.height - 1e-12 &&
+          c.spheres > 0)
+        wall_cell = k;
+    }
+    dir.write_text("analysis/profile_" + label + ".csv", profile);
+
+    // Map over the x–y plane.
+    std::string map = "x_m,y_m,u_x_m,omega_z_rad,void_ratio\n";
+    for (double y = 0.0; y + 5.0 * d50 <= box.top() + 1e-12; y += d50)
+      for (double x = x0; x + 5.0 * d50 <= x0 + g.length + 1e-12; x += d50) {
+        const CellAverage c = average_cell(world, {x, y, z0}, {x + 5.0 * d50, y + 5.0 * d50, z1});
+        map += fmt::format("{:.6e},{:.6e},{:.9e},{:.9e},{:.9e}\n", x + 2.5 * d50, y + 2.5 * d50, c.displacement.x,
+                           c.rotation.z, c.void_ratio);
+      }
+    dir.write_text("analysis/map_" + label + ".csv", map);
+
+    const ForceFabric fabric = contact_force_fabric(world);
+    std::string fabric_csv = "angle_deg,mean_normal_force_N,contacts\n";
+    for (std::size_t b = 0; b < fabric.count.size(); ++b)
+      fabric_csv +=
+          fmt::format("{:.1f},{:.9e},{}\n", fabric.bin_centre_deg[b], fabric.mean_normal_force[b], fabric.count[b]);
+    dir.write_text("analysis/fabric_" + label + ".csv", fabric_csv);
+
+    const WallLoads loads = bottom_loads(world, mid - 2.5 * d50, mid + 2.5 * d50);
+    nlohmann::json r = {
+        {"u_x_m", u_box},
+        {"shear_zone_thickness_d50", shear_zone_thickness(rotation_profile, d50) / d50},
+        {"contact_force_orientation_deg", fabric.principal_orientation_deg},
+        {"wall_normal_force_N", loads.normal},
+        {"wall_tangential_force_N", loads.tangential},
+        {"wall_moment_Nm", loads.moment},
+        {"wall_force_moment_ratio",
+         loads.moment != 0.0 ? std::abs(loads.tangential) * d50 / std::abs(loads.moment) : 0.0},
+        {"coordination_number", 2.0 * static_cast<double>(world.contact_count()) /
+                                    static_cast<double>(std::max<std::size_t>(1, world.particles.size()))},
+    };
+    if (wall_cell < cells.size()) {
+      const CellAverage& c = cells[wall_cell];
+      r["wall_cell_height_d50"] = heights[wall_cell] / d50;
+      r["wall_slip_fraction"] = u_box != 0.0 ? c.displacement.x / u_box : 0.0;
+      r["rotation_slip_ratio"] =
+          c.displacement.x != 0.0 ? std::abs(c.rotation.z) * d50 / std::abs(c.displacement.x) : 0.0;
+      r["stress_couple_ratio"] =
+          c.couple_stress[1][2] != 0.0 ? std::abs(c.stress[0][1]) * d50 / std::abs(c.couple_stress[1][2]) : 0.0;
+    }
+    dir.write_json("analysis/" + label + ".json", r);
+    results[label] = r;
+  }
+
+  // The summary carries the end state's keys (or the last label analysed).
+  const std::string main = results.contains("end") ? "end" : labels.back();
+  nlohmann::json summary = std::filesystem::exists(dir.file("summary.json")) ? read_json(dir.file("summary.json"))
+                                                                             : nlohmann::json::object();
+  for (const char* key : {"shear_zone_thickness_d50", "wall_slip_fraction", "rotation_slip_ratio",
+                          "wall_force_moment_ratio", "contact_force_orientation_deg"})
+    if (results[main].contains(key)) summary[key] = results[main][key];
+  summary["analysis"] = results;
+  summary["analysis_snapshot"] = main;
+  dir.write_json("summary.json", summary);
+  return labels;
+}
+
+}  // namespace sandwall
