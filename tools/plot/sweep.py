@@ -40,7 +40,7 @@ def main():
             rows = list(csv.DictReader(f))
         with open(os.path.join(r["directory"], "summary.json")) as f:
             s = json.load(f)
-        label = ", ".join(a.split(".")[-1] for a in r["assignments"])
+        label = ", ".join(a.split("=", 1)[0].split(".")[-1] + "=" + a.split("=", 1)[1] for a in r["assignments"])
         u = [1e3 * float(x["u_x_m"]) for x in rows]
         ax1.plot(u, [float(x["phi_w_deg"]) for x in rows], lw=1, label=label)
         ax2.plot(u, [100 * float(x["eps_v"]) for x in rows], lw=1, label=label)
