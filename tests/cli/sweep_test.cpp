@@ -39,9 +39,12 @@ TEST(Sweep, TwoValuesGiveATableWithBothRows) {
   EXPECT_EQ(lines[1].rfind("1.0,", 0), 0u) << lines[1];
   EXPECT_EQ(lines[2].rfind("0.5,", 0), 0u) << lines[2];
   for (int k : {1, 2}) EXPECT_NE(lines[k].find(",ok"), std::string::npos) << lines[k];
-  // Each row is its run's summary.
+  // Each row is its run's summary, with the micro-scale analysis of its end snapshot.
   const auto s = nlohmann::json::parse(read_all(dir + "/roughness=0.5/summary.json"));
   EXPECT_DOUBLE_EQ(s["roughness_Rn"].get<double>(), 0.5);
+  EXPECT_TRUE(s.contains("analysis"));
+  EXPECT_NE(lines[0].find(",shear_zone_thickness_d50,wall_slip_fraction,"), std::string::npos) << lines[0];
+  EXPECT_EQ(lines[2].find(",,"), std::string::npos) << "no empty cell: " << lines[2];
   EXPECT_NE(read_all(dir + "/table.md").find("| 0.5 "), std::string::npos);
   // Run again: both variants are finished with the same configuration, so nothing reruns.
   const auto before = std::filesystem::last_write_time(dir + "/roughness=1.0/summary.json");

@@ -5,7 +5,8 @@ variant, and the trends of φw,max, φw,res and εv against the first varied key
     sweep.py SWEEP_DIR
 
 Reads SWEEP_DIR/sweep.json (written by `sandwall sweep`) and each run's summary.json
-and series.csv; writes SWEEP_DIR/plots/curves.png and SWEEP_DIR/plots/trend.png.
+and series.csv; writes SWEEP_DIR/plots/curves.png, SWEEP_DIR/plots/trend.png and, when
+the runs were analysed, SWEEP_DIR/plots/analysis_trend.png (Figs. 13, 16, 23, 25).
 Needs matplotlib (Debian's python3-matplotlib, run with /usr/bin/python3).
 """
 import csv
@@ -79,6 +80,49 @@ def main():
         fig.tight_layout()
         fig.savefig(os.path.join(out, "trend.png"), dpi=120)
         print(os.path.join(out, "trend.png"))
+    analysis_trends(root, runs, out)
+
+
+def analysis_trends(root, runs, out):
+    """Figs. 13, 16, 23, 25: t_s, A against 1/R_n, t'd50/m' and the wall slip, when the
+    runs were analysed (`sandwall analyze`) and the first varied key is numeric."""
+    keys = ["shear_zone_thickness_d50", "rotation_slip_ratio", "wall_force_moment_ratio", "wall_slip_fraction"]
+    points = []
+    for r in runs:
+        with open(os.path.join(r["directory"], "summary.json")) as f:
+            s = json.load(f)
+        if not all(k in s for k in keys):
+            continue
+        try:
+            points.append((float(r["assignments"][0].split("=", 1)[1]), [s[k] for k in keys]))
+        except ValueError:
+            return
+    if not points:
+        return
+    points.sort()
+    key = runs[0]["assignments"][0].split("=", 1)[0]
+    x = [p[0] for p in points]
+    fig, axes = plt.subplots(2, 2, figsize=(10, 7.5))
+    (a, b), (c, d) = axes
+    a.plot(x, [p[1][0] for p in points], "o-")
+    a.set_xlabel(f"{key} [-]")
+    a.set_ylabel("shear zone thickness t_s / d50 [-]")
+    inv = [1.0 / v if v else float("nan") for v in x]
+    b.plot(inv, [p[1][1] for p in points], "o")
+    b.set_xscale("log")
+    b.set_xlabel(f"1 / {key} [-]")
+    b.set_ylabel("A = |ω|·d50/|u| at the wall [-]")
+    c.plot(x, [p[1][2] for p in points], "o-")
+    c.set_xlabel(f"{key} [-]")
+    c.set_ylabel("|t′|·d50/|m′| at the wall [-]")
+    d.plot(x, [100 * p[1][3] for p in points], "o-")
+    d.set_xlabel(f"{key} [-]")
+    d.set_ylabel("wall slip (grain displacement / box displacement) [%]")
+    for ax in axes.flat:
+        ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "analysis_trend.png"), dpi=120)
+    print(os.path.join(out, "analysis_trend.png"))
 
 
 if __name__ == "__main__":

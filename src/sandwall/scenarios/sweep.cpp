@@ -19,6 +19,7 @@
 #include "sandwall/io/plotting.hpp"
 #include "sandwall/io/run_directory.hpp"
 #include "sandwall/scenarios/scenario.hpp"
+#include "sandwall/scenarios/wall_shear_analysis.hpp"
 
 extern char** environ;
 
@@ -38,7 +39,8 @@ struct Variant {
 const std::map<std::string, std::vector<std::string>> kTableColumns{
     {"wall_shear",
      {"e0", "phi_w_max_deg", "u_x_at_peak_mm", "phi_w_res_deg", "eps_v_final_pct", "leaked", "inertial_number",
-      "spheres"}},
+      "spheres", "shear_zone_thickness_d50", "wall_slip_fraction", "rotation_slip_ratio", "wall_force_moment_ratio",
+      "contact_force_orientation_deg"}},
     {"triaxial", {"e0", "E_MPa", "nu", "phi_max_deg", "psi_deg", "inertial_number", "spheres"}},
 };
 
@@ -192,6 +194,22 @@ std::string run_sweep(const SweepOptions& o) {
     }
     wait_one();
   }
+
+  // The micro-scale analysis of each finished wall shear run that has an end
+  // snapshot and no analysis yet (its keys then join the table).
+  if (scenario == "wall_shear")
+    for (const Variant& v : variants) {
+      const std::string summary = v.directory + "/summary.json";
+      if (v.status != 0 || !std::filesystem::exists(summary) ||
+          !std::filesystem::exists(v.directory + "/snapshots/index.json"))
+        continue;
+      if (nlohmann::json::parse(read_text(summary)).contains("analysis")) continue;
+      try {
+        analyze_wall_shear(v.directory, {"end"});
+      } catch (const InputError& e) {
+        dir.log("sweep: no analysis of " + v.name + ": " + e.what());
+      }
+    }
 
   // The table.
   const std::vector<std::string>& columns = kTableColumns.at(scenario);
