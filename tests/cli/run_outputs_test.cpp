@@ -1,6 +1,7 @@
 // ParaView output of a wall shear run loads in VTK's own reader (Debian python3-vtk9)
 // with the expected number of points, cells and arrays; snapshots are written at the
-// peak and the end, and `sandwall analyze` reproduces its analysis from them.
+// peak and the end, `sandwall analyze` reproduces its analysis from them, and
+// `sandwall plot` draws the pictures.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -87,4 +88,14 @@ TEST(RunOutputs, VtkFramesSnapshotsAndTheirAnalysis) {
   EXPECT_EQ(read_all(dir + "/analysis/profile_end.csv"), profile);
   EXPECT_EQ(read_all(dir + "/analysis/map_peak.csv"), map);
   EXPECT_GT(std::count(profile.begin(), profile.end(), '\n'), 8);  // h0 ≈ 10 d50: a cell per d50
+
+  // The pictures: `sandwall plot` draws the run's and its analysis's, as PNG files.
+  const std::string plot = std::string(SANDWALL_BINARY) + " plot " + dir + " > /dev/null 2>&1";
+  ASSERT_EQ(std::system(plot.c_str()), 0);
+  for (const char* name : {"wall_shear", "coordination", "profiles_end", "rotation_map_end", "fabric_peak",
+                           "network_end", "rotations_end"}) {
+    const std::string png = read_all(dir + "/plots/" + name + ".png");
+    ASSERT_GT(png.size(), 1000u) << name;
+    EXPECT_EQ(png.substr(1, 3), "PNG") << name;
+  }
 }

@@ -20,7 +20,8 @@ void add_outer(Tensor3& t, const Vec3& a, const Vec3& b, double scale) {
 
 }  // namespace
 
-CellAverage average_cell(const World& world, const Vec3& lower, const Vec3& upper) {
+CellAverage average_cell(const World& world, const Vec3& lower, const Vec3& upper,
+                         const std::vector<std::uint32_t>& candidates) {
   const ParticleStore& p = world.particles;
   CellAverage c;
   const Vec3 size = upper - lower;
@@ -39,19 +40,26 @@ CellAverage average_cell(const World& world, const Vec3& lower, const Vec3& uppe
         }
     }
 
-  std::vector<std::uint8_t> member(p.size(), 0);
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  std::vector<std::uint32_t> members;
+  const auto visit = [&](std::uint32_t i) {
+    bool member = false;
     for (const Vec3& s : shifts) {
       const Vec3 x = p.position[i] + s;
       c.solid_volume += sphere_box_volume(x, p.radius[i], lower, upper);
-      if (inside(x, lower, upper)) member[i] = 1;
+      member = member || inside(x, lower, upper);
     }
-    if (member[i]) {
-      ++c.spheres;
-      c.displacement += p.displacement[i];
-      c.rotation += p.rotation[i];
-    }
+    if (member) members.push_back(i);
+  };
+  if (candidates.empty()) {
+    for (std::uint32_t i = 0; i < p.size(); ++i) visit(i);
+  } else {
+    for (std::uint32_t i : candidates) visit(i);
   }
+  for (std::uint32_t i : members) {
+    c.displacement += p.displacement[i];
+    c.rotation += p.rotation[i];
+  }
+  c.spheres = members.size();
   if (c.spheres > 0) {
     c.displacement = (1.0 / static_cast<double>(c.spheres)) * c.displacement;
     c.rotation = (1.0 / static_cast<double>(c.spheres)) * c.rotation;
@@ -60,10 +68,10 @@ CellAverage average_cell(const World& world, const Vec3& lower, const Vec3& uppe
 
   const double inv_v = 1.0 / c.volume;
   const PairTable& t = world.pairs;
-  for (std::size_t k = 0; k < t.size(); ++k) {
-    if (!t.touching[k]) continue;
+  // Pair k seen from sphere i: eq. 8 and 9 terms of i's side of the contact.
+  const auto pair_terms = [&](std::uint32_t k, std::uint32_t i) {
+    if (!t.touching[k]) return;
     const std::uint32_t a = t.first[k], b = t.second[k];
-    if (!member[a] && !member[b]) continue;
     const Vec3 d = p.position[b] + t.shift[k] - p.position[a];
     const double dist = norm(d);
     const Vec3 n = (1.0 / dist) * d;
@@ -72,27 +80,29 @@ CellAverage average_cell(const World& world, const Vec3& lower, const Vec3& uppe
     const Vec3 f_b = t.force_on_second[k];
     // The torque on B is (x_c − x_B) × F + M = −arm_b·(n × F) + M.
     const Vec3 m_b = t.torque_on_second[k] + arm_b * cross(n, f_b);
-    if (member[a]) {  // branch arm_a·n, force −F, moment −M
+    if (i == a) {  // branch arm_a·n, force −F, moment −M
       add_outer(c.stress, arm_a * n, f_b, inv_v);
       add_outer(c.couple_stress, arm_a * n, m_b, -inv_v);
-    }
-    if (member[b]) {  // branch −arm_b·n, force F, moment M
+    } else {  // branch −arm_b·n, force F, moment M
       add_outer(c.stress, arm_b * n, f_b, inv_v);
       add_outer(c.couple_stress, -arm_b * n, m_b, inv_v);
     }
-  }
+  };
   const WallContactTable& w = world.wall_contacts;
-  for (std::size_t cand = 0; cand < w.candidate_count(); ++cand) {
-    const std::uint32_t s = w.sphere[cand];
-    if (!member[s]) continue;
-    for (std::uint32_t slot = w.slot_start[cand]; slot < w.slot_start[cand + 1]; ++slot) {
-      if (w.feature[slot] == kNoFeature) continue;
-      const Vec3 branch = w.contact_point[slot] - p.position[s];
-      const Vec3 f = -1.0 * w.force_on_wall[slot];
-      const Vec3 m = w.torque_on_sphere[slot] - cross(branch, f);
-      add_outer(c.stress, branch, f, -inv_v);
-      add_outer(c.couple_stress, branch, m, inv_v);
-    }
+  // A world that has never built its contact tables has no contacts to sum.
+  if (t.first_start.size() != p.size() + 1 || w.sphere_start.size() != p.size() + 1) return c;
+  for (std::uint32_t i : members) {
+    for (std::uint32_t q = t.second_start[i]; q < t.second_start[i + 1]; ++q) pair_terms(t.second_pairs[q], i);
+    for (std::uint32_t k = t.first_start[i]; k < t.first_start[i + 1]; ++k) pair_terms(k, i);
+    for (std::uint32_t cand = w.sphere_start[i]; cand < w.sphere_start[i + 1]; ++cand)
+      for (std::uint32_t slot = w.slot_start[cand]; slot < w.slot_start[cand + 1]; ++slot) {
+        if (w.feature[slot] == kNoFeature) continue;
+        const Vec3 branch = w.contact_point[slot] - p.position[i];
+        const Vec3 f = -1.0 * w.force_on_wall[slot];
+        const Vec3 m = w.torque_on_sphere[slot] - cross(branch, f);
+        add_outer(c.stress, branch, f, -inv_v);
+        add_outer(c.couple_stress, branch, m, inv_v);
+      }
   }
   return c;
 }

@@ -12,6 +12,8 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 #include "sandwall/analysis/stress_tensor.hpp"
 #include "sandwall/world/world.hpp"
@@ -29,6 +31,9 @@ struct CellAverage {
   Tensor3 couple_stress{};    // Pa·m = N/m, m_ij
 };
 
-CellAverage average_cell(const World& world, const Vec3& lower, const Vec3& upper);
+// `candidates`: the spheres that may reach into the cell (e.g. from a sort by x);
+// empty: every sphere. Contacts are found through the pair table's per-sphere index.
+CellAverage average_cell(const World& world, const Vec3& lower, const Vec3& upper,
+                         const std::vector<std::uint32_t>& candidates = {});
 
 }  // namespace sandwall

@@ -12,6 +12,7 @@
 #include "sandwall/core/error.hpp"
 #include "sandwall/core/interrupt.hpp"
 #include "sandwall/io/config.hpp"
+#include "sandwall/io/plotting.hpp"
 #include "sandwall/scenarios/scenario.hpp"
 #include "sandwall/scenarios/settle_box.hpp"
 #include "sandwall/scenarios/sweep.hpp"
@@ -100,6 +101,10 @@ int main(int argc, char** argv) try {
   analyze_cmd->add_option("run_dir", analyze_dir, "run directory of a wall shear test")->required();
   analyze_cmd->add_option("--at", analyze_labels, "snapshot label (peak, end, u_<mm>mm; repeatable; default all)");
 
+  std::string plot_dir;
+  auto* plot_cmd = app.add_subcommand("plot", "draw the pictures of a run (and of its analysis, when there is one)");
+  plot_cmd->add_option("run_dir", plot_dir, "run directory")->required();
+
   sandwall::SweepOptions sweep;
   std::vector<std::string> vary;
   auto* sweep_cmd = app.add_subcommand("sweep", "run variants of a configuration and tabulate their results");
@@ -144,6 +149,19 @@ int main(int argc, char** argv) try {
       for (const auto& label : sandwall::analyze_wall_shear(analyze_dir, analyze_labels))
         fmt::print("analysis of snapshot '{}': {}/analysis/{}.json (profile, map, fabric CSVs beside it)\n", label,
                    analyze_dir, label);
+      fmt::print("{}\n", sandwall::run_plot_script("analysis.py", "'" + analyze_dir + "'"));
+      return 0;
+    }
+    if (plot_cmd->parsed()) {
+      if (!std::filesystem::exists(plot_dir + "/series.csv"))
+        throw sandwall::InputError(plot_dir + ": not a run directory (no series.csv)");
+      const bool triaxial = std::filesystem::exists(plot_dir + "/config.effective.toml") &&
+                            sandwall::Config::from_file(plot_dir + "/config.effective.toml")
+                                    .choice("scenario", "wall_shear", sandwall::kScenarios) == "triaxial";
+      fmt::print("{}\n", sandwall::run_plot_script(triaxial ? "triaxial.py" : "wall_shear.py", "'" + plot_dir + "'"));
+      if (std::filesystem::exists(plot_dir + "/analysis"))
+        fmt::print("{}\n", sandwall::run_plot_script("analysis.py", "'" + plot_dir + "'"));
+      fmt::print("pictures in {}/plots/\n", plot_dir);
       return 0;
     }
     if (settle_cmd->parsed()) return run_settle(settle);

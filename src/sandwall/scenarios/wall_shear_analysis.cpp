@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -79,6 +80,25 @@ std::vector<std::string> analyze_wall_shear(const std::string& run_dir, const st
     const double zw = std::min(5.0 * d50, g.width);
     const double z0 = 0.5 * (g.width - zw), z1 = z0 + zw;
 
+    // Candidates of a cell: the spheres whose centre lies within R_max of its x range
+    // (x is not periodic), from one sort by x.
+    std::vector<std::uint32_t> by_x(world.particles.size());
+    for (std::uint32_t i = 0; i < by_x.size(); ++i) by_x[i] = i;
+    std::sort(by_x.begin(), by_x.end(), [&](std::uint32_t a, std::uint32_t b) {
+      return world.particles.position[a].x < world.particles.position[b].x;
+    });
+    double r_max = 0.0;
+    for (double r : world.particles.radius) r_max = std::max(r_max, r);
+    const auto cell = [&](const Vec3& lo, const Vec3& hi) {
+      const auto first = std::lower_bound(by_x.begin(), by_x.end(), lo.x - r_max,
+                                          [&](std::uint32_t i, double x) { return world.particles.position[i].x < x; });
+      const auto last = std::upper_bound(first, by_x.end(), hi.x + r_max,
+                                         [&](double x, std::uint32_t i) { return x < world.particles.position[i].x; });
+      std::vector<std::uint32_t> near(first, last);
+      std::sort(near.begin(), near.end());  // index order: the sums do not depend on the sort
+      return average_cell(world, lo, hi, near);
+    };
+
     // Profile across the height at mid-length.
     std::string profile =
         "h_over_d50,u_x_m,omega_z_rad,void_ratio,sigma11_Pa,sigma22_Pa,sigma12_Pa,sigma21_Pa,m13_N_per_m,m23_N_per_m,"
@@ -89,7 +109,7 @@ std::vector<std::string> analyze_wall_shear(const std::string& run_dir, const st
     std::vector<double> heights;
     for (int k = 0; (k + 1) * d50 <= box.top(); ++k) {
       const double y0 = k * d50;
-      cells.push_back(average_cell(world, {mid - 2.5 * d50, y0, z0}, {mid + 2.5 * d50, y0 + d50, z1}));
+      cells.push_back(cell({mid - 2.5 * d50, y0, z0}, {mid + 2.5 * d50, y0 + d50, z1}));
       heights.push_back(y0 + 0.5 * d50);
     }
     for (std::size_t k = 0; k < cells.size(); ++k) {
@@ -111,7 +131,7 @@ std::vector<std::string> analyze_wall_shear(const std::string& run_dir, const st
     std::string map = "x_m,y_m,u_x_m,omega_z_rad,void_ratio\n";
     for (double y = 0.0; y + 5.0 * d50 <= box.top() + 1e-12; y += d50)
       for (double x = x0; x + 5.0 * d50 <= x0 + g.length + 1e-12; x += d50) {
-        const CellAverage c = average_cell(world, {x, y, z0}, {x + 5.0 * d50, y + 5.0 * d50, z1});
+        const CellAverage c = cell({x, y, z0}, {x + 5.0 * d50, y + 5.0 * d50, z1});
         map += fmt::format("{:.6e},{:.6e},{:.9e},{:.9e},{:.9e}\n", x + 2.5 * d50, y + 2.5 * d50, c.displacement.x,
                            c.rotation.z, c.void_ratio);
       }
@@ -123,6 +143,27 @@ std::vector<std::string> analyze_wall_shear(const std::string& run_dir, const st
       fabric_csv +=
           fmt::format("{:.1f},{:.9e},{}\n", fabric.bin_centre_deg[b], fabric.mean_normal_force[b], fabric.count[b]);
     dir.write_text("analysis/fabric_" + label + ".csv", fabric_csv);
+
+    // For the front views (Figs. 10, 11, 17, 18): every sphere, and every touching pair
+    // with its normal and tangential force.
+    std::string spheres_csv = "x_m,y_m,z_m,radius_m,u_x_m,omega_z_rad\n";
+    const ParticleStore& ps = world.particles;
+    for (std::size_t i = 0; i < ps.size(); ++i)
+      spheres_csv += fmt::format("{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e}\n", ps.position[i].x, ps.position[i].y,
+                                 ps.position[i].z, ps.radius[i], ps.displacement[i].x, ps.rotation[i].z);
+    dir.write_text("analysis/spheres_" + label + ".csv", spheres_csv);
+    std::string contacts_csv = "x1_m,y1_m,x2_m,y2_m,normal_force_N,tangential_force_N\n";
+    for (std::size_t k = 0; k < world.pairs.size(); ++k) {
+      if (!world.pairs.touching[k]) continue;
+      const Vec3 a = ps.position[world.pairs.first[k]];
+      const Vec3 b = ps.position[world.pairs.second[k]] + world.pairs.shift[k];
+      const Vec3 n = (1.0 / norm(b - a)) * (b - a);
+      const Vec3 f = world.pairs.force_on_second[k];
+      const double fn = dot(f, n);
+      contacts_csv +=
+          fmt::format("{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e}\n", a.x, a.y, b.x, b.y, fn, norm(f - fn * n));
+    }
+    dir.write_text("analysis/contacts_" + label + ".csv", contacts_csv);
 
     const WallLoads loads = bottom_loads(world, mid - 2.5 * d50, mid + 2.5 * d50);
     nlohmann::json r = {
