@@ -2,6 +2,8 @@
 // every sphere as a mass on the springs of its contacts, √(m_i / Σ K_n) for
 // translation and √(I_i / Σ (K_s·l² + K_r)) for rotation, the smallest over all
 // spheres; before any contact exists, the P-wave estimate min R·√(ρ/E_c).
+#include <fmt/core.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -25,13 +27,15 @@ double World::estimate_critical_time_step() {
     const double ra = particles.radius[a], rb = particles.radius[b];
     const double overlap = ra + rb - norm(particles.position[b] + pairs.shift[p] - particles.position[a]);
     if (overlap <= 0.0) continue;
-    if (overlap > settings.max_overlap_fraction * std::min(ra, rb))
-      throw NumericalError("step " + std::to_string(steps_) + ": spheres " + std::to_string(particles.id[a]) + " and " +
-                           std::to_string(particles.id[b]) + " overlap by " +
-                           std::to_string(overlap / std::min(ra, rb)) + " of the smaller radius (limit " +
-                           std::to_string(settings.max_overlap_fraction) +
-                           "): the contacts no longer hold the grains apart; the time step (" + std::to_string(dt_) +
-                           " s) is probably too large, or a wall moves too fast");
+    if (overlap > settings.max_overlap_fraction * std::min(ra, rb)) {
+      const Vec3 xa = particles.position[a];
+      throw NumericalError(fmt::format(
+          "step {}: spheres {} and {} overlap by {:.3f} of the smaller radius (limit {}) at ({:.4g}, {:.4g}, {:.4g}) "
+          "m: the contacts no longer hold the grains apart — the time step ({:.3g} s) is too large, a wall moves "
+          "too fast, or grains are jammed against a rigid wall edge (time.max_overlap_fraction sets the limit)",
+          steps_, particles.id[a], particles.id[b], overlap / std::min(ra, rb), settings.max_overlap_fraction, xa.x,
+          xa.y, xa.z, dt_));
+    }
     ContactKinematics k;
     k.overlap = overlap;
     k.effective_radius = ra * rb / (ra + rb);
@@ -58,12 +62,15 @@ double World::estimate_critical_time_step() {
       const double kn = wall_contacts.normal_stiffness[slot];
       const double r = particles.radius[s];
       const double overlap = 2.0 * (r - norm(wall_contacts.contact_point[slot] - particles.position[s]));
-      if (overlap > settings.max_overlap_fraction * r)
-        throw NumericalError("step " + std::to_string(steps_) + ": sphere " + std::to_string(particles.id[s]) +
-                             " overlaps wall '" + walls[wall_contacts.wall[c]].name + "' by " +
-                             std::to_string(overlap / r) + " of its radius (limit " +
-                             std::to_string(settings.max_overlap_fraction) +
-                             "): the time step is probably too large, or the wall moves too fast");
+      if (overlap > settings.max_overlap_fraction * r) {
+        const Vec3 x = particles.position[s];
+        throw NumericalError(fmt::format(
+            "step {}: sphere {} overlaps wall '{}' by {:.3f} of its radius (limit {}) at ({:.4g}, {:.4g}, {:.4g}) m: "
+            "the time step ({:.3g} s) is too large, the wall moves too fast, or the grain is jammed against it "
+            "(time.max_overlap_fraction sets the limit)",
+            steps_, particles.id[s], walls[wall_contacts.wall[c]].name, overlap / r, settings.max_overlap_fraction, x.x,
+            x.y, x.z, dt_));
+      }
       translational[s] += kn;
       rotational[s] += kn * particles.radius[s] * particles.radius[s];
     }
