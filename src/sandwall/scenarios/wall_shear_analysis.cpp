@@ -164,6 +164,16 @@ std::vector<std::string> analyze_wall_shear(const std::string& run_dir, const st
           fmt::format("{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e}\n", a.x, a.y, b.x, b.y, fn, norm(f - fn * n));
     }
     dir.write_text("analysis/contacts_" + label + ".csv", contacts_csv);
+    std::string wall_csv = "wall,x_m,y_m,z_m,fx_N,fy_N,fz_N\n";
+    const WallContactTable& wt = world.wall_contacts;
+    for (std::size_t c = 0; c < wt.candidate_count(); ++c)
+      for (std::uint32_t slot = wt.slot_start[c]; slot < wt.slot_start[c + 1]; ++slot) {
+        if (wt.feature[slot] == kNoFeature) continue;
+        const Vec3 x = wt.contact_point[slot], f = wt.force_on_wall[slot];
+        wall_csv += fmt::format("{},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e}\n", world.walls[wt.wall[c]].name, x.x,
+                                x.y, x.z, f.x, f.y, f.z);
+      }
+    dir.write_text("analysis/wall_contacts_" + label + ".csv", wall_csv);
 
     const WallLoads loads = bottom_loads(world, mid - 2.5 * d50, mid + 2.5 * d50);
     nlohmann::json r = {
