@@ -81,7 +81,7 @@ void read_time(Config& c, WorldSettings& s) {
   s.time_step = c.real("time.time_step", 0.0, Bounds::non_negative(), "s; 0 = automatic");
   s.time_step_safety = c.real("time.safety", 0.5, Bounds::closed(1e-3, 1.0), "fraction of the critical step");
   s.time_step_interval = static_cast<int>(c.integer("time.estimate_interval", 100, 1, 1'000'000));
-  s.max_overlap_fraction = c.real("time.max_overlap_fraction", 0.2, Bounds{0.0, 1.0, true, false},
+  s.max_overlap_fraction = c.real("time.max_overlap_fraction", 0.5, Bounds{0.0, 1.0, true, false},
                                   "of the smaller radius: a larger overlap stops the run");
 }
 

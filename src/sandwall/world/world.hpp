@@ -36,9 +36,11 @@ struct WorldSettings {
   RollingLimitRadius rolling_limit_radius = RollingLimitRadius::mean;
   int threads = 0;  // 0: OpenMP's default
   // Blow-up guard, checked with every time-step estimate: an overlap beyond this
-  // fraction of the smaller radius stops the run (typical quasi-static overlaps are
-  // well below 1 %; 20 % means the contacts no longer hold the grains apart).
-  double max_overlap_fraction = 0.2;
+  // fraction of the smaller radius stops the run. Mean quasi-static overlaps are
+  // below 1 %, but with the soft contacts of Table 1 (E_c = 300 MPa) a small grain in
+  // a strong force chain of a wall shear test at 500 kPa reached 20 %; half the radius
+  // means the contacts no longer hold the grains apart.
+  double max_overlap_fraction = 0.5;
 };
 
 class World {
