@@ -134,3 +134,22 @@ TEST(WallShear, ConfigurationRulesNameTheirKey) {
   rejects({"shear.velocity=0.1"}, "shear.inertial_number");
   rejects({"box.gap_dmax=-1"}, "box.gap_dmax");
 }
+
+// Over the flat floors of groove type 3 an open gap drains the box while the top wall
+// compacts (in the 40-d50 box, 3,442 of ~3,700 grains left); prepared closed, no grain
+// leaves before shearing, and the side walls stand at the gap when shearing starts.
+TEST(WallShear, BoxClosedForPreparationKeepsItsGrains) {
+  const std::string dir = temp_path("wall_shear_closed");
+  std::filesystem::remove_all(dir);
+  Config c = Config::from_file(std::string(SANDWALL_SOURCE_DIR) + "/examples/quick/wall_shear_groove_type.toml");
+  for (const char* s :
+       {"box.length_d50=24", "box.height_d50=12", "box.width_d50=5", "wall.groove_type=3", "shear.inertial_number=2e-3",
+        "shear.displacement=0.1e-3", "shear.residual_from=0", "run.threads=2", "output.vtk_interval=0"})
+    c.set(s);
+  c.set("run.output=\"" + dir + "\"");
+  run_scenario(c, false, false, false);
+  const auto s = nlohmann::json::parse(read_all(dir + "/summary.json"));
+  EXPECT_EQ(s["leaked_preparation"].get<int>(), 0);
+  EXPECT_GT(s["spheres"].get<int>(), 1000);
+  EXPECT_LT(s["e0"].get<double>(), 0.7);
+}

@@ -105,15 +105,25 @@ ShearBox ShearBox::place(const ShearBoxGeometry& geometry, const GrainSettings& 
   const double y_top = y_first + (static_cast<double>(layers) - 0.5) * spacing;
 
   // Side walls from the gap's upper edge to above the top wall's highest place.
-  const double y0 = profile.height + g.gap, y1 = y_top + 4.0 * d_max;
+  const double y0 = profile.height + g.gap;
+  const double y1 = y_top + 4.0 * d_max + (g.gap_open_during_preparation ? 0.0 : y0);
   const double z0 = -profile.overhang, z1 = g.width + profile.overhang;
   w.add_wall(make_mesh_wall("left", side_wall_mesh(0.0, y0, y1, z0, z1, +1.0, "left wall"), box_surface));
   w.add_wall(make_mesh_wall("right", side_wall_mesh(g.length, y0, y1, z0, z1, -1.0, "right wall"), box_surface));
+  // A box closed for preparation: the side walls start lowered to the valley floor
+  // (they extend far enough up to stay above the top wall after open_gap()).
+  if (!g.gap_open_during_preparation)
+    for (std::size_t wall : {left, right}) w.walls[wall].translation.y = -y0;
   w.add_wall(make_plane_wall("top", {0.5 * g.length, y_top, 0.5 * g.width}, {0, -1, 0}, box_surface));
 
   w.domain = {{profile.x_start, 0.0, 0.0}, {profile.x_start + profile.length, y1, g.width}, {false, false, true}};
   w.sort_spatially();
   return s;
+}
+
+void ShearBox::open_gap() {
+  for (std::size_t wall : {left, right}) world.walls[wall].translation.y = 0.0;
+  world.invalidate_neighbors();
 }
 
 double ShearBox::shear_displacement() const { return world.walls[left].translation.x; }

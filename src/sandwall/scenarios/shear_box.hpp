@@ -36,6 +36,12 @@ struct ShearBoxGeometry {
   double bottom_friction = degrees(18.0);  // rad, μ_w of the saw-tooth wall
   double box_friction = 0.0;               // rad, of the side and top walls (smooth)
   double estimated_void_ratio = 0.55;      // -, for the number of grains that fill l × h × D
+  // Whether the side walls stop the gap above the peaks already while the specimen
+  // is prepared (the paper's geometry throughout), or reach down to the valley floor
+  // until open_gap() — a box closed for preparation, as in the laboratory. Over the
+  // flat floors of groove types 2–4 the gap is h_g + d_max high, and an open box
+  // drains through it while the top wall compacts.
+  bool gap_open_during_preparation = true;
 };
 
 class ShearBox {
@@ -63,6 +69,10 @@ class ShearBox {
   double height() const { return top(); }
   double normal_force() const;  // N, N: vertical force of the sand on the top wall
   double shear_force() const;   // N, T: horizontal force of the sand against the box (top + sides)
+
+  // Raises the side walls to the gap above the peaks (before shearing a specimen
+  // prepared in a closed box).
+  void open_gap();
 
   // Removes grains wholly outside the box (beyond a side wall's plane by more than
   // their radius); returns how many.

@@ -84,6 +84,7 @@ WallShearParams read_params(Config& c) {
   // The box's side and top walls are smooth by default: the paper gives a wall
   // friction only between grains and grooves, and in a box this short a rough side
   // wall adds its own shear to T (docs/engine.md "Shear box").
+  g.gap_open_during_preparation = c.boolean("box.gap_open_during_preparation", true);
   g.box_friction =
       degrees(c.real("box.wall_friction_deg", 0.0, Bounds::half_open(0.0, 90.0), "degrees, side and top walls"));
 
@@ -260,6 +261,7 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
             "specimen.state.json",
             {{"solid_volume", box.solid_volume}, {"leaked", st.leaked_preparation}, {"compaction", st.compaction}});
       }
+      if (!p.geometry.gap_open_during_preparation) box.open_gap();
       box.world.particles.reset_displacement();
       st.h0 = box.height();
       st.e0 = box.void_ratio();
