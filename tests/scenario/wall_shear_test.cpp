@@ -60,53 +60,42 @@ ShearRun run_small(const std::string& name, const std::vector<std::string>& extr
   return r;
 }
 
-const ShearRun& rough() {
-  static const ShearRun r = run_small("wall_shear_rough", {"wall.roughness=1.0"});
-  return r;
-}
-const ShearRun& flat() {
-  static const ShearRun r = run_small("wall_shear_flat", {"wall.roughness=0.01"});
-  return r;
-}
-
 }  // namespace
 
-// σn is held by the top-wall servo: on average within 3 % and never beyond 10 %
-// (measured 1.2 % and 6.7 % on the rough wall: a box 24 grains long sheds its load in
-// bursts, and each burst leaves the servo a few hundred steps behind).
-TEST(WallShear, NormalStressHeldWithinTheBand) {
-  for (const ShearRun* r : {&rough(), &flat()}) {
+// One test for both runs: ctest starts every test in its own process, so the two
+// simulations are shared by the checks below rather than repeated for each.
+TEST(WallShear, RoughAndFlatWalls) {
+  const ShearRun rough = run_small("wall_shear_rough", {"wall.roughness=1.0"});
+  const ShearRun flat = run_small("wall_shear_flat", {"wall.roughness=0.01"});
+
+  // σn is held by the top-wall servo: on average within 3 % and never beyond 10 %
+  // (measured 1.2 % and 6.7 % on the rough wall: a box 24 grains long sheds its load
+  // in bursts, and each burst leaves the servo a few hundred steps behind).
+  for (const ShearRun* r : {&rough, &flat}) {
     EXPECT_LT(r->summary["sigma_n_mean_relative_error"].get<double>(), 0.03);
     EXPECT_LT(r->summary["sigma_n_max_relative_error"].get<double>(), 0.10);
     for (const auto& row : r->series) EXPECT_NEAR(row.at("sigma_n_Pa") / 100e3, 1.0, 0.10) << "u_x " << row.at("u_x_m");
   }
-}
 
-// A flat wall (R_n = 0.01) slides: φw is the wall friction angle μ_w = 18° (measured
-// residual 18.1°, peak 19.8° at the start) and the specimen neither dilates nor
-// contracts (measured 0.01 %).
-TEST(WallShear, FlatWallMobilizesTheWallFrictionAngle) {
-  const nlohmann::json& s = flat().summary;
-  EXPECT_NEAR(s["phi_w_res_deg"].get<double>(), 18.0, 2.0);
-  EXPECT_LT(s["phi_w_max_deg"].get<double>(), 22.0);
-  EXPECT_NEAR(s["eps_v_final_pct"].get<double>(), 0.0, 0.5);
-}
+  // A flat wall (R_n = 0.01) slides: φw is the wall friction angle μ_w = 18° (measured
+  // residual 18.1°, peak 19.8° at the start) and the specimen neither dilates nor
+  // contracts (measured 0.01 %).
+  EXPECT_NEAR(flat.summary["phi_w_res_deg"].get<double>(), 18.0, 2.0);
+  EXPECT_LT(flat.summary["phi_w_max_deg"].get<double>(), 22.0);
+  EXPECT_NEAR(flat.summary["eps_v_final_pct"].get<double>(), 0.0, 0.5);
 
-// A rough wall (R_n = 1) shears the sand itself: a clearly higher peak (measured
-// 49.8°), softening to a residual at least 5° lower (measured 30°), and the dense
-// specimen dilates (measured +4 %).
-TEST(WallShear, RoughWallPeaksSoftensAndDilates) {
-  const nlohmann::json& s = rough().summary;
+  // A rough wall (R_n = 1) shears the sand itself: a clearly higher peak (measured
+  // 49.8°), softening to a residual at least 5° lower (measured 30–40°), and the dense
+  // specimen dilates (measured +4 to +5 %).
+  const nlohmann::json& s = rough.summary;
   EXPECT_GT(s["phi_w_max_deg"].get<double>(), 40.0);
-  EXPECT_GT(s["phi_w_max_deg"].get<double>(), flat().summary["phi_w_max_deg"].get<double>() + 15.0);
+  EXPECT_GT(s["phi_w_max_deg"].get<double>(), flat.summary["phi_w_max_deg"].get<double>() + 15.0);
   EXPECT_LT(s["u_x_at_peak_mm"].get<double>(), 1.0);
   EXPECT_GT(s["phi_w_max_deg"].get<double>() - s["phi_w_res_deg"].get<double>(), 5.0);
   EXPECT_GT(s["eps_v_final_pct"].get<double>(), 1.0);
-}
 
-// Leaked grains are counted and gone: the sphere count falls by exactly the count.
-TEST(WallShear, LeakedGrainsAreCountedAndRemoved) {
-  for (const ShearRun* r : {&rough(), &flat()}) {
+  // Leaked grains are counted and gone: the sphere count falls by exactly the count.
+  for (const ShearRun* r : {&rough, &flat}) {
     const auto& first = r->series.front();
     const auto& last = r->series.back();
     EXPECT_EQ(first.at("spheres") - last.at("spheres"), last.at("leaked"));
