@@ -78,7 +78,7 @@ struct HeldPair {
       world.particles.angular_velocity[1] = spin;
       world.step();
     }
-    return world.pairs.history[0];
+    return world.pairs.history.get(0);
   }
   double normal_force() const { return pair_stiffness(ra, rb) * overlap; }
 };

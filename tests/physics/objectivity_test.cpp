@@ -46,7 +46,7 @@ TEST(Objectivity, RigidRotationKeepsShearForceAndRollingMoment) {
     world.particles.angular_velocity[1] = {0, 0.5, 2.0};
     world.step();
   }
-  const ContactHistory loaded = world.pairs.history[0];
+  const ContactHistory loaded = world.pairs.history.get(0);
   const double fs0 = norm(loaded.shear_force), mr0 = norm(loaded.rolling_moment);
   ASSERT_GT(fs0, 0.0);
   ASSERT_GT(mr0, 0.0);
@@ -65,7 +65,7 @@ TEST(Objectivity, RigidRotationKeepsShearForceAndRollingMoment) {
     world.particles.angular_velocity[0] = omega;
     world.particles.angular_velocity[1] = omega;
     world.step();
-    const ContactHistory& h = world.pairs.history[0];
+    const ContactHistory h = world.pairs.history.get(0);
     const Vec3 n = normalized(p1 - p0);
     worst_length = std::max(
         {worst_length, std::abs(norm(h.shear_force) / fs0 - 1.0), std::abs(norm(h.rolling_moment) / mr0 - 1.0)});

@@ -36,7 +36,7 @@ TEST(RemoveSpheres, OthersKeepOrderContactsAndHistory) {
   // The history of the pair (2, 3) before removing sphere 0.
   ContactHistory before{};
   for (std::size_t p = 0; p < w.pairs.size(); ++p)
-    if (w.pairs.first[p] == 2 && w.pairs.second[p] == 3) before = w.pairs.history[p];
+    if (w.pairs.first[p] == 2 && w.pairs.second[p] == 3) before = w.pairs.history.get(p);
   ASSERT_GT(norm(before.shear_force), 0.0) << "the row must carry tangential history";
   const Vec3 x3 = w.particles.position[3];
 
@@ -48,7 +48,8 @@ TEST(RemoveSpheres, OthersKeepOrderContactsAndHistory) {
   for (std::size_t p = 0; p < w.pairs.size(); ++p)
     if (w.pairs.first[p] == 1 && w.pairs.second[p] == 2) {
       found = true;
-      EXPECT_EQ(std::memcmp(&w.pairs.history[p], &before, sizeof before), 0) << "history carried bit for bit";
+      const ContactHistory after = w.pairs.history.get(p);
+      EXPECT_EQ(std::memcmp(&after, &before, sizeof before), 0) << "history carried bit for bit";
     }
   EXPECT_TRUE(found);
   // Every sphere still has exactly one floor contact.

@@ -1,7 +1,10 @@
-// Determinism (DESIGN.md): the same input gives the same bits for any thread count.
+// Determinism (DESIGN.md): the same input gives the same bits for any thread count,
+// and whether contacts and spheres are computed in SIMD lanes or one by one.
 // A dense packing with walls, rolling resistance, damping, gravity and a mesh floor
 // is advanced with 1 and with 2 threads and the state hashes must agree.
 #include <gtest/gtest.h>
+
+#include <cstring>
 
 #include "sandwall/io/packing_file.hpp"
 #include "test_support.hpp"
@@ -11,13 +14,13 @@ using namespace sandwall::testing;
 
 namespace {
 
-std::uint64_t run_dense_packing(int threads, std::uint64_t steps) {
+void build_dense_packing(World& world, int threads, const Material& material, bool simd_lanes) {
   const Packing packing = read_packing(std::string(SANDWALL_SOURCE_DIR) + "/bench/packing_5000.txt");
-  World world;
   world.settings.threads = threads;
   world.settings.time_step = 2.3e-7;
   world.settings.gravity = {0, -9.81, 0};
-  world.add_material(table1());
+  world.settings.simd_lanes = simd_lanes;
+  world.add_material(material);
   for (std::size_t i = 0; i < packing.centres.size(); ++i) world.add_sphere(packing.centres[i], packing.radii[i]);
   const Vec3 hi = packing.box;
   // Saw-tooth floor as a mesh, the other faces planes; periodic along z.
@@ -38,6 +41,11 @@ std::uint64_t run_dense_packing(int threads, std::uint64_t steps) {
   top.velocity = {0, -0.05, 0};  // a moving wall compresses the packing
   world.add_wall(top);
   world.domain = {{0, -1.0, 0}, {hi.x, 1.0, hi.z}, {false, false, true}};
+}
+
+std::uint64_t run_dense_packing(int threads, std::uint64_t steps) {
+  World world;
+  build_dense_packing(world, threads, table1(), true);
   world.prepare();
   world.run(steps);
   EXPECT_GT(world.contact_count(), 4000u);  // dense: coordination above 1.6 after 400 steps
@@ -45,7 +53,71 @@ std::uint64_t run_dense_packing(int threads, std::uint64_t steps) {
   return world.state_hash();
 }
 
+// Every bit of the dynamic state, beyond the positions and velocities the state
+// hash covers: reporting fields, forces, and each pair's history and forces.
+std::string state_bytes(const World& w) {
+  std::string bytes;
+  const auto add = [&](const auto& v) {
+    bytes.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(v[0]));
+  };
+  const ParticleStore& p = w.particles;
+  for (const auto* v :
+       {&p.position, &p.velocity, &p.angular_velocity, &p.force, &p.torque, &p.rotation, &p.displacement})
+    add(*v);
+  add(p.orientation);
+  add(w.pairs.history.rows());
+  add(w.pairs.touching);
+  for (const auto* c : {&w.pairs.force_on_second, &w.pairs.torque_on_first, &w.pairs.torque_on_second}) add(c->rows());
+  for (const Wall& wall : w.walls) bytes.append(reinterpret_cast<const char*>(&wall.force), sizeof wall.force);
+  return bytes;
+}
+
 }  // namespace
+
+TEST(Determinism, SimdLanesGiveTheBitsOfOneByOne) {
+  // Every law composition the lanes compile for; the twisting one with its slot on.
+  Material twisting = table1();
+  twisting.twisting = true;
+  twisting.twisting_stiffness = 0.5;
+  twisting.twisting_limit = 0.2;
+  Material hertz = table1();
+  hertz.normal_model = NormalModel::hertz_mindlin;
+  hertz.contact_modulus = 70e9;
+  hertz.stiffness_ratio = 0.25;
+  Material hertz_twisting = hertz;
+  hertz_twisting.twisting = true;
+  hertz_twisting.twisting_stiffness = 0.5;
+  hertz_twisting.twisting_limit = 0.2;
+  const std::vector<std::pair<std::string, Material>> laws = {{"linear, rolling", table1()},
+                                                              {"linear", table1(18.0, false)},
+                                                              {"linear, rolling, twisting", twisting},
+                                                              {"Hertz-Mindlin, rolling", hertz},
+                                                              {"Hertz-Mindlin, rolling, twisting", hertz_twisting}};
+  for (const auto& [name, material] : laws) {
+    std::string state[2];
+    for (int lanes = 0; lanes < 2; ++lanes) {
+      World world;
+      build_dense_packing(world, 1, material, lanes == 1);
+      if (material.normal_model == NormalModel::hertz_mindlin) world.settings.time_step = 0.0;  // stiffer
+      world.prepare();
+      world.run(300);
+      state[lanes] = state_bytes(world);
+      if (lanes == 1 && name == "linear, rolling") {
+        // The limits must be exercised: some contacts slide (|F_s| at μ·F_n).
+        std::size_t sliding = 0;
+        for (std::size_t p = 0; p < world.pairs.size(); ++p) {
+          if (!world.pairs.touching[p]) continue;
+          const ContactHistory h = world.pairs.history.get(p);
+          const double fn = norm(world.pairs.force_on_second.get(p) - h.shear_force);
+          if (norm(h.shear_force) >= (1.0 - 1e-9) * std::tan(material.friction_angle) * fn) ++sliding;
+        }
+        EXPECT_GT(sliding, 10u) << "sliding contacts";
+      }
+    }
+    ASSERT_EQ(state[0].size(), state[1].size()) << name;
+    EXPECT_EQ(std::memcmp(state[0].data(), state[1].data(), state[0].size()), 0) << name;
+  }
+}
 
 TEST(Determinism, SameHashWithOneAndTwoThreads) {
   const std::uint64_t one = run_dense_packing(1, 400);

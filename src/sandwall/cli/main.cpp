@@ -13,6 +13,7 @@
 #include "sandwall/core/interrupt.hpp"
 #include "sandwall/io/config.hpp"
 #include "sandwall/io/plotting.hpp"
+#include "sandwall/scenarios/bench_packing.hpp"
 #include "sandwall/scenarios/scenario.hpp"
 #include "sandwall/scenarios/settle_box.hpp"
 #include "sandwall/scenarios/sweep.hpp"
@@ -73,6 +74,18 @@ int main(int argc, char** argv) try {
   bench_cmd->add_option("--steps", bench.steps, "timed steps")->check(CLI::PositiveNumber);
   bench_cmd->add_option("--threads", bench.threads, "OpenMP threads")->check(CLI::PositiveNumber);
   bench_cmd->add_option("--warmup", bench.warmup_steps, "untimed steps before timing");
+  std::size_t bench_generate = 0;
+  std::uint64_t bench_seed = 1;
+  std::string bench_cache = "runs/bench";
+  bench_cmd
+      ->add_option("--generate", bench_generate,
+                   "time a dense packing of N spheres made by the engine (cached; written in the packing format, "
+                   "for the reference codes too) instead of --packing")
+      ->check(CLI::Range(std::size_t{100}, std::size_t{100'000'000}))
+      ->excludes(bench_cmd->get_option("--packing"));
+  bench_cmd->add_option("--seed", bench_seed, "seed of the generated packing");
+  bench_cmd->add_option("--cache", bench_cache, "directory of the generated packings");
+  bench_cmd->add_flag("!--no-lanes", bench.simd_lanes, "contacts and spheres one by one instead of in SIMD lanes");
 
   std::string config_file;
   std::vector<std::string> overrides;
@@ -166,12 +179,20 @@ int main(int argc, char** argv) try {
     }
     if (settle_cmd->parsed()) return run_settle(settle);
     if (bench_cmd->parsed()) {
+      if (bench_generate > 0) {
+        bench.packing = sandwall::cached_bench_packing(
+            bench_cache, bench_generate, bench_seed, [](const std::string& stage, const std::string& line) {
+              std::fprintf(stderr, "bench packing: %s %s\n", stage.c_str(), line.c_str());
+            });
+        std::fprintf(stderr, "bench packing: %s\n", bench.packing.c_str());
+      }
       const auto r = sandwall::run_throughput_bench(bench);
       fmt::print(
           "sandwall bench: N={} threads={} steps={} wall={:.3f}s contacts={} neighbor_pairs={} rebuilds={} "
-          "dt/dt_crit={:.3f} hash={:016x} particle_steps_per_s={:.4e}\n",
+          "dt/dt_crit={:.3f} hash={:016x} lanes={} peak_rss_bytes_per_sphere={:.0f} particle_steps_per_s={:.4e}\n",
           r.spheres, r.threads, r.steps, r.seconds, r.contacts, r.neighbor_pairs, r.rebuilds, r.time_step_fraction,
-          r.state_hash, r.particle_steps_per_s);
+          r.state_hash, bench.simd_lanes ? "on" : "off",
+          static_cast<double>(r.peak_resident_bytes) / static_cast<double>(r.spheres), r.particle_steps_per_s);
       return 0;
     }
     return run_default(default_threads);

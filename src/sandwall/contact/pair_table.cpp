@@ -11,8 +11,10 @@ std::size_t PairTable::touching_count() const {
 void PairTable::rebuild(const std::vector<NeighborPair>& pairs, std::size_t sphere_count) {
   const std::size_t n = pairs.size();
   std::vector<std::uint32_t> new_first(n), new_second(n);
-  std::vector<Vec3> new_shift(n);
-  std::vector<ContactHistory> new_history(n);
+  Vec3Columns new_shift;
+  new_shift.resize(n);
+  HistoryColumns new_history;
+  new_history.resize(n);
   std::vector<std::uint8_t> new_touching(n, 0);
 
   // Both lists are sorted by (first, second): a linear merge carries the history.
@@ -20,11 +22,11 @@ void PairTable::rebuild(const std::vector<NeighborPair>& pairs, std::size_t sphe
   for (std::size_t p = 0; p < n; ++p) {
     new_first[p] = pairs[p].first;
     new_second[p] = pairs[p].second;
-    new_shift[p] = pairs[p].shift;
+    new_shift.set(p, pairs[p].shift);
     const auto key = (static_cast<std::uint64_t>(pairs[p].first) << 32) | pairs[p].second;
     while (old < first.size() && ((static_cast<std::uint64_t>(first[old]) << 32) | second[old]) < key) ++old;
     if (old < first.size() && ((static_cast<std::uint64_t>(first[old]) << 32) | second[old]) == key) {
-      new_history[p] = history[old];
+      new_history.set(p, history.get(old));
       new_touching[p] = touching[old];
     }
   }
@@ -59,8 +61,8 @@ void PairTable::remove_spheres(const std::vector<std::uint32_t>& new_index) {
     if (a == kRemovedSphere || b == kRemovedSphere) continue;
     first[kept] = a;
     second[kept] = b;
-    shift[kept] = shift[p];
-    history[kept] = history[p];
+    shift.set(kept, shift.get(p));
+    history.set(kept, history.get(p));
     touching[kept] = touching[p];
     ++kept;
   }

@@ -5,11 +5,15 @@
 // one image within reach. The force pass writes each pair's force and the two
 // torques into per-pair arrays; the gather pass then sums them per sphere in
 // ascending pair order, so that the sums do not depend on the thread count.
+// Per-pair vectors are stored as columns (Vec3Columns, HistoryColumns): the force
+// pass computes kLanes consecutive pairs at once and loads each component of them
+// with one instruction.
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
+#include "sandwall/contact/history_columns.hpp"
 #include "sandwall/contact/kinematics.hpp"
 #include "sandwall/contact/neighbor_search.hpp"
 
@@ -18,14 +22,14 @@ namespace sandwall {
 struct PairTable {
   std::vector<std::uint32_t> first;
   std::vector<std::uint32_t> second;
-  std::vector<Vec3> shift;  // m, periodic image offset of `second`
-  std::vector<ContactHistory> history;
+  Vec3Columns shift;  // m, periodic image offset of `second`
+  HistoryColumns history;
   std::vector<std::uint8_t> touching;  // 1 while the overlap is positive
 
   // Written by the force pass, read by the gather pass.
-  std::vector<Vec3> force_on_second;   // N
-  std::vector<Vec3> torque_on_first;   // N·m
-  std::vector<Vec3> torque_on_second;  // N·m
+  Vec3Columns force_on_second;   // N
+  Vec3Columns torque_on_first;   // N·m
+  Vec3Columns torque_on_second;  // N·m
 
   // Gather index: the pairs in which sphere s is `first` are [first_start[s],
   // first_start[s+1]); those in which it is `second` are listed, ascending, in

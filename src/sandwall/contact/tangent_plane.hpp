@@ -8,6 +8,7 @@
 // kept to round-off) built without trigonometric calls.
 #pragma once
 
+#include "sandwall/core/lanes.hpp"
 #include "sandwall/core/vec3.hpp"
 
 namespace sandwall {
@@ -35,26 +36,29 @@ inline Vec3 rotate_about_normal(const Vec3& v, const Vec3& n, double angle) {
 // Both steps together, prepared once per contact and step and applied to every
 // history vector of the contact (shear force, rolling moment). The result is
 // projected on the current plane to remove the normal component that round-off would
-// otherwise accumulate over millions of steps.
-class TangentPlaneCarry {
+// otherwise accumulate over millions of steps. Generic over the number type like
+// the contact law (contact/kinematics.hpp).
+template <class R, class V>
+class BasicTangentPlaneCarry {
  public:
-  TangentPlaneCarry(const Vec3& previous_normal, const Vec3& normal, double twist_angle)
+  SANDWALL_LANE_INLINE BasicTangentPlaneCarry(const V& previous_normal, const V& normal, const R& twist_angle)
       : normal_(normal), axis_(cross(previous_normal, normal)), cosine_(dot(previous_normal, normal)) {
     inverse_one_plus_cosine_ = 1.0 / (1.0 + cosine_);
-    const double t = 0.5 * twist_angle;
-    const double inv = 1.0 / (1.0 + t * t);
+    const R t = 0.5 * twist_angle;
+    const R inv = 1.0 / (1.0 + t * t);
     twist_cos_ = (1.0 - t * t) * inv;
     twist_sin_ = 2.0 * t * inv;
   }
-  Vec3 operator()(const Vec3& v) const {
-    const Vec3 turned = cosine_ * v + cross(axis_, v) + (dot(axis_, v) * inverse_one_plus_cosine_) * axis_;
+  SANDWALL_LANE_INLINE V operator()(const V& v) const {
+    const V turned = cosine_ * v + cross(axis_, v) + (dot(axis_, v) * inverse_one_plus_cosine_) * axis_;
     return tangential_part(twist_cos_ * turned + twist_sin_ * cross(normal_, turned), normal_);
   }
 
  private:
-  Vec3 normal_, axis_;
-  double cosine_, inverse_one_plus_cosine_, twist_cos_ = 1.0, twist_sin_ = 0.0;
+  V normal_, axis_;
+  R cosine_, inverse_one_plus_cosine_, twist_cos_ = 1.0, twist_sin_ = 0.0;
 };
+using TangentPlaneCarry = BasicTangentPlaneCarry<double, Vec3>;
 
 inline Vec3 carry_to_tangent_plane(const Vec3& v, const Vec3& previous_normal, const Vec3& normal, double twist_angle) {
   return TangentPlaneCarry(previous_normal, normal, twist_angle)(v);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sandwall/core/lanes.hpp"
 #include "sandwall/core/parallel.hpp"
 
 namespace sandwall {
@@ -10,55 +11,143 @@ namespace {
 
 // sgn(v) without a branch: the sign of a velocity component is a coin toss in a
 // packing at rest, and a mispredicted branch per component would dominate the step.
-inline double sign(double v) { return static_cast<double>((v > 0.0) - (v < 0.0)); }
+SANDWALL_LANE_INLINE double sign(double v) { return static_cast<double>((v > 0.0) - (v < 0.0)); }
+SANDWALL_LANE_INLINE LaneReal sign(const LaneReal& v) {
+  return select(v > 0.0, LaneReal(1.0), LaneReal(0.0)) - select(v < 0.0, LaneReal(1.0), LaneReal(0.0));
+}
+SANDWALL_LANE_INLINE double magnitude(double v) { return std::abs(v); }
+SANDWALL_LANE_INLINE LaneReal magnitude(const LaneReal& v) { return stdx::abs(v); }
 
 // Seed paper eq. (7) on one component: F_k loses α_d·|F_k| against the direction of the
 // mid-step velocity estimate.
-inline double damped(double f, double velocity, double half_dt_over_inertia, double alpha) {
-  const double v_mid = velocity + half_dt_over_inertia * f;
-  return f - alpha * sign(v_mid) * std::abs(f);
+template <class R>
+SANDWALL_LANE_INLINE R damped(const R& f, const R& velocity, const R& half_dt_over_inertia, double alpha) {
+  const R v_mid = velocity + half_dt_over_inertia * f;
+  return f - alpha * sign(v_mid) * magnitude(f);
 }
 
-inline Vec3 damped(const Vec3& f, const Vec3& velocity, double half_dt_over_inertia, double alpha) {
+template <class R, class V>
+SANDWALL_LANE_INLINE V damped(const V& f, const V& velocity, const R& half_dt_over_inertia, double alpha) {
   return {damped(f.x, velocity.x, half_dt_over_inertia, alpha), damped(f.y, velocity.y, half_dt_over_inertia, alpha),
           damped(f.z, velocity.z, half_dt_over_inertia, alpha)};
+}
+
+// One sphere's state through one step, generic over one sphere (double, Vec3) and
+// kLanes spheres (LaneReal, Vec3Lanes): the same arithmetic either way.
+template <class R, class V>
+struct SphereStep {
+  V force, torque, velocity, angular_velocity, position, displacement, rotation;
+  BasicQuaternion<R, V> orientation;
+  R inverse_mass, inverse_inertia;
+};
+
+template <class R, class V>
+SANDWALL_LANE_INLINE void advance(SphereStep<R, V>& s, double dt, double local_damping) {
+  V f = s.force;
+  V t = s.torque;
+  if (local_damping > 0.0) {
+    f = damped(f, s.velocity, R(0.5 * dt * s.inverse_mass), local_damping);
+    t = damped(t, s.angular_velocity, R(0.5 * dt * s.inverse_inertia), local_damping);
+  }
+  s.velocity += R(dt * s.inverse_mass) * f;
+  s.angular_velocity += R(dt * s.inverse_inertia) * t;
+  const V dx = R(dt) * s.velocity;
+  const V dtheta = R(dt) * s.angular_velocity;
+  s.position += dx;
+  s.displacement += dx;
+  s.rotation += dtheta;
+  s.orientation = rotated(s.orientation, dtheta);
+}
+
+SANDWALL_LANE_INLINE Vec3Lanes load_rows(const std::vector<Vec3>& a, std::size_t i) { return load_rows(a.data() + i); }
+SANDWALL_LANE_INLINE void store_rows(const Vec3Lanes& v, std::vector<Vec3>& a, std::size_t i) {
+  store_rows(v, a.data() + i);
+}
+
+struct StepChecks {
+  double max_drift2 = 0.0;
+  std::size_t first_invalid = static_cast<std::size_t>(-1);
+  std::size_t first_too_fast = static_cast<std::size_t>(-1);
+};
+
+SANDWALL_LANE_INLINE void integrate_one(ParticleStore& s, std::size_t i, double dt, double local_damping,
+                                        const std::vector<Vec3>& reference, StepChecks& c) {
+  SphereStep<double, Vec3> x{s.force[i],        s.torque[i],         s.velocity[i], s.angular_velocity[i],
+                             s.position[i],     s.displacement[i],   s.rotation[i], s.orientation[i],
+                             s.inverse_mass[i], s.inverse_inertia[i]};
+  advance(x, dt, local_damping);
+  s.velocity[i] = x.velocity;
+  s.angular_velocity[i] = x.angular_velocity;
+  s.position[i] = x.position;
+  s.displacement[i] = x.displacement;
+  s.rotation[i] = x.rotation;
+  s.orientation[i] = x.orientation;
+  const double drift2 = norm2(x.position - reference[i]);
+  if (!(drift2 <= 1e300) || !is_finite(x.angular_velocity)) c.first_invalid = std::min(c.first_invalid, i);
+  const Vec3 moved = dt * x.velocity;
+  if (norm2(moved) > 0.25 * s.radius[i] * s.radius[i]) c.first_too_fast = std::min(c.first_too_fast, i);
+  c.max_drift2 = std::max(c.max_drift2, drift2);
+}
+
+SANDWALL_LANE_INLINE void integrate_lanes(ParticleStore& s, std::size_t i, double dt, double local_damping,
+                                          const std::vector<Vec3>& reference, StepChecks& c) {
+  const Quaternion* q = s.orientation.data() + i;
+  SphereStep<LaneReal, Vec3Lanes> x{
+      load_rows(s.force, i),
+      load_rows(s.torque, i),
+      load_rows(s.velocity, i),
+      load_rows(s.angular_velocity, i),
+      load_rows(s.position, i),
+      load_rows(s.displacement, i),
+      load_rows(s.rotation, i),
+      {LaneReal([&](auto k) { return q[k].w; }),
+       {LaneReal([&](auto k) { return q[k].v.x; }), LaneReal([&](auto k) { return q[k].v.y; }),
+        LaneReal([&](auto k) { return q[k].v.z; })}},
+      load_lanes(s.inverse_mass.data(), i),
+      load_lanes(s.inverse_inertia.data(), i)};
+  advance(x, dt, local_damping);
+  store_rows(x.velocity, s.velocity, i);
+  store_rows(x.angular_velocity, s.angular_velocity, i);
+  store_rows(x.position, s.position, i);
+  store_rows(x.displacement, s.displacement, i);
+  store_rows(x.rotation, s.rotation, i);
+  for (std::size_t k = 0; k < kLanes; ++k)
+    s.orientation[i + k] = {x.orientation.w[k], {x.orientation.v.x[k], x.orientation.v.y[k], x.orientation.v.z[k]}};
+
+  const LaneReal drift2 = norm2(x.position - load_rows(reference, i));
+  const LaneMask invalid = !(drift2 <= 1e300) || !stdx::isfinite(x.angular_velocity.x) ||
+                           !stdx::isfinite(x.angular_velocity.y) || !stdx::isfinite(x.angular_velocity.z);
+  const LaneReal radius = load_lanes(s.radius.data(), i);
+  const LaneMask too_fast = norm2(LaneReal(dt) * x.velocity) > 0.25 * radius * radius;
+  if (stdx::any_of(invalid)) c.first_invalid = std::min(c.first_invalid, i + stdx::find_first_set(invalid));
+  if (stdx::any_of(too_fast)) c.first_too_fast = std::min(c.first_too_fast, i + stdx::find_first_set(too_fast));
+  c.max_drift2 = std::max(c.max_drift2, stdx::hmax(drift2));
 }
 
 }  // namespace
 
 IntegrationResult integrate_spheres(ParticleStore& s, double dt, double local_damping,
-                                    const std::vector<Vec3>& reference) {
+                                    const std::vector<Vec3>& reference, bool simd_lanes) {
   const std::size_t n = s.size();
+  const std::size_t blocks = simd_lanes ? n / kLanes : 0;
+  const std::size_t first_single = blocks * kLanes;
   double max_drift2 = 0.0;
   std::size_t first_invalid = static_cast<std::size_t>(-1);
   std::size_t first_too_fast = static_cast<std::size_t>(-1);
-#pragma omp parallel for schedule(static) reduction(max           \
-                                                    : max_drift2) \
-    reduction(min                                                 \
-              : first_invalid, first_too_fast) if (n >= kParallelMinItems)
-  for (std::size_t i = 0; i < n; ++i) {
-    const double inv_m = s.inverse_mass[i];
-    const double inv_i = s.inverse_inertia[i];
-    Vec3 f = s.force[i];
-    Vec3 t = s.torque[i];
-    if (local_damping > 0.0) {
-      f = damped(f, s.velocity[i], 0.5 * dt * inv_m, local_damping);
-      t = damped(t, s.angular_velocity[i], 0.5 * dt * inv_i, local_damping);
-    }
-    Vec3& v = s.velocity[i];
-    Vec3& w = s.angular_velocity[i];
-    v += (dt * inv_m) * f;
-    w += (dt * inv_i) * t;
-    const Vec3 dx = dt * v;
-    const Vec3 dtheta = dt * w;
-    s.position[i] += dx;
-    s.displacement[i] += dx;
-    s.rotation[i] += dtheta;
-    s.orientation[i] = rotated(s.orientation[i], dtheta);
-    const double drift2 = norm2(s.position[i] - reference[i]);
-    if (!(drift2 <= 1e300) || !is_finite(w)) first_invalid = std::min(first_invalid, i);
-    if (norm2(dx) > 0.25 * s.radius[i] * s.radius[i]) first_too_fast = std::min(first_too_fast, i);
-    max_drift2 = std::max(max_drift2, drift2);
+  // Whole lane blocks, then the remainder one by one: each sphere gets the same bits
+  // either way, and the reductions (max, min) do not depend on order.
+#pragma omp parallel if (n >= kParallelMinItems) reduction(max                         \
+                                                           : max_drift2) reduction(min \
+                                                                                   : first_invalid, first_too_fast)
+  {
+    StepChecks c;
+#pragma omp for schedule(static) nowait
+    for (std::size_t b = 0; b < blocks; ++b) integrate_lanes(s, b * kLanes, dt, local_damping, reference, c);
+#pragma omp for schedule(static) nowait
+    for (std::size_t i = first_single; i < n; ++i) integrate_one(s, i, dt, local_damping, reference, c);
+    max_drift2 = c.max_drift2;
+    first_invalid = c.first_invalid;
+    first_too_fast = c.first_too_fast;
   }
   return {max_drift2, first_invalid, first_too_fast};
 }

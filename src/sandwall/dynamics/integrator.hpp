@@ -21,7 +21,9 @@ struct IntegrationResult {
 // at the last neighbour rebuild), the first sphere whose state is not finite, and the
 // first that moved more than half its radius in this one step — no physical motion
 // does that at a stable time step, so it is the mark of a blow-up.
+// `simd_lanes`: kLanes spheres at a time (core/lanes.hpp), else one by one; the same
+// bits either way.
 IntegrationResult integrate_spheres(ParticleStore& s, double dt, double local_damping,
-                                    const std::vector<Vec3>& reference);
+                                    const std::vector<Vec3>& reference, bool simd_lanes = true);
 
 }  // namespace sandwall

@@ -92,7 +92,7 @@ void write_contacts_vtu(const World& world, const std::string& path) {
   std::size_t lines = 0;
   for (std::size_t c = 0; c < t.size(); ++c) {
     if (!t.touching[c]) continue;
-    const Vec3 a = p.position[t.first[c]], b = p.position[t.second[c]] + t.shift[c];
+    const Vec3 a = p.position[t.first[c]], b = p.position[t.second[c]] + t.shift.get(c);
     add(points, a);
     add(points, b);
     conn += fmt::format("{} {} ", 2 * lines, 2 * lines + 1);
@@ -102,7 +102,7 @@ void write_contacts_vtu(const World& world, const std::string& path) {
     // n from the first sphere to the second; the force on the second is along +n
     // when the contact pushes them apart, so the compressive normal force is F·n.
     const Vec3 n = (1.0 / norm(b - a)) * (b - a);
-    const Vec3 f = t.force_on_second[c];
+    const Vec3 f = t.force_on_second.get(c);
     const double fn = dot(f, n);
     add(normal.values, fn);
     add(tangential.values, norm(f - fn * n));

@@ -1,11 +1,31 @@
 #include "sandwall/scenarios/throughput_bench.hpp"
 
 #include <chrono>
+#include <fstream>
+#include <string>
 
 #include "sandwall/io/packing_file.hpp"
 #include "sandwall/world/world.hpp"
 
 namespace sandwall {
+namespace {
+
+// Peak resident set size of this process, from Linux's /proc (0 elsewhere).
+std::size_t peak_resident_bytes() {
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  while (status >> key) {
+    if (key == "VmHWM:") {
+      std::size_t kib = 0;
+      status >> kib;
+      return kib * 1024;
+    }
+    status.ignore(4096, '\n');
+  }
+  return 0;
+}
+
+}  // namespace
 
 BenchResult run_throughput_bench(const BenchOptions& options) {
   const Packing packing = read_packing(options.packing);
@@ -13,6 +33,7 @@ BenchResult run_throughput_bench(const BenchOptions& options) {
   world.settings.time_step = 2.3e-7;
   world.settings.local_damping = 0.08;
   world.settings.threads = options.threads;
+  world.settings.simd_lanes = options.simd_lanes;
   Material sand;  // Table 1, μ = 18°, rolling resistance on
   world.add_material(sand);
   for (std::size_t i = 0; i < packing.centres.size(); ++i) world.add_sphere(packing.centres[i], packing.radii[i]);
@@ -45,6 +66,7 @@ BenchResult run_throughput_bench(const BenchOptions& options) {
   r.rebuilds = world.rebuild_count() - rebuilds_before;
   r.time_step_fraction = world.time_step() / world.estimate_critical_time_step();
   r.state_hash = world.state_hash();
+  r.peak_resident_bytes = peak_resident_bytes();
   return r;
 }
 

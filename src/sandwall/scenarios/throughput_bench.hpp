@@ -14,6 +14,7 @@ struct BenchOptions {
   std::uint64_t steps = 2000;
   std::uint64_t warmup_steps = 200;
   int threads = 1;
+  bool simd_lanes = true;  // false: contacts and spheres one by one (same bits)
 };
 
 struct BenchResult {
@@ -27,6 +28,7 @@ struct BenchResult {
   std::uint64_t rebuilds = 0;       // during the timed steps
   double time_step_fraction = 0.0;  // dt / critical dt
   std::uint64_t state_hash = 0;
+  std::size_t peak_resident_bytes = 0;  // of the whole process (VmHWM), 0 where unknown
 };
 
 BenchResult run_throughput_bench(const BenchOptions& options);

@@ -16,42 +16,36 @@ namespace {
 
 struct LeverRule {
   RollingLimitRadius radius;
-  double lever(double ra, double rb) const {
-    return radius == RollingLimitRadius::mean ? 0.5 * (ra + rb) : std::min(ra, rb);
+  template <class R>
+  SANDWALL_LANE_INLINE R lever(const R& ra, const R& rb) const {
+    using std::min;
+    return radius == RollingLimitRadius::mean ? R(0.5 * (ra + rb)) : R(min(ra, rb));
   }
 };
 
-// One sphere–sphere row of the pair table (PHYSICS.md "Sphere–sphere contact").
-template <class Law>
-inline void pair_contact(const Law& law, std::size_t p, PairTable& t, const ParticleStore& s, LeverRule rule,
-                         double dt) {
-  const std::uint32_t a = t.first[p], b = t.second[p];
-  const Vec3 d = s.position[b] + t.shift[p] - s.position[a];
-  const double ra = s.radius[a], rb = s.radius[b];
-  const double dist2 = norm2(d);
-  const double reach = ra + rb;
-  if (dist2 >= reach * reach) {
-    // Separated: no force, and the history is deleted (PHYSICS.md).
-    if (t.touching[p]) {
-      t.touching[p] = 0;
-      t.history[p] = ContactHistory{};
-      t.force_on_second[p] = Vec3{};
-      t.torque_on_first[p] = Vec3{};
-      t.torque_on_second[p] = Vec3{};
-    }
-    return;
-  }
-  const double dist = std::sqrt(dist2);
-  ContactKinematics k;
+template <class V>
+struct PairForces {
+  V force_on_second, torque_on_first, torque_on_second;
+};
+
+// A touching sphere–sphere contact (PHYSICS.md "Sphere–sphere contact"): kinematics,
+// law, and the torques on both spheres. `d` = x_B(image) − x_A, |d|² = dist2. Generic
+// over one contact (double, Vec3) or kLanes contacts (LaneReal, Vec3Lanes).
+template <class Law, class R, class V>
+SANDWALL_LANE_INLINE PairForces<V> touching_pair(const Law& law, const V& pa, const V& d, const R& dist2, const R& ra,
+                                                 const R& rb, const V& va, const V& vb, const V& wa, const V& wb,
+                                                 BasicContactHistory<R, V>& h, LeverRule rule, double dt) {
+  using std::sqrt;
+  const R reach = ra + rb;
+  const R dist = sqrt(dist2);
+  BasicContactKinematics<R, V> k;
   k.normal = (1.0 / dist) * d;
   k.overlap = reach - dist;
-  const double arm_a = ra - 0.5 * k.overlap;  // |x_c − x_A|
-  const double arm_b = rb - 0.5 * k.overlap;  // |x_c − x_B|
-  k.contact_point = s.position[a] + arm_a * k.normal;
-  const Vec3& wa = s.angular_velocity[a];
-  const Vec3& wb = s.angular_velocity[b];
+  const R arm_a = ra - 0.5 * k.overlap;  // |x_c − x_A|
+  const R arm_b = rb - 0.5 * k.overlap;  // |x_c − x_B|
+  k.contact_point = pa + arm_a * k.normal;
   // v_rel = (v_B + ω_B × (x_c − x_B)) − (v_A + ω_A × (x_c − x_A)), x_c − x_B = −arm_b·n.
-  const Vec3 v_rel = s.velocity[b] - s.velocity[a] - cross(arm_b * wb + arm_a * wa, k.normal);
+  const V v_rel = vb - va - cross(arm_b * wb + arm_a * wa, k.normal);
   k.tangential_velocity = tangential_part(v_rel, k.normal);
   k.relative_spin = wb - wa;
   k.mean_normal_spin = 0.5 * dot(wa + wb, k.normal);
@@ -59,13 +53,82 @@ inline void pair_contact(const Law& law, std::size_t p, PairTable& t, const Part
   k.radius_product = ra * rb;
   k.rolling_lever = rule.lever(ra, rb);
 
-  t.touching[p] = 1;
-  const ContactResponse r = law.apply(k, t.history[p], dt);
-  const Vec3 n_cross_f = cross(k.normal, r.force_on_b);
-  t.force_on_second[p] = r.force_on_b;
+  const BasicContactResponse<R, V> r = law.apply(k, h, dt);
+  const V n_cross_f = cross(k.normal, r.force_on_b);
   // Torque on B: (x_c − x_B) × F + M = −arm_b·(n × F) + M; on A: −arm_a·(n × F) − M.
-  t.torque_on_second[p] = r.moment_on_b - arm_b * n_cross_f;
-  t.torque_on_first[p] = -arm_a * n_cross_f - r.moment_on_b;
+  return {r.force_on_b, -arm_a * n_cross_f - r.moment_on_b, r.moment_on_b - arm_b * n_cross_f};
+}
+
+// One sphere–sphere row of the pair table.
+template <class Law>
+inline void pair_contact(const Law& law, std::size_t p, PairTable& t, const ParticleStore& s, LeverRule rule,
+                         double dt) {
+  const std::uint32_t a = t.first[p], b = t.second[p];
+  const Vec3 d = s.position[b] + t.shift.get(p) - s.position[a];
+  const double ra = s.radius[a], rb = s.radius[b];
+  const double dist2 = norm2(d);
+  const double reach = ra + rb;
+  if (dist2 >= reach * reach) {
+    // Separated: no force, and the history is deleted (PHYSICS.md).
+    if (t.touching[p]) {
+      t.touching[p] = 0;
+      t.history.set(p, ContactHistory{});
+      t.force_on_second.set(p, Vec3{});
+      t.torque_on_first.set(p, Vec3{});
+      t.torque_on_second.set(p, Vec3{});
+    }
+    return;
+  }
+  t.touching[p] = 1;
+  ContactHistory h = t.history.get(p);
+  const PairForces<Vec3> f = touching_pair(law, s.position[a], d, dist2, ra, rb, s.velocity[a], s.velocity[b],
+                                           s.angular_velocity[a], s.angular_velocity[b], h, rule, dt);
+  t.history.set(p, h);
+  t.force_on_second.set(p, f.force_on_second);
+  t.torque_on_first.set(p, f.torque_on_first);
+  t.torque_on_second.set(p, f.torque_on_second);
+}
+
+// Rows [p, p + kLanes) of the pair table at once: the same arithmetic as
+// pair_contact, lane by lane. A row written is either a touching contact's new
+// state or, for a contact that has just separated, zeros; rows apart before and
+// after are left as they are, exactly as pair_contact leaves them.
+template <class Law>
+inline void pair_contacts_lanes(const Law& law, std::size_t p, PairTable& t, const ParticleStore& s, LeverRule rule,
+                                double dt) {
+  const std::uint32_t* a = t.first.data() + p;
+  const std::uint32_t* b = t.second.data() + p;
+  const Vec3Lanes pa = gather_lanes(s.position, a);
+  const Vec3Lanes d = gather_lanes(s.position, b) + load_lanes(t.shift, p) - pa;
+  const LaneReal ra = gather_lanes(s.radius, a), rb = gather_lanes(s.radius, b);
+  const LaneReal dist2 = norm2(d);
+  const LaneReal reach = ra + rb;
+  const LaneMask touching = !(dist2 >= reach * reach);
+  const LaneMask was_touching = LaneReal([&](auto i) { return double(t.touching[p + i]); }) != 0.0;
+  const LaneMask written = touching || was_touching;
+  if (stdx::none_of(written)) return;
+  for (std::size_t i = 0; i < kLanes; ++i) t.touching[p + i] = touching[i] ? 1 : 0;
+
+  HistoryColumns::Lanes h = t.history.load_lanes(p);
+  PairForces<Vec3Lanes> f;
+  if (stdx::any_of(touching))
+    f = touching_pair(law, pa, d, dist2, ra, rb, gather_lanes(s.velocity, a), gather_lanes(s.velocity, b),
+                      gather_lanes(s.angular_velocity, a), gather_lanes(s.angular_velocity, b), h, rule, dt);
+  const Vec3Lanes zero{};
+  const auto store = [&](const Vec3Lanes& v, Vec3Columns& column) __attribute__((always_inline)) {
+    const Vec3Lanes value = select(touching, v, zero);
+    stdx::where(written, value.x).copy_to(column.x.data() + p, stdx::element_aligned);
+    stdx::where(written, value.y).copy_to(column.y.data() + p, stdx::element_aligned);
+    stdx::where(written, value.z).copy_to(column.z.data() + p, stdx::element_aligned);
+  };
+  store(h.shear_force, t.history.shear_force);
+  store(h.rolling_moment, t.history.rolling_moment);
+  store(h.previous_normal, t.history.previous_normal);
+  stdx::where(written, select(touching, h.twisting_moment, LaneReal(0.0)))
+      .copy_to(t.history.twisting_moment.data() + p, stdx::element_aligned);
+  store(f.force_on_second, t.force_on_second);
+  store(f.torque_on_first, t.torque_on_first);
+  store(f.torque_on_second, t.torque_on_second);
 }
 
 // The wall stands in as a sphere of radius k·R (PHYSICS.md "Sphere–wall contact").
@@ -133,8 +196,13 @@ void World::compute_pair_forces() {
   if (uniform_pair_law_) {
     std::visit(
         [&](const auto& law) {
+          // Whole lane blocks in parallel, the remainder one by one: the same bits
+          // either way (core/lanes.hpp), so the split does not matter.
+          const std::size_t blocks = settings.simd_lanes ? n / kLanes : 0;
 #pragma omp parallel for schedule(static) if (n >= kParallelMinItems)
-          for (std::size_t p = 0; p < n; ++p) pair_contact(law, p, pairs, particles, rule, dt);
+          for (std::size_t k = 0; k < blocks; ++k) pair_contacts_lanes(law, k * kLanes, pairs, particles, rule, dt);
+#pragma omp parallel for schedule(static) if (n - blocks * kLanes >= kParallelMinItems)
+          for (std::size_t p = blocks * kLanes; p < n; ++p) pair_contact(law, p, pairs, particles, rule, dt);
         },
         pair_laws_[0]);
   } else {
@@ -260,12 +328,12 @@ void World::gather_forces() {
     Vec3 m{};
     for (std::uint32_t k = t.second_start[i]; k < t.second_start[i + 1]; ++k) {
       const std::uint32_t p = t.second_pairs[k];
-      f += t.force_on_second[p];
-      m += t.torque_on_second[p];
+      f += t.force_on_second.get(p);
+      m += t.torque_on_second.get(p);
     }
     for (std::uint32_t p = t.first_start[i]; p < t.first_start[i + 1]; ++p) {
-      f -= t.force_on_second[p];
-      m += t.torque_on_first[p];
+      f -= t.force_on_second.get(p);
+      m += t.torque_on_first.get(p);
     }
     for (std::uint32_t c = w.sphere_start[i]; c < w.sphere_start[i + 1]; ++c)
       for (std::uint32_t slot = w.slot_start[c]; slot < w.slot_start[c + 1]; ++slot) {

@@ -232,7 +232,8 @@ void World::step() {
 }
 
 void World::integrate() {
-  const IntegrationResult r = integrate_spheres(particles, dt_, settings.local_damping, position_at_rebuild_);
+  const IntegrationResult r =
+      integrate_spheres(particles, dt_, settings.local_damping, position_at_rebuild_, settings.simd_lanes);
   if (r.first_invalid != static_cast<std::size_t>(-1))
     throw NumericalError("step " + std::to_string(steps_) + ": sphere " + std::to_string(r.first_invalid) +
                          " has a position or velocity that is not finite; the time step (" + std::to_string(dt_) +

@@ -41,6 +41,9 @@ struct WorldSettings {
   // a strong force chain of a wall shear test at 500 kPa reached 20 %; half the radius
   // means the contacts no longer hold the grains apart.
   double max_overlap_fraction = 0.5;
+  // Contacts and spheres computed kLanes at a time in SIMD lanes (core/lanes.hpp);
+  // false computes them one by one — the same bits, slower: a check of the lanes.
+  bool simd_lanes = true;
 };
 
 class World {

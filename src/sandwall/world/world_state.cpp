@@ -33,6 +33,9 @@ class Writer {
     if (!v.empty())
       out_.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(T)));
   }
+  // Columns are written as rows: the file layout does not depend on the memory one.
+  void array(const Vec3Columns& c) { array(c.rows()); }
+  void array(const HistoryColumns& c) { array(c.rows()); }
   void text(const std::string& s) {
     value<std::uint64_t>(s.size());
     out_.write(s.data(), static_cast<std::streamsize>(s.size()));
@@ -59,6 +62,8 @@ class Reader {
     if (n) in_.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
     check();
   }
+  void array(Vec3Columns& c) { columns<Vec3>(c); }
+  void array(HistoryColumns& c) { columns<ContactHistory>(c); }
   void text(std::string& s) {
     std::uint64_t n = 0;
     value(n);
@@ -69,6 +74,12 @@ class Reader {
   }
 
  private:
+  template <class Row, class Columns>
+  void columns(Columns& c) {
+    std::vector<Row> rows;
+    array(rows);
+    c.set_rows(rows);
+  }
   void check() {
     if (!in_) throw InputError(path_ + ": state file is truncated or unreadable");
   }

@@ -28,11 +28,14 @@ struct ContactLaw {
   typename Twisting::Params twisting{};
 
   // Advances the history of a touching contact by one step and returns the force and
-  // moment on B.
-  ContactResponse apply(const ContactKinematics& k, ContactHistory& h, double dt) const {
-    const NormalResponse n = Normal::respond(normal, k);
+  // moment on B; the same code for one contact (double, Vec3) and for kLanes
+  // contacts (LaneReal, Vec3Lanes).
+  template <class R, class V>
+  SANDWALL_LANE_INLINE BasicContactResponse<R, V> apply(const BasicContactKinematics<R, V>& k,
+                                                        BasicContactHistory<R, V>& h, double dt) const {
+    const BasicNormalResponse<R> n = Normal::respond(normal, k);
     if constexpr (Tangential::has_history || Rolling::has_history) {
-      const TangentPlaneCarry carry(h.previous_normal, k.normal, k.mean_normal_spin * dt);
+      const BasicTangentPlaneCarry<R, V> carry(h.previous_normal, k.normal, k.mean_normal_spin * dt);
       if constexpr (Tangential::has_history) h.shear_force = carry(h.shear_force);
       if constexpr (Rolling::has_history) h.rolling_moment = carry(h.rolling_moment);
     }
@@ -41,7 +44,7 @@ struct ContactLaw {
     Rolling::update(rolling, k, n, h, dt);
     Twisting::update(twisting, k, n, h, dt);
 
-    ContactResponse r;
+    BasicContactResponse<R, V> r;
     r.force_on_b = n.force * k.normal + h.shear_force;
     r.moment_on_b = h.rolling_moment + h.twisting_moment * k.normal;
     r.normal_force = n.force;

@@ -9,11 +9,13 @@
 
 namespace sandwall {
 
-struct NormalResponse {
-  double force = 0.0;                 // N, |F_n|
-  double stiffness = 0.0;             // N/m, dF_n/dU (time-step estimate)
-  double tangential_stiffness = 0.0;  // N/m, K_s used incrementally by eq. (2)
+template <class R>
+struct BasicNormalResponse {
+  R force = 0.0;                 // N, |F_n|
+  R stiffness = 0.0;             // N/m, dF_n/dU (time-step estimate)
+  R tangential_stiffness = 0.0;  // N/m, K_s used incrementally by eq. (2)
 };
+using NormalResponse = BasicNormalResponse<double>;
 
 // Seed paper eq. (1) with K_n = E_c·2R_AR_B/(R_A+R_B) = 2·E_c·R*, and K_s = ν_c·K_n.
 struct LinearNormal {
@@ -21,8 +23,9 @@ struct LinearNormal {
     double contact_modulus = 300e6;  // Pa, E_c
     double stiffness_ratio = 0.3;    // -, ν_c = K_s/K_n
   };
-  static NormalResponse respond(const Params& p, const ContactKinematics& k) {
-    const double kn = 2.0 * p.contact_modulus * k.effective_radius;
+  template <class R, class V>
+  SANDWALL_LANE_INLINE static BasicNormalResponse<R> respond(const Params& p, const BasicContactKinematics<R, V>& k) {
+    const R kn = 2.0 * p.contact_modulus * k.effective_radius;
     return {kn * k.overlap, kn, p.stiffness_ratio * kn};
   }
 };
@@ -34,8 +37,10 @@ struct HertzMindlinNormal {
     double effective_modulus = 0.0;        // Pa, E* with 1/E* = (1−ν_A²)/E_A + (1−ν_B²)/E_B
     double effective_shear_modulus = 0.0;  // Pa, G* with 1/G* = (2−ν_A)/G_A + (2−ν_B)/G_B
   };
-  static NormalResponse respond(const Params& p, const ContactKinematics& k) {
-    const double contact_radius = std::sqrt(k.effective_radius * k.overlap);  // a = √(R*·U)
+  template <class R, class V>
+  SANDWALL_LANE_INLINE static BasicNormalResponse<R> respond(const Params& p, const BasicContactKinematics<R, V>& k) {
+    using std::sqrt;
+    const R contact_radius = sqrt(k.effective_radius * k.overlap);  // a = √(R*·U)
     return {4.0 / 3.0 * p.effective_modulus * contact_radius * k.overlap, 2.0 * p.effective_modulus * contact_radius,
             8.0 * p.effective_shear_modulus * contact_radius};
   }

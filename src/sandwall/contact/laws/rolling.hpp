@@ -15,21 +15,22 @@ struct LinearRolling {
     double stiffness_coefficient = 0.7;  // -, β
     double limit_coefficient = 0.4;      // -, η
   };
-  static void update(const Params& p, const ContactKinematics& k, const NormalResponse& n, ContactHistory& h,
-                     double dt) {
-    const double rolling_stiffness = p.stiffness_coefficient * n.tangential_stiffness * k.radius_product;
-    const Vec3 rolling_increment = dt * tangential_part(k.relative_spin, k.normal);
+  template <class R, class V>
+  SANDWALL_LANE_INLINE static void update(const Params& p, const BasicContactKinematics<R, V>& k,
+                                          const BasicNormalResponse<R>& n, BasicContactHistory<R, V>& h, double dt) {
+    const R rolling_stiffness = p.stiffness_coefficient * n.tangential_stiffness * k.radius_product;
+    const V rolling_increment = R(dt) * tangential_part(k.relative_spin, k.normal);
     h.rolling_moment -= rolling_stiffness * rolling_increment;
-    const double limit = p.limit_coefficient * k.rolling_lever * n.force;
-    const double magnitude2 = norm2(h.rolling_moment);
-    if (magnitude2 > limit * limit) h.rolling_moment *= limit / std::sqrt(magnitude2);
+    limit_length(h.rolling_moment, p.limit_coefficient * k.rolling_lever * n.force);
   }
 };
 
 struct NoRolling {
   static constexpr bool has_history = false;
   struct Params {};
-  static void update(const Params&, const ContactKinematics&, const NormalResponse&, ContactHistory&, double) {}
+  template <class R, class V>
+  SANDWALL_LANE_INLINE static void update(const Params&, const BasicContactKinematics<R, V>&,
+                                          const BasicNormalResponse<R>&, BasicContactHistory<R, V>&, double) {}
 };
 
 }  // namespace sandwall

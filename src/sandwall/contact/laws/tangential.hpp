@@ -13,12 +13,11 @@ struct IncrementalTangential {
   struct Params {
     double friction_coefficient = 0.0;  // -, tan μ
   };
-  static void update(const Params& p, const ContactKinematics& k, const NormalResponse& n, ContactHistory& h,
-                     double dt) {
+  template <class R, class V>
+  SANDWALL_LANE_INLINE static void update(const Params& p, const BasicContactKinematics<R, V>& k,
+                                          const BasicNormalResponse<R>& n, BasicContactHistory<R, V>& h, double dt) {
     h.shear_force -= (n.tangential_stiffness * dt) * k.tangential_velocity;
-    const double limit = n.force * p.friction_coefficient;
-    const double magnitude2 = norm2(h.shear_force);
-    if (magnitude2 > limit * limit) h.shear_force *= limit / std::sqrt(magnitude2);
+    limit_length(h.shear_force, n.force * p.friction_coefficient);
   }
 };
 
@@ -26,7 +25,9 @@ struct IncrementalTangential {
 struct NoTangential {
   static constexpr bool has_history = false;
   struct Params {};
-  static void update(const Params&, const ContactKinematics&, const NormalResponse&, ContactHistory&, double) {}
+  template <class R, class V>
+  SANDWALL_LANE_INLINE static void update(const Params&, const BasicContactKinematics<R, V>&,
+                                          const BasicNormalResponse<R>&, BasicContactHistory<R, V>&, double) {}
 };
 
 }  // namespace sandwall

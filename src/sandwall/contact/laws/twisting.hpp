@@ -16,19 +16,21 @@ struct LinearTwisting {
     double stiffness_coefficient = 0.0;  // -, β_tw
     double limit_coefficient = 0.0;      // -, η_tw
   };
-  static void update(const Params& p, const ContactKinematics& k, const NormalResponse& n, ContactHistory& h,
-                     double dt) {
-    const double twisting_stiffness = p.stiffness_coefficient * n.tangential_stiffness * k.radius_product;
+  template <class R, class V>
+  SANDWALL_LANE_INLINE static void update(const Params& p, const BasicContactKinematics<R, V>& k,
+                                          const BasicNormalResponse<R>& n, BasicContactHistory<R, V>& h, double dt) {
+    const R twisting_stiffness = p.stiffness_coefficient * n.tangential_stiffness * k.radius_product;
     h.twisting_moment -= twisting_stiffness * dot(k.relative_spin, k.normal) * dt;
-    const double limit = p.limit_coefficient * k.rolling_lever * n.force;
-    if (std::abs(h.twisting_moment) > limit) h.twisting_moment = std::copysign(limit, h.twisting_moment);
+    limit_magnitude(h.twisting_moment, p.limit_coefficient * k.rolling_lever * n.force);
   }
 };
 
 struct NoTwisting {
   static constexpr bool has_history = false;
   struct Params {};
-  static void update(const Params&, const ContactKinematics&, const NormalResponse&, ContactHistory&, double) {}
+  template <class R, class V>
+  SANDWALL_LANE_INLINE static void update(const Params&, const BasicContactKinematics<R, V>&,
+                                          const BasicNormalResponse<R>&, BasicContactHistory<R, V>&, double) {}
 };
 
 }  // namespace sandwall

@@ -1,0 +1,169 @@
+// Lanes: several contacts computed side by side, one per SIMD lane.
+// The contact law is written once, generic over its number type: `double` with
+// `Vec3` for one contact, `LaneReal` with `Vec3Lanes` for kLanes contacts at once.
+// Every operation on lanes is the same IEEE operation, in the same order, as on one
+// double (no FMA contraction anywhere, CMakeLists.txt), so a contact gives the same
+// bits whichever way it was computed — and results stay independent of how the
+// contact table is split into lane blocks and threads.
+// The branches of the scalar law (Coulomb and rolling limits) become masked
+// assignments: a lane that is not limited keeps its value untouched.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+// GCC 12 warns, falsely, that the placeholder operand of the AVX-512 square root and
+// gather in its own intrinsics header is uninitialised wherever a kernel inlines them.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#endif
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
+#include <experimental/simd>
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
+
+#include "sandwall/core/vec3.hpp"
+
+// The lane kernels are only fast when every small operation on lanes is inlined
+// (a call passes its lanes through memory); GCC's heuristics give up on the larger
+// ones, so they are forced.
+#define SANDWALL_LANE_INLINE [[gnu::always_inline]] inline
+
+namespace sandwall {
+
+namespace stdx = std::experimental;
+
+using LaneReal = stdx::native_simd<double>;
+using LaneMask = LaneReal::mask_type;
+inline constexpr std::size_t kLanes = LaneReal::size();
+
+struct Vec3Lanes {
+  LaneReal x = 0.0;
+  LaneReal y = 0.0;
+  LaneReal z = 0.0;
+
+  SANDWALL_LANE_INLINE Vec3Lanes& operator+=(const Vec3Lanes& o) {
+    x += o.x;
+    y += o.y;
+    z += o.z;
+    return *this;
+  }
+  SANDWALL_LANE_INLINE Vec3Lanes& operator-=(const Vec3Lanes& o) {
+    x -= o.x;
+    y -= o.y;
+    z -= o.z;
+    return *this;
+  }
+  SANDWALL_LANE_INLINE Vec3Lanes& operator*=(const LaneReal& s) {
+    x *= s;
+    y *= s;
+    z *= s;
+    return *this;
+  }
+};
+
+// The operations of vec3.hpp, term for term.
+SANDWALL_LANE_INLINE Vec3Lanes operator+(const Vec3Lanes& a, const Vec3Lanes& b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+SANDWALL_LANE_INLINE Vec3Lanes operator-(const Vec3Lanes& a, const Vec3Lanes& b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+SANDWALL_LANE_INLINE Vec3Lanes operator-(const Vec3Lanes& a) { return {-a.x, -a.y, -a.z}; }
+SANDWALL_LANE_INLINE Vec3Lanes operator*(const LaneReal& s, const Vec3Lanes& a) { return {s * a.x, s * a.y, s * a.z}; }
+SANDWALL_LANE_INLINE Vec3Lanes operator*(const Vec3Lanes& a, const LaneReal& s) { return {s * a.x, s * a.y, s * a.z}; }
+SANDWALL_LANE_INLINE LaneReal dot(const Vec3Lanes& a, const Vec3Lanes& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+SANDWALL_LANE_INLINE Vec3Lanes cross(const Vec3Lanes& a, const Vec3Lanes& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+SANDWALL_LANE_INLINE LaneReal norm2(const Vec3Lanes& a) { return dot(a, a); }
+SANDWALL_LANE_INLINE Vec3Lanes tangential_part(const Vec3Lanes& v, const Vec3Lanes& n) { return v - dot(v, n) * n; }
+
+// `v` scaled down to length `limit` where it is longer (Coulomb-type limits).
+SANDWALL_LANE_INLINE void limit_length(Vec3& v, double limit) {
+  const double magnitude2 = norm2(v);
+  if (magnitude2 > limit * limit) v *= limit / std::sqrt(magnitude2);
+}
+SANDWALL_LANE_INLINE void limit_length(Vec3Lanes& v, const LaneReal& limit) {
+  const LaneReal magnitude2 = norm2(v);
+  const LaneMask over = magnitude2 > limit * limit;
+  if (stdx::none_of(over)) return;
+  const LaneReal scale = limit / stdx::sqrt(magnitude2);
+  stdx::where(over, v.x) = v.x * scale;
+  stdx::where(over, v.y) = v.y * scale;
+  stdx::where(over, v.z) = v.z * scale;
+}
+
+// `value` clamped to [−limit, limit] keeping its sign.
+SANDWALL_LANE_INLINE void limit_magnitude(double& value, double limit) {
+  if (std::abs(value) > limit) value = std::copysign(limit, value);
+}
+SANDWALL_LANE_INLINE void limit_magnitude(LaneReal& value, const LaneReal& limit) {
+  stdx::where(stdx::abs(value) > limit, value) = stdx::copysign(limit, value);
+}
+
+SANDWALL_LANE_INLINE LaneReal select(const LaneMask& m, const LaneReal& a, const LaneReal& b) {
+  LaneReal r = b;
+  stdx::where(m, r) = a;
+  return r;
+}
+SANDWALL_LANE_INLINE Vec3Lanes select(const LaneMask& m, const Vec3Lanes& a, const Vec3Lanes& b) {
+  return {select(m, a.x, b.x), select(m, a.y, b.y), select(m, a.z, b.z)};
+}
+
+// Lanes out of arrays of Vec3 (rows) and per-sphere arrays: element i of the result
+// is row index[i], or row i of `rows`. With AVX-512 one gather or scatter
+// instruction per component; otherwise element by element.
+#if defined(__AVX512F__)
+static_assert(kLanes == 8, "the AVX-512 gathers below fill 8 lanes");
+SANDWALL_LANE_INLINE LaneReal gather_lanes(const double* base, const std::uint32_t* index, int stride) {
+  const __m256i rows = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(index));
+  return LaneReal(_mm512_i32gather_pd(_mm256_mullo_epi32(rows, _mm256_set1_epi32(stride)), base, 8));
+}
+SANDWALL_LANE_INLINE LaneReal load_strided(const double* base) {
+  return LaneReal(_mm512_i32gather_pd(_mm256_setr_epi32(0, 3, 6, 9, 12, 15, 18, 21), base, 8));
+}
+#else
+SANDWALL_LANE_INLINE LaneReal gather_lanes(const double* base, const std::uint32_t* index, int stride) {
+  return LaneReal([&](auto i) { return base[std::size_t{index[i]} * stride]; });
+}
+SANDWALL_LANE_INLINE LaneReal load_strided(const double* base) {
+  return LaneReal([&](auto i) { return base[3 * i]; });
+}
+#endif
+// Scattered element by element: measured faster than AVX-512's scatter instruction.
+SANDWALL_LANE_INLINE void store_strided(const LaneReal& v, double* base) {
+  for (std::size_t i = 0; i < kLanes; ++i) base[3 * i] = v[i];
+}
+SANDWALL_LANE_INLINE Vec3Lanes gather_lanes(const std::vector<Vec3>& rows, const std::uint32_t* index) {
+  const double* base = &rows.data()->x;
+  return {gather_lanes(base, index, 3), gather_lanes(base + 1, index, 3), gather_lanes(base + 2, index, 3)};
+}
+SANDWALL_LANE_INLINE LaneReal gather_lanes(const std::vector<double>& column, const std::uint32_t* index) {
+  return gather_lanes(column.data(), index, 1);
+}
+SANDWALL_LANE_INLINE Vec3Lanes load_rows(const Vec3* rows) {
+  const double* base = &rows->x;
+  return {load_strided(base), load_strided(base + 1), load_strided(base + 2)};
+}
+SANDWALL_LANE_INLINE void store_rows(const Vec3Lanes& v, Vec3* rows) {
+  double* base = &rows->x;
+  store_strided(v.x, base);
+  store_strided(v.y, base + 1);
+  store_strided(v.z, base + 2);
+}
+
+// Loads and stores of lanes [p, p + kLanes) of structure-of-arrays columns.
+SANDWALL_LANE_INLINE LaneReal load_lanes(const double* column, std::size_t p) {
+  return LaneReal(column + p, stdx::element_aligned);
+}
+SANDWALL_LANE_INLINE void store_lanes(const LaneReal& v, double* column, std::size_t p) {
+  v.copy_to(column + p, stdx::element_aligned);
+}
+
+}  // namespace sandwall

@@ -1,0 +1,63 @@
+// Vec3Columns: a sequence of 3-vectors stored as three columns (x, y, z).
+// The layout of the contact table: the lane kernels load and store kLanes
+// consecutive rows of one component with one instruction (core/lanes.hpp). Rows are
+// read and written whole through get/set; there is no reference to a row, so an
+// assignment cannot silently land in a temporary.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "sandwall/core/lanes.hpp"
+#include "sandwall/core/vec3.hpp"
+
+namespace sandwall {
+
+struct Vec3Columns {
+  std::vector<double> x, y, z;
+
+  std::size_t size() const { return x.size(); }
+  bool empty() const { return x.empty(); }
+  Vec3 get(std::size_t i) const { return {x[i], y[i], z[i]}; }
+  void set(std::size_t i, const Vec3& v) {
+    x[i] = v.x;
+    y[i] = v.y;
+    z[i] = v.z;
+  }
+  void assign(std::size_t n, const Vec3& v) {
+    x.assign(n, v.x);
+    y.assign(n, v.y);
+    z.assign(n, v.z);
+  }
+  void resize(std::size_t n) {
+    x.resize(n);
+    y.resize(n);
+    z.resize(n);
+  }
+  void push_back(const Vec3& v) {
+    x.push_back(v.x);
+    y.push_back(v.y);
+    z.push_back(v.z);
+  }
+  // The rows as an array of Vec3 (state files keep that layout) and back.
+  std::vector<Vec3> rows() const {
+    std::vector<Vec3> r(size());
+    for (std::size_t i = 0; i < r.size(); ++i) r[i] = get(i);
+    return r;
+  }
+  void set_rows(const std::vector<Vec3>& r) {
+    resize(r.size());
+    for (std::size_t i = 0; i < r.size(); ++i) set(i, r[i]);
+  }
+};
+
+SANDWALL_LANE_INLINE Vec3Lanes load_lanes(const Vec3Columns& c, std::size_t p) {
+  return {load_lanes(c.x.data(), p), load_lanes(c.y.data(), p), load_lanes(c.z.data(), p)};
+}
+SANDWALL_LANE_INLINE void store_lanes(const Vec3Lanes& v, Vec3Columns& c, std::size_t p) {
+  store_lanes(v.x, c.x.data(), p);
+  store_lanes(v.y, c.y.data(), p);
+  store_lanes(v.z, c.z.data(), p);
+}
+
+}  // namespace sandwall

@@ -1,0 +1,31 @@
+// Benchmark packings of any size, made by the engine itself (`sandwall bench
+// --generate N`), so that throughput can be measured from 10³ to 10⁶ spheres without
+// a reference code, and written in the packing format the reference codes read
+// (shared peers/run.sh times them on the same file).
+// A dense tile of at most kTileSpheres grains is compacted in a box of six
+// frictionless walls (μ = 0 during compaction gives the densest packing, as in the
+// paper's preparation), and tiled k × k × k times to reach N; the tiles meet along
+// flat wall-made faces, where a sphere of one tile touches those of the next. The
+// radii follow the reference packing: uniform diameters 0.29–0.87 mm.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "sandwall/io/packing_file.hpp"
+#include "sandwall/scenarios/compaction_search.hpp"
+
+namespace sandwall {
+
+inline constexpr std::size_t kTileSpheres = 4000;
+
+// A dense packing of exactly n spheres (seeded), in a box with its lower corner at
+// the origin.
+Packing generate_bench_packing(std::size_t n, std::uint64_t seed, const ProgressReport& progress);
+
+// The packing of n spheres cached at `directory`/packing_<n>_seed<seed>.txt: read if
+// present, otherwise generated and written there first. Returns its path.
+std::string cached_bench_packing(const std::string& directory, std::size_t n, std::uint64_t seed,
+                                 const ProgressReport& progress);
+
+}  // namespace sandwall
