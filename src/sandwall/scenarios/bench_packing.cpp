@@ -54,10 +54,18 @@ Packing generate_bench_packing(std::size_t n, std::uint64_t seed, const Progress
   Packing packing;
   packing.box = static_cast<double>(k) * tile.box;
   for (std::size_t t = 0; t < tiles; ++t) {
-    const Vec3 offset{static_cast<double>(t % k) * tile.box.x, static_cast<double>((t / k) % k) * tile.box.y,
-                      static_cast<double>(t / (k * k)) * tile.box.z};
+    const std::size_t index[3] = {t % k, (t / k) % k, t / (k * k)};
     for (std::size_t i = 0; i < tile.centres.size(); ++i) {
-      packing.centres.push_back(tile.centres[i] + offset);
+      Vec3 x;
+      for (int a = 0; a < 3; ++a) {
+        // Every other tile mirrored: the grains that lay on a wall face their own
+        // mirror images across the joint, head on, so each keeps a partner carrying
+        // its wall load. Shifted copies meet at random offsets instead; the joints
+        // then give way and the whole packing loosens within a few hundred steps.
+        const double local = index[a] % 2 == 0 ? tile.centres[i][a] : tile.box[a] - tile.centres[i][a];
+        x[a] = static_cast<double>(index[a]) * tile.box[a] + local;
+      }
+      packing.centres.push_back(x);
       packing.radii.push_back(tile.radii[i]);
     }
   }
@@ -85,7 +93,8 @@ Packing generate_bench_packing(std::size_t n, std::uint64_t seed, const Progress
 std::string cached_bench_packing(const std::string& directory, std::size_t n, std::uint64_t seed,
                                  const ProgressReport& progress) {
   const std::filesystem::path path =
-      std::filesystem::path(directory) / ("packing_" + std::to_string(n) + "_seed" + std::to_string(seed) + ".txt");
+      std::filesystem::path(directory) / ("packing_" + std::to_string(n) + "_seed" + std::to_string(seed) + "_v" +
+                                          std::to_string(kBenchPackingVersion) + ".txt");
   if (std::filesystem::exists(path)) return path.string();
   std::filesystem::create_directories(directory);
   const Packing packing = generate_bench_packing(n, seed, progress);

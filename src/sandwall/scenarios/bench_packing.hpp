@@ -4,8 +4,8 @@
 // (shared peers/run.sh times them on the same file).
 // A dense tile of at most kTileSpheres grains is compacted in a box of six
 // frictionless walls (μ = 0 during compaction gives the densest packing, as in the
-// paper's preparation), and tiled k × k × k times to reach N; the tiles meet along
-// flat wall-made faces, where a sphere of one tile touches those of the next. The
+// paper's preparation), and tiled k × k × k times to reach N, every other tile
+// mirrored so that the grains of the wall-made faces meet their mirror images. The
 // radii follow the reference packing: uniform diameters 0.29–0.87 mm.
 #pragma once
 
@@ -18,13 +18,15 @@
 namespace sandwall {
 
 inline constexpr std::size_t kTileSpheres = 4000;
+// Part of the cache file name: a packing made by an older generator is not reused.
+inline constexpr int kBenchPackingVersion = 2;
 
 // A dense packing of exactly n spheres (seeded), in a box with its lower corner at
 // the origin.
 Packing generate_bench_packing(std::size_t n, std::uint64_t seed, const ProgressReport& progress);
 
-// The packing of n spheres cached at `directory`/packing_<n>_seed<seed>.txt: read if
-// present, otherwise generated and written there first. Returns its path.
+// The packing of n spheres cached at `directory`/packing_<n>_seed<seed>_v<version>.txt:
+// reused if present, otherwise generated and written there first. Returns its path.
 std::string cached_bench_packing(const std::string& directory, std::size_t n, std::uint64_t seed,
                                  const ProgressReport& progress);
 
