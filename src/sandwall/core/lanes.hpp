@@ -117,8 +117,9 @@ SANDWALL_LANE_INLINE Vec3Lanes select(const LaneMask& m, const Vec3Lanes& a, con
 }
 
 // Lanes out of arrays of Vec3 (rows) and per-sphere arrays: element i of the result
-// is row index[i], or row i of `rows`. With AVX-512 one gather or scatter
-// instruction per component; otherwise element by element.
+// is row index[i], or row i of `rows`. Loads are one gather instruction per
+// component with AVX-512, element by element otherwise; stores element by element. The gather's offsets are
+// signed 32-bit element counts: rows up to 2³¹/3 ≈ 7e8 spheres (700 GB of state).
 #if defined(__AVX512F__)
 static_assert(kLanes == 8, "the AVX-512 gathers below fill 8 lanes");
 SANDWALL_LANE_INLINE LaneReal gather_lanes(const double* base, const std::uint32_t* index, int stride) {
