@@ -43,18 +43,6 @@ struct HistoryColumns {
     resize(r.size());
     for (std::size_t i = 0; i < r.size(); ++i) set(i, r[i]);
   }
-
-  using Lanes = BasicContactHistory<LaneReal, Vec3Lanes>;
-  SANDWALL_LANE_INLINE Lanes load_lanes(std::size_t p) const {
-    return {sandwall::load_lanes(shear_force, p), sandwall::load_lanes(rolling_moment, p),
-            sandwall::load_lanes(twisting_moment.data(), p), sandwall::load_lanes(previous_normal, p)};
-  }
-  SANDWALL_LANE_INLINE void store_lanes(const Lanes& h, std::size_t p) {
-    sandwall::store_lanes(h.shear_force, shear_force, p);
-    sandwall::store_lanes(h.rolling_moment, rolling_moment, p);
-    sandwall::store_lanes(h.twisting_moment, twisting_moment.data(), p);
-    sandwall::store_lanes(h.previous_normal, previous_normal, p);
-  }
 };
 
 }  // namespace sandwall

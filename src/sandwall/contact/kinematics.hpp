@@ -9,7 +9,7 @@
 // (core/lanes.hpp); the plain names are the one-contact versions.
 #pragma once
 
-#include "sandwall/core/lanes.hpp"
+#include "sandwall/core/lane_inline.hpp"
 #include "sandwall/core/vec3.hpp"
 
 namespace sandwall {

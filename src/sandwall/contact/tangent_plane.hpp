@@ -8,7 +8,7 @@
 // kept to round-off) built without trigonometric calls.
 #pragma once
 
-#include "sandwall/core/lanes.hpp"
+#include "sandwall/core/lane_inline.hpp"
 #include "sandwall/core/vec3.hpp"
 
 namespace sandwall {

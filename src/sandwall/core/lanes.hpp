@@ -27,12 +27,9 @@
 #pragma GCC diagnostic pop
 #endif
 
+#include "sandwall/core/lane_inline.hpp"
 #include "sandwall/core/vec3.hpp"
-
-// The lane kernels are only fast when every small operation on lanes is inlined
-// (a call passes its lanes through memory); GCC's heuristics give up on the larger
-// ones, so they are forced.
-#define SANDWALL_LANE_INLINE [[gnu::always_inline]] inline
+#include "sandwall/core/vec3_columns.hpp"
 
 namespace sandwall {
 
@@ -84,11 +81,7 @@ SANDWALL_LANE_INLINE Vec3Lanes cross(const Vec3Lanes& a, const Vec3Lanes& b) {
 SANDWALL_LANE_INLINE LaneReal norm2(const Vec3Lanes& a) { return dot(a, a); }
 SANDWALL_LANE_INLINE Vec3Lanes tangential_part(const Vec3Lanes& v, const Vec3Lanes& n) { return v - dot(v, n) * n; }
 
-// `v` scaled down to length `limit` where it is longer (Coulomb-type limits).
-SANDWALL_LANE_INLINE void limit_length(Vec3& v, double limit) {
-  const double magnitude2 = norm2(v);
-  if (magnitude2 > limit * limit) v *= limit / std::sqrt(magnitude2);
-}
+// The lane versions of limit_length and limit_magnitude (vec3.hpp).
 SANDWALL_LANE_INLINE void limit_length(Vec3Lanes& v, const LaneReal& limit) {
   const LaneReal magnitude2 = norm2(v);
   const LaneMask over = magnitude2 > limit * limit;
@@ -99,10 +92,6 @@ SANDWALL_LANE_INLINE void limit_length(Vec3Lanes& v, const LaneReal& limit) {
   stdx::where(over, v.z) = v.z * scale;
 }
 
-// `value` clamped to [−limit, limit] keeping its sign.
-SANDWALL_LANE_INLINE void limit_magnitude(double& value, double limit) {
-  if (std::abs(value) > limit) value = std::copysign(limit, value);
-}
 SANDWALL_LANE_INLINE void limit_magnitude(LaneReal& value, const LaneReal& limit) {
   stdx::where(stdx::abs(value) > limit, value) = stdx::copysign(limit, value);
 }
@@ -165,6 +154,15 @@ SANDWALL_LANE_INLINE LaneReal load_lanes(const double* column, std::size_t p) {
 }
 SANDWALL_LANE_INLINE void store_lanes(const LaneReal& v, double* column, std::size_t p) {
   v.copy_to(column + p, stdx::element_aligned);
+}
+
+SANDWALL_LANE_INLINE Vec3Lanes load_lanes(const Vec3Columns& c, std::size_t p) {
+  return {load_lanes(c.x.data(), p), load_lanes(c.y.data(), p), load_lanes(c.z.data(), p)};
+}
+SANDWALL_LANE_INLINE void store_lanes(const Vec3Lanes& v, Vec3Columns& c, std::size_t p) {
+  store_lanes(v.x, c.x.data(), p);
+  store_lanes(v.y, c.y.data(), p);
+  store_lanes(v.z, c.z.data(), p);
 }
 
 }  // namespace sandwall

@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "sandwall/core/lanes.hpp"
+#include "sandwall/core/lane_inline.hpp"
 #include "sandwall/core/vec3.hpp"
 
 namespace sandwall {

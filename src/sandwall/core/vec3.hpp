@@ -52,6 +52,17 @@ inline Vec3 normalized(const Vec3& a) { return (1.0 / norm(a)) * a; }
 // Component of v perpendicular to the unit vector n.
 constexpr Vec3 tangential_part(const Vec3& v, const Vec3& n) { return v - dot(v, n) * n; }
 
+// `v` scaled down to length `limit` where it is longer (Coulomb-type limits).
+inline void limit_length(Vec3& v, double limit) {
+  const double magnitude2 = norm2(v);
+  if (magnitude2 > limit * limit) v *= limit / std::sqrt(magnitude2);
+}
+
+// `value` clamped to [−limit, limit] keeping its sign.
+inline void limit_magnitude(double& value, double limit) {
+  if (std::abs(value) > limit) value = std::copysign(limit, value);
+}
+
 inline bool is_finite(const Vec3& a) { return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z); }
 
 }  // namespace sandwall

@@ -8,7 +8,6 @@
 #include <cstddef>
 #include <vector>
 
-#include "sandwall/core/lanes.hpp"
 #include "sandwall/core/vec3.hpp"
 
 namespace sandwall {
@@ -50,14 +49,5 @@ struct Vec3Columns {
     for (std::size_t i = 0; i < r.size(); ++i) set(i, r[i]);
   }
 };
-
-SANDWALL_LANE_INLINE Vec3Lanes load_lanes(const Vec3Columns& c, std::size_t p) {
-  return {load_lanes(c.x.data(), p), load_lanes(c.y.data(), p), load_lanes(c.z.data(), p)};
-}
-SANDWALL_LANE_INLINE void store_lanes(const Vec3Lanes& v, Vec3Columns& c, std::size_t p) {
-  store_lanes(v.x, c.x.data(), p);
-  store_lanes(v.y, c.y.data(), p);
-  store_lanes(v.z, c.z.data(), p);
-}
 
 }  // namespace sandwall

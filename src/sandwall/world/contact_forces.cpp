@@ -7,6 +7,7 @@
 #include <string>
 
 #include "sandwall/core/error.hpp"
+#include "sandwall/core/lanes.hpp"
 #include "sandwall/core/parallel.hpp"
 #include "sandwall/walls/mesh_contact.hpp"
 #include "sandwall/world/world.hpp"
@@ -22,6 +23,13 @@ struct LeverRule {
     return radius == RollingLimitRadius::mean ? R(0.5 * (ra + rb)) : R(min(ra, rb));
   }
 };
+
+using HistoryLanes = BasicContactHistory<LaneReal, Vec3Lanes>;
+
+SANDWALL_LANE_INLINE HistoryLanes load_history_lanes(const HistoryColumns& c, std::size_t p) {
+  return {load_lanes(c.shear_force, p), load_lanes(c.rolling_moment, p), load_lanes(c.twisting_moment.data(), p),
+          load_lanes(c.previous_normal, p)};
+}
 
 template <class V>
 struct PairForces {
@@ -109,7 +117,7 @@ inline void pair_contacts_lanes(const Law& law, std::size_t p, PairTable& t, con
   if (stdx::none_of(written)) return;
   for (std::size_t i = 0; i < kLanes; ++i) t.touching[p + i] = touching[i] ? 1 : 0;
 
-  HistoryColumns::Lanes h = t.history.load_lanes(p);
+  HistoryLanes h = load_history_lanes(t.history, p);
   PairForces<Vec3Lanes> f;
   if (stdx::any_of(touching))
     f = touching_pair(law, pa, d, dist2, ra, rb, gather_lanes(s.velocity, a), gather_lanes(s.velocity, b),
