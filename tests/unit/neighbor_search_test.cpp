@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <tuple>
 
 #include "sandwall/core/random.hpp"
@@ -31,7 +32,7 @@ void expect_same_pairs(const Case& c) {
   const double skin = 0.05e-3;
   auto grid = find_neighbors_grid(x, r, skin, domain);
   auto brute = find_neighbors_brute_force(x, r, skin, domain);
-  auto key = [](const NeighborPair& p) { return std::make_tuple(p.first, p.second, p.shift.x, p.shift.y, p.shift.z); };
+  auto key = [](const NeighborPair& p) { return std::make_tuple(p.first, p.second, p.image); };
   std::sort(brute.begin(), brute.end(), [&](const auto& a, const auto& b) { return key(a) < key(b); });
   ASSERT_GT(brute.size(), 500u) << "the packing should be dense enough to test something";
   ASSERT_EQ(grid.size(), brute.size());
@@ -55,7 +56,11 @@ TEST(NeighborSearch, FindsPairAcrossPeriodicBoundary) {
   const std::vector<double> r{0.03, 0.03};
   const auto pairs = find_neighbors_grid(x, r, 0.01, domain);
   ASSERT_EQ(pairs.size(), 1u);
-  EXPECT_DOUBLE_EQ(pairs[0].shift.x, -1.0);  // the image of sphere 1 sits at −0.03
+  EXPECT_EQ(pairs[0].image, image_code({-1, 0, 0}));  // the image of sphere 1 sits at −0.03
+  const Vec3 shift = domain.image_shift(pairs[0].image);
+  EXPECT_EQ(shift.x, -1.0);  // exactly one period
+  EXPECT_EQ(shift.y, 0.0);
+  EXPECT_EQ(shift.z, 0.0);
 }
 
 TEST(NeighborSearch, RejectsPeriodicBoxTooSmallForTheGrains) {
@@ -68,4 +73,25 @@ TEST(NeighborSearch, RejectsPeriodicBoxTooSmallForTheGrains) {
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("periodic length along z"), std::string::npos) << e.what();
   }
+}
+
+// The one-byte image code of every shift the grid can find decodes to that shift,
+// bit for bit, and the code of a decoded shift is the code again.
+TEST(NeighborSearch, ImageCodesDecodeToExactPeriods) {
+  const Domain domain{{-0.3e-3, 0.1e-3, 2e-3}, {5.7e-3, 4.1e-3, 3.9e-3}, {true, true, true}};
+  const Vec3 length = domain.length();
+  for (int ix = -1; ix <= 1; ++ix)
+    for (int iy = -1; iy <= 1; ++iy)
+      for (int iz = -1; iz <= 1; ++iz) {
+        const std::uint8_t code = image_code({ix, iy, iz});
+        const Vec3 shift = domain.image_shift(code);
+        const int periods[3] = {ix, iy, iz};
+        for (int k = 0; k < 3; ++k) {
+          const double expected = periods[k] == 0 ? 0.0 : (periods[k] < 0 ? -length[k] : length[k]);
+          EXPECT_EQ(shift[k], expected) << "code " << int(code) << " axis " << k;
+          EXPECT_FALSE(std::signbit(shift[k]) && periods[k] == 0) << "a zero shift must be +0";
+        }
+        EXPECT_EQ(image_of_shift(shift), code);
+      }
+  EXPECT_EQ(image_code({0, 0, 0}), kSameImage);
 }

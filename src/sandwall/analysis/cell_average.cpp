@@ -72,7 +72,7 @@ CellAverage average_cell(const World& world, const Vec3& lower, const Vec3& uppe
   const auto pair_terms = [&](std::uint32_t k, std::uint32_t i) {
     if (!t.touching[k]) return;
     const std::uint32_t a = t.first[k], b = t.second[k];
-    const Vec3 d = p.position[b] + t.shift.get(k) - p.position[a];
+    const Vec3 d = p.position[b] + t.shift(k) - p.position[a];
     const double dist = norm(d);
     const Vec3 n = (1.0 / dist) * d;
     const double overlap = p.radius[a] + p.radius[b] - dist;

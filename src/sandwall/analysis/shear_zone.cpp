@@ -30,7 +30,7 @@ ForceFabric contact_force_fabric(const World& world, int bins) {
   const PairTable& t = world.pairs;
   for (std::size_t k = 0; k < t.size(); ++k) {
     if (!t.touching[k]) continue;
-    const Vec3 d = p.position[t.second[k]] + t.shift.get(k) - p.position[t.first[k]];
+    const Vec3 d = p.position[t.second[k]] + t.shift(k) - p.position[t.first[k]];
     const Vec3 n = (1.0 / norm(d)) * d;
     const double fn = std::abs(dot(t.force_on_second.get(k), n));
     const double planar = std::hypot(n.x, n.y);

@@ -128,6 +128,7 @@ std::vector<NeighborPair> find_neighbors_grid(const std::vector<Vec3>& position,
           for (int dx = -1; dx <= 1; ++dx) {
             std::array<int, 3> c{cell_of[i][0] + dx, cell_of[i][1] + dy, cell_of[i][2] + dz};
             Vec3 shift;
+            std::array<int, 3> periods{};
             bool outside = false;
             for (int k = 0; k < 3; ++k) {
               if (c[k] >= 0 && c[k] < g.cells[k]) continue;
@@ -139,19 +140,22 @@ std::vector<NeighborPair> find_neighbors_grid(const std::vector<Vec3>& position,
               if (c[k] < 0) {
                 c[k] += g.cells[k];
                 shift[k] = -g.period[k];
+                periods[k] = -1;
               } else {
                 c[k] -= g.cells[k];
                 shift[k] = g.period[k];
+                periods[k] = 1;
               }
             }
             if (outside) continue;
             const std::size_t cell = g.index(c[0], c[1], c[2]);
+            const std::uint8_t image = image_code(periods);
             for (std::uint32_t s = cell_start[cell]; s < cell_start[cell + 1]; ++s) {
               const std::uint32_t j = cell_items[s];
               if (j <= i) continue;
               const Vec3 d = position[j] + shift - xi;
               const double reach = radius[i] + radius[j] + skin_;
-              if (norm2(d) < reach * reach) row.push_back({static_cast<std::uint32_t>(i), j, shift});
+              if (norm2(d) < reach * reach) row.push_back({static_cast<std::uint32_t>(i), j, image});
             }
           }
       std::sort(row.begin(), row.end(),
@@ -159,6 +163,7 @@ std::vector<NeighborPair> find_neighbors_grid(const std::vector<Vec3>& position,
       out.insert(out.end(), row.begin(), row.end());
     }
   }
+  if (threads == 1) return std::move(per_thread[0]);
   std::vector<NeighborPair> pairs;
   std::size_t total = 0;
   for (const auto& v : per_thread) total += v.size();
@@ -188,7 +193,7 @@ std::vector<NeighborPair> find_neighbors_brute_force(const std::vector<Vec3>& po
             const Vec3 d = position[j] + shift - position[i];
             const double reach = radius[i] + radius[j] + skin;
             if (norm2(d) < reach * reach)
-              pairs.push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), shift});
+              pairs.push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), image_code(image)});
           }
   return pairs;
 }

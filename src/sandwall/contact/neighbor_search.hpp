@@ -1,6 +1,7 @@
 // Broad phase: which sphere pairs are close enough to touch before the next rebuild.
 // A pair (i, j) is listed when |x_j + shift − x_i| < R_i + R_j + skin, with
-// i < j, sorted by (i, j); `shift` is the periodic image offset added to x_j. Two
+// i < j, sorted by (i, j); `shift` is the offset of x_j's periodic image (coded as
+// in domain.hpp: Domain::image_shift(image)). Two
 // implementations share the contract: the cell grid used by the engine, and an O(N²)
 // reference that the tests compare it against (STYLE.md, after Jolt's broad phase).
 #pragma once
@@ -16,7 +17,7 @@ namespace sandwall {
 struct NeighborPair {
   std::uint32_t first = 0;
   std::uint32_t second = 0;
-  Vec3 shift;  // m, added to the position of `second`
+  std::uint8_t image = kSameImage;  // periodic image of `second` (domain.hpp)
 };
 
 // Cell grid with cells no smaller than 2·R_max + skin; a periodic axis needs at least

@@ -8,11 +8,16 @@ std::size_t PairTable::touching_count() const {
   return static_cast<std::size_t>(std::accumulate(touching.begin(), touching.end(), std::size_t{0}));
 }
 
+void PairTable::set_domain(const Domain& domain) {
+  for (int code = 0; code < kImageCount; ++code)
+    image_shifts[code] = domain.image_shift(static_cast<std::uint8_t>(code));
+  periodic = domain.any_periodic();
+}
+
 void PairTable::rebuild(const std::vector<NeighborPair>& pairs, std::size_t sphere_count) {
   const std::size_t n = pairs.size();
   std::vector<std::uint32_t> new_first(n), new_second(n);
-  Vec3Columns new_shift;
-  new_shift.resize(n);
+  std::vector<std::uint8_t> new_image(n);
   HistoryColumns new_history;
   new_history.resize(n);
   std::vector<std::uint8_t> new_touching(n, 0);
@@ -22,7 +27,7 @@ void PairTable::rebuild(const std::vector<NeighborPair>& pairs, std::size_t sphe
   for (std::size_t p = 0; p < n; ++p) {
     new_first[p] = pairs[p].first;
     new_second[p] = pairs[p].second;
-    new_shift.set(p, pairs[p].shift);
+    new_image[p] = pairs[p].image;
     const auto key = (static_cast<std::uint64_t>(pairs[p].first) << 32) | pairs[p].second;
     while (old < first.size() && ((static_cast<std::uint64_t>(first[old]) << 32) | second[old]) < key) ++old;
     if (old < first.size() && ((static_cast<std::uint64_t>(first[old]) << 32) | second[old]) == key) {
@@ -32,7 +37,7 @@ void PairTable::rebuild(const std::vector<NeighborPair>& pairs, std::size_t sphe
   }
   first = std::move(new_first);
   second = std::move(new_second);
-  shift = std::move(new_shift);
+  image = std::move(new_image);
   history = std::move(new_history);
   touching = std::move(new_touching);
   force_on_second.assign(n, Vec3{});
@@ -61,13 +66,13 @@ void PairTable::remove_spheres(const std::vector<std::uint32_t>& new_index) {
     if (a == kRemovedSphere || b == kRemovedSphere) continue;
     first[kept] = a;
     second[kept] = b;
-    shift.set(kept, shift.get(p));
+    image[kept] = image[p];
     history.set(kept, history.get(p));
     touching[kept] = touching[p];
     ++kept;
   }
   for (auto* v : {&first, &second}) v->resize(kept);
-  shift.resize(kept);
+  image.resize(kept);
   history.resize(kept);
   touching.resize(kept);
 }

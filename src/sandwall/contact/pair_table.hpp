@@ -10,19 +10,21 @@
 // with one instruction.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
 #include "sandwall/contact/history_columns.hpp"
 #include "sandwall/contact/kinematics.hpp"
 #include "sandwall/contact/neighbor_search.hpp"
+#include "sandwall/world/domain.hpp"
 
 namespace sandwall {
 
 struct PairTable {
   std::vector<std::uint32_t> first;
   std::vector<std::uint32_t> second;
-  Vec3Columns shift;  // m, periodic image offset of `second`
+  std::vector<std::uint8_t> image;  // periodic image of `second` (domain.hpp)
   HistoryColumns history;
   std::vector<std::uint8_t> touching;  // 1 while the overlap is positive
 
@@ -39,7 +41,14 @@ struct PairTable {
   std::vector<std::uint32_t> second_start;
   std::vector<std::uint32_t> second_pairs;
 
+  // m, the shift of each image code in the current domain (set_domain).
+  std::array<Vec3, kImageCount> image_shifts{};
+  bool periodic = false;  // whether the domain has a periodic axis
+
   std::size_t size() const { return first.size(); }
+  // m, offset of pair p's `second` sphere: x_B(image) = x_B + shift(p).
+  Vec3 shift(std::size_t p) const { return image_shifts[image[p]]; }
+  void set_domain(const Domain& domain);
   std::size_t touching_count() const;
 
   // Replaces the rows by `pairs` (sorted by (first, second)), keeping the history

@@ -134,6 +134,13 @@ SANDWALL_LANE_INLINE Vec3Lanes gather_lanes(const std::vector<Vec3>& rows, const
   const double* base = &rows.data()->x;
   return {gather_lanes(base, index, 3), gather_lanes(base + 1, index, 3), gather_lanes(base + 2, index, 3)};
 }
+// Rows of a small table by byte-sized indices (the periodic image shifts).
+SANDWALL_LANE_INLINE Vec3Lanes gather_lanes(const Vec3* rows, const std::uint8_t* index) {
+  std::uint32_t wide[kLanes];
+  for (std::size_t i = 0; i < kLanes; ++i) wide[i] = index[i];
+  const double* base = &rows->x;
+  return {gather_lanes(base, wide, 3), gather_lanes(base + 1, wide, 3), gather_lanes(base + 2, wide, 3)};
+}
 SANDWALL_LANE_INLINE LaneReal gather_lanes(const std::vector<double>& column, const std::uint32_t* index) {
   return gather_lanes(column.data(), index, 1);
 }

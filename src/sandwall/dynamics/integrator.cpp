@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "sandwall/core/lanes.hpp"
-#include "sandwall/core/parallel.hpp"
 
 namespace sandwall {
 namespace {
@@ -64,14 +63,8 @@ SANDWALL_LANE_INLINE void store_rows(const Vec3Lanes& v, std::vector<Vec3>& a, s
   store_rows(v, a.data() + i);
 }
 
-struct StepChecks {
-  double max_drift2 = 0.0;
-  std::size_t first_invalid = static_cast<std::size_t>(-1);
-  std::size_t first_too_fast = static_cast<std::size_t>(-1);
-};
-
 SANDWALL_LANE_INLINE void integrate_one(ParticleStore& s, std::size_t i, double dt, double local_damping,
-                                        const std::vector<Vec3>& reference, StepChecks& c) {
+                                        const std::vector<Vec3>& reference, IntegrationResult& c) {
   SphereStep<double, Vec3> x{s.force[i],        s.torque[i],         s.velocity[i], s.angular_velocity[i],
                              s.position[i],     s.displacement[i],   s.rotation[i], s.orientation[i],
                              s.inverse_mass[i], s.inverse_inertia[i]};
@@ -90,7 +83,7 @@ SANDWALL_LANE_INLINE void integrate_one(ParticleStore& s, std::size_t i, double 
 }
 
 SANDWALL_LANE_INLINE void integrate_lanes(ParticleStore& s, std::size_t i, double dt, double local_damping,
-                                          const std::vector<Vec3>& reference, StepChecks& c) {
+                                          const std::vector<Vec3>& reference, IntegrationResult& c) {
   const Quaternion* q = s.orientation.data() + i;
   SphereStep<LaneReal, Vec3Lanes> x{
       load_rows(s.force, i),
@@ -126,30 +119,20 @@ SANDWALL_LANE_INLINE void integrate_lanes(ParticleStore& s, std::size_t i, doubl
 
 }  // namespace
 
-IntegrationResult integrate_spheres(ParticleStore& s, double dt, double local_damping,
-                                    const std::vector<Vec3>& reference, bool simd_lanes) {
-  const std::size_t n = s.size();
-  const std::size_t blocks = simd_lanes ? n / kLanes : 0;
-  const std::size_t first_single = blocks * kLanes;
-  double max_drift2 = 0.0;
-  std::size_t first_invalid = static_cast<std::size_t>(-1);
-  std::size_t first_too_fast = static_cast<std::size_t>(-1);
+void integrate_spheres(ParticleStore& s, std::size_t begin, std::size_t end, double dt, double local_damping,
+                       const std::vector<Vec3>& reference, bool simd_lanes, IntegrationResult& checks) {
   // Whole lane blocks, then the remainder one by one: each sphere gets the same bits
-  // either way, and the reductions (max, min) do not depend on order.
-#pragma omp parallel if (n >= kParallelMinItems) reduction(max                         \
-                                                           : max_drift2) reduction(min \
-                                                                                   : first_invalid, first_too_fast)
-  {
-    StepChecks c;
-#pragma omp for schedule(static) nowait
-    for (std::size_t b = 0; b < blocks; ++b) integrate_lanes(s, b * kLanes, dt, local_damping, reference, c);
-#pragma omp for schedule(static) nowait
-    for (std::size_t i = first_single; i < n; ++i) integrate_one(s, i, dt, local_damping, reference, c);
-    max_drift2 = c.max_drift2;
-    first_invalid = c.first_invalid;
-    first_too_fast = c.first_too_fast;
-  }
-  return {max_drift2, first_invalid, first_too_fast};
+  // either way, and the checks (max, min) do not depend on order.
+  std::size_t i = begin;
+  if (simd_lanes)
+    for (; i + kLanes <= end; i += kLanes) integrate_lanes(s, i, dt, local_damping, reference, checks);
+  for (; i < end; ++i) integrate_one(s, i, dt, local_damping, reference, checks);
+}
+
+void merge(IntegrationResult& into, const IntegrationResult& part) {
+  into.max_drift2 = std::max(into.max_drift2, part.max_drift2);
+  into.first_invalid = std::min(into.first_invalid, part.first_invalid);
+  into.first_too_fast = std::min(into.first_too_fast, part.first_too_fast);
 }
 
 }  // namespace sandwall

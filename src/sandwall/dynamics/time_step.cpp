@@ -25,7 +25,7 @@ double World::estimate_critical_time_step() {
     if (!pairs.touching[p]) continue;
     const std::uint32_t a = pairs.first[p], b = pairs.second[p];
     const double ra = particles.radius[a], rb = particles.radius[b];
-    const double overlap = ra + rb - norm(particles.position[b] + pairs.shift.get(p) - particles.position[a]);
+    const double overlap = ra + rb - norm(particles.position[b] + pairs.shift(p) - particles.position[a]);
     if (overlap <= 0.0) continue;
     if (overlap > settings.max_overlap_fraction * std::min(ra, rb)) {
       const Vec3 xa = particles.position[a];

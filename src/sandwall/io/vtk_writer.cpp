@@ -92,7 +92,7 @@ void write_contacts_vtu(const World& world, const std::string& path) {
   std::size_t lines = 0;
   for (std::size_t c = 0; c < t.size(); ++c) {
     if (!t.touching[c]) continue;
-    const Vec3 a = p.position[t.first[c]], b = p.position[t.second[c]] + t.shift.get(c);
+    const Vec3 a = p.position[t.first[c]], b = p.position[t.second[c]] + t.shift(c);
     add(points, a);
     add(points, b);
     conn += fmt::format("{} {} ", 2 * lines, 2 * lines + 1);

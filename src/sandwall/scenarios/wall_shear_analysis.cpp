@@ -156,7 +156,7 @@ std::vector<std::string> analyze_wall_shear(const std::string& run_dir, const st
     for (std::size_t k = 0; k < world.pairs.size(); ++k) {
       if (!world.pairs.touching[k]) continue;
       const Vec3 a = ps.position[world.pairs.first[k]];
-      const Vec3 b = ps.position[world.pairs.second[k]] + world.pairs.shift.get(k);
+      const Vec3 b = ps.position[world.pairs.second[k]] + world.pairs.shift(k);
       const Vec3 n = (1.0 / norm(b - a)) * (b - a);
       const Vec3 f = world.pairs.force_on_second.get(k);
       const double fn = dot(f, n);

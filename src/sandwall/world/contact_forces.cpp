@@ -1,5 +1,6 @@
-// Stages 2 and 3 of World::step(): the contact force passes and the gather.
-// Each pass writes only to the arrays of its own contact, so the passes run in
+// Stages 2 and 3 of World::step(): the contact force passes and the gather, each
+// over a range of rows so that World::advance_spheres() can hand the ranges to
+// threads. A pass writes only to the arrays of its own contacts, so ranges run in
 // parallel without atomics; the gather then sums per sphere in ascending contact
 // order and per wall in candidate order, so the sums — and therefore every bit of
 // the trajectory — are the same for any number of threads.
@@ -8,7 +9,6 @@
 
 #include "sandwall/core/error.hpp"
 #include "sandwall/core/lanes.hpp"
-#include "sandwall/core/parallel.hpp"
 #include "sandwall/walls/mesh_contact.hpp"
 #include "sandwall/world/world.hpp"
 
@@ -72,7 +72,7 @@ template <class Law>
 inline void pair_contact(const Law& law, std::size_t p, PairTable& t, const ParticleStore& s, LeverRule rule,
                          double dt) {
   const std::uint32_t a = t.first[p], b = t.second[p];
-  const Vec3 d = s.position[b] + t.shift.get(p) - s.position[a];
+  const Vec3 d = s.position[b] + t.shift(p) - s.position[a];
   const double ra = s.radius[a], rb = s.radius[b];
   const double dist2 = norm2(d);
   const double reach = ra + rb;
@@ -107,7 +107,10 @@ inline void pair_contacts_lanes(const Law& law, std::size_t p, PairTable& t, con
   const std::uint32_t* a = t.first.data() + p;
   const std::uint32_t* b = t.second.data() + p;
   const Vec3Lanes pa = gather_lanes(s.position, a);
-  const Vec3Lanes d = gather_lanes(s.position, b) + load_lanes(t.shift, p) - pa;
+  // Without periodic axes every shift is zero: adding zero lanes gives the same
+  // bits as gathering them from the image table.
+  const Vec3Lanes shift = t.periodic ? gather_lanes(t.image_shifts.data(), t.image.data() + p) : Vec3Lanes{};
+  const Vec3Lanes d = gather_lanes(s.position, b) + shift - pa;
   const LaneReal ra = gather_lanes(s.radius, a), rb = gather_lanes(s.radius, b);
   const LaneReal dist2 = norm2(d);
   const LaneReal reach = ra + rb;
@@ -197,40 +200,34 @@ constexpr double kHistoryTransferCosine = 0.95;
 
 }  // namespace
 
-void World::compute_pair_forces() {
+void World::compute_pair_forces(std::size_t begin, std::size_t end) {
   const LeverRule rule{settings.rolling_limit_radius};
-  const std::size_t n = pairs.size();
   const double dt = dt_;
   if (uniform_pair_law_) {
     std::visit(
         [&](const auto& law) {
-          // Whole lane blocks in parallel, the remainder one by one: the same bits
-          // either way (core/lanes.hpp), so the split does not matter.
-          const std::size_t blocks = settings.simd_lanes ? n / kLanes : 0;
-#pragma omp parallel for schedule(static) if (n >= kParallelMinItems)
-          for (std::size_t k = 0; k < blocks; ++k) pair_contacts_lanes(law, k * kLanes, pairs, particles, rule, dt);
-#pragma omp parallel for schedule(static) if (n - blocks * kLanes >= kParallelMinItems)
-          for (std::size_t p = blocks * kLanes; p < n; ++p) pair_contact(law, p, pairs, particles, rule, dt);
+          // Whole lane blocks, the remainder one by one: the same bits either way
+          // (core/lanes.hpp), so where a range starts does not matter.
+          std::size_t p = begin;
+          if (settings.simd_lanes)
+            for (; p + kLanes <= end; p += kLanes) pair_contacts_lanes(law, p, pairs, particles, rule, dt);
+          for (; p < end; ++p) pair_contact(law, p, pairs, particles, rule, dt);
         },
         pair_laws_[0]);
-  } else {
-#pragma omp parallel for schedule(static) if (n >= kParallelMinItems)
-    for (std::size_t p = 0; p < n; ++p) {
-      const AnyContactLaw& any = pair_law(particles.material[pairs.first[p]], particles.material[pairs.second[p]]);
-      std::visit([&](const auto& law) { pair_contact(law, p, pairs, particles, rule, dt); }, any);
-    }
+    return;
+  }
+  for (std::size_t p = begin; p < end; ++p) {
+    const AnyContactLaw& any = pair_law(particles.material[pairs.first[p]], particles.material[pairs.second[p]]);
+    std::visit([&](const auto& law) { pair_contact(law, p, pairs, particles, rule, dt); }, any);
   }
 }
 
-void World::compute_wall_forces() {
+std::size_t World::compute_wall_forces(std::size_t begin, std::size_t end) {
   const LeverRule rule{settings.rolling_limit_radius};
-  const std::size_t n = wall_contacts.candidate_count();
   const double dt = dt_;
   WallContactTable& t = wall_contacts;
-  bool overflow = false;
-  std::size_t overflow_candidate = 0;
-#pragma omp parallel for schedule(dynamic, 64) if (n >= kParallelMinItems)
-  for (std::size_t c = 0; c < n; ++c) {
+  std::size_t overflow = kNoOverflow;
+  for (std::size_t c = begin; c < end; ++c) {
     const std::uint32_t s = t.sphere[c];
     const Wall& wall = walls[t.wall[c]];
     const AnyContactLaw& any = wall_law(particles.material[s], t.wall[c]);
@@ -263,11 +260,7 @@ void World::compute_wall_forces() {
     const int count = find_mesh_contacts(mesh, t.triangles.data() + t.triangle_start[c],
                                          t.triangle_start[c + 1] - t.triangle_start[c], local, r, found, kMeshSlots);
     if (count > kMeshSlots) {
-#pragma omp critical(wall_overflow)
-      {
-        overflow = true;
-        overflow_candidate = c;
-      }
+      overflow = std::min(overflow, c);
       continue;
     }
     // Match the contacts found now with the slots of the last step.
@@ -317,21 +310,23 @@ void World::compute_wall_forces() {
           any);
     }
   }
-  if (overflow)
-    throw NumericalError("step " + std::to_string(steps_) + ": sphere " + std::to_string(t.sphere[overflow_candidate]) +
-                         " touches more than " + std::to_string(kMeshSlots) + " features of mesh wall '" +
-                         walls[t.wall[overflow_candidate]].name +
-                         "' at once; the mesh has features much smaller than the spheres");
+  return overflow;
 }
 
-void World::gather_forces() {
+void World::throw_wall_overflow(std::size_t candidate) const {
+  const WallContactTable& t = wall_contacts;
+  throw NumericalError("step " + std::to_string(steps_) + ": sphere " + std::to_string(t.sphere[candidate]) +
+                       " touches more than " + std::to_string(kMeshSlots) + " features of mesh wall '" +
+                       walls[t.wall[candidate]].name +
+                       "' at once; the mesh has features much smaller than the spheres");
+}
+
+void World::gather_sphere_forces(std::size_t begin, std::size_t end) {
   ParticleStore& s = particles;
   const PairTable& t = pairs;
   const WallContactTable& w = wall_contacts;
-  const std::size_t n = s.size();
   const Vec3 g = settings.gravity;
-#pragma omp parallel for schedule(static) if (n >= kParallelMinItems)
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = begin; i < end; ++i) {
     Vec3 f = s.mass[i] * g;
     Vec3 m{};
     for (std::uint32_t k = t.second_start[i]; k < t.second_start[i + 1]; ++k) {
@@ -351,6 +346,10 @@ void World::gather_forces() {
     s.force[i] = f;
     s.torque[i] = m;
   }
+}
+
+void World::gather_wall_forces() {
+  const WallContactTable& w = wall_contacts;
   for (Wall& wall : walls) {
     wall.force = Vec3{};
     wall.moment = Vec3{};

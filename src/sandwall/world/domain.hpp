@@ -6,10 +6,27 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 
 #include "sandwall/core/vec3.hpp"
 
 namespace sandwall {
+
+// A periodic image: −1, 0 or +1 periods along each axis, coded in one byte as
+// (i_x + 1) + 3·(i_y + 1) + 9·(i_z + 1). The pair table keeps this code for each
+// pair instead of the shift vector (1 byte against 24).
+inline constexpr std::uint8_t kSameImage = 13;
+inline constexpr int kImageCount = 27;
+
+constexpr std::uint8_t image_code(const std::array<int, 3>& periods) {
+  return static_cast<std::uint8_t>((periods[0] + 1) + 3 * (periods[1] + 1) + 9 * (periods[2] + 1));
+}
+// The inverse of image_code for a shift whose components are 0 or ± one period.
+inline std::uint8_t image_of_shift(const Vec3& shift) {
+  std::array<int, 3> periods{};
+  for (int k = 0; k < 3; ++k) periods[k] = (shift[k] > 0.0) - (shift[k] < 0.0);
+  return image_code(periods);
+}
 
 struct Domain {
   Vec3 lower{};  // m
@@ -17,6 +34,15 @@ struct Domain {
   std::array<bool, 3> periodic{false, false, false};
 
   Vec3 length() const { return upper - lower; }
+
+  // The shift of image `code`: exactly ±(upper − lower) along its shifted axes, 0
+  // along the others.
+  Vec3 image_shift(std::uint8_t code) const {
+    Vec3 shift;
+    for (int k = 0; k < 3; ++k, code /= 3)
+      if (code % 3 != 1) shift[k] = code % 3 == 0 ? -(upper[k] - lower[k]) : upper[k] - lower[k];
+    return shift;
+  }
   bool any_periodic() const { return periodic[0] || periodic[1] || periodic[2]; }
 
   // The position brought into [lower, upper) along periodic axes.

@@ -11,6 +11,7 @@
 
 #include "sandwall/contact/neighbor_search.hpp"
 #include "sandwall/core/error.hpp"
+#include "sandwall/core/parallel.hpp"
 #include "sandwall/dynamics/integrator.hpp"
 #include "sandwall/particles/spatial_order.hpp"
 
@@ -152,6 +153,7 @@ void World::rebuild_neighbors() {
   if (domain.any_periodic())
     for (Vec3& p : particles.position) p = domain.wrapped(p);
   const std::size_t n = particles.size();
+  pairs.set_domain(domain);
   pairs.rebuild(find_neighbors_grid(particles.position, particles.radius, skin_, domain), n);
 
   std::vector<WallCandidate> candidates;
@@ -217,38 +219,89 @@ void World::step() {
   if (rebuild) rebuild_neighbors();
   if (steps_ > 0 && steps_ % settings.time_step_interval == 0) update_time_step();
 
-  // Stages 2–3: contacts and gather.
-  compute_pair_forces();
-  compute_wall_forces();
-  gather_forces();
-
-  // Stage 4: controllers.
+  // Stages 2, 3 and 5 for the spheres; then the walls: gather, controllers, motion.
+  advance_spheres();
+  gather_wall_forces();
   for (auto& control : controllers) control(*this);
-
-  // Stage 5: integrate.
-  integrate();
+  for (Wall& w : walls) w.translation += dt_ * w.velocity;
   time_ += dt_;
   ++steps_;
 }
 
-void World::integrate() {
-  const IntegrationResult r =
-      integrate_spheres(particles, dt_, settings.local_damping, position_at_rebuild_, settings.simd_lanes);
+namespace {
+// Rows per chunk of work handed to a thread: small enough for a dozen chunks per
+// thread in a 5,000-sphere packing, large enough that taking one (an atomic
+// increment) costs nothing against its work, and multiples of any SIMD lane count, so
+// that only the last chunk has a remainder done one by one.
+constexpr std::size_t kPairChunk = 512;
+constexpr std::size_t kWallChunk = 64;
+constexpr std::size_t kSphereChunk = 256;
+
+std::size_t chunks(std::size_t rows, std::size_t chunk) { return (rows + chunk - 1) / chunk; }
+}  // namespace
+
+void World::advance_spheres() {
+  const std::size_t n = particles.size();
+  const std::size_t n_pairs = pairs.size();
+  const std::size_t n_candidates = wall_contacts.candidate_count();
+  const double dt = dt_;
+  std::size_t overflow = kNoOverflow;
+  double max_drift2 = 0.0;
+  std::size_t first_invalid = static_cast<std::size_t>(-1);
+  std::size_t first_too_fast = static_cast<std::size_t>(-1);
+  // One team, one barrier per step: every contact is written before any sphere sums
+  // its forces. Chunks go to whichever thread is free (the cores of a shared machine
+  // seldom run at one speed); no bit depends on who takes which, since each chunk
+  // writes only its own rows and the reductions (min, max) ignore order.
+#pragma omp parallel if (n + n_pairs >= kParallelMinItems) reduction(min                                        \
+                                                                     : overflow, first_invalid, first_too_fast) \
+    reduction(max                                                                                               \
+              : max_drift2)
+  {
+#pragma omp for schedule(dynamic, 1) nowait
+    for (std::size_t k = 0; k < chunks(n_pairs, kPairChunk); ++k)
+      compute_pair_forces(k * kPairChunk, std::min(n_pairs, (k + 1) * kPairChunk));
+#pragma omp for schedule(dynamic, 1)
+    for (std::size_t k = 0; k < chunks(n_candidates, kWallChunk); ++k)
+      overflow = std::min(overflow, compute_wall_forces(k * kWallChunk, std::min(n_candidates, (k + 1) * kWallChunk)));
+    // The implicit barrier above ends stage 2. A mesh wall with too many features
+    // under one sphere stops the step before any sphere moves; each thread sees
+    // only its own part of `overflow`, so the test is repeated on the full reduction
+    // after the team. (Skipping the integration on one thread only is harmless: the
+    // step throws.)
+    if (overflow == kNoOverflow) {
+      IntegrationResult c;
+#pragma omp for schedule(dynamic, 1) nowait
+      for (std::size_t k = 0; k < chunks(n, kSphereChunk); ++k) {
+        const std::size_t begin = k * kSphereChunk, end = std::min(n, (k + 1) * kSphereChunk);
+        gather_sphere_forces(begin, end);
+        integrate_spheres(particles, begin, end, dt, settings.local_damping, position_at_rebuild_, settings.simd_lanes,
+                          c);
+      }
+      max_drift2 = c.max_drift2;
+      first_invalid = c.first_invalid;
+      first_too_fast = c.first_too_fast;
+    }
+  }
+  if (overflow != kNoOverflow) throw_wall_overflow(overflow);
+  const IntegrationResult checks{max_drift2, first_invalid, first_too_fast};
+  if (checks.first_invalid != static_cast<std::size_t>(-1) || checks.first_too_fast != static_cast<std::size_t>(-1))
+    throw_integration_failure(checks);
+  max_sphere_drift2_ = checks.max_drift2;
+}
+
+void World::throw_integration_failure(const IntegrationResult& r) const {
   if (r.first_invalid != static_cast<std::size_t>(-1))
     throw NumericalError("step " + std::to_string(steps_) + ": sphere " + std::to_string(r.first_invalid) +
                          " has a position or velocity that is not finite; the time step (" + std::to_string(dt_) +
                          " s) is probably too large for the contact stiffness");
-  if (r.first_too_fast != static_cast<std::size_t>(-1)) {
-    const std::size_t i = r.first_too_fast;
-    throw NumericalError("step " + std::to_string(steps_) + ": sphere " + std::to_string(i) + " (id " +
-                         std::to_string(particles.id[i]) + ") moved " +
-                         std::to_string(norm(particles.velocity[i]) * dt_ / particles.radius[i]) +
-                         " of its radius in one step (speed " + std::to_string(norm(particles.velocity[i])) +
-                         " m/s): the simulation is unstable; the time step (" + std::to_string(dt_) +
-                         " s, critical estimate " + std::to_string(critical_dt_) + " s) is probably too large");
-  }
-  max_sphere_drift2_ = r.max_drift2;
-  for (Wall& w : walls) w.translation += dt_ * w.velocity;
+  const std::size_t i = r.first_too_fast;
+  throw NumericalError("step " + std::to_string(steps_) + ": sphere " + std::to_string(i) + " (id " +
+                       std::to_string(particles.id[i]) + ") moved " +
+                       std::to_string(norm(particles.velocity[i]) * dt_ / particles.radius[i]) +
+                       " of its radius in one step (speed " + std::to_string(norm(particles.velocity[i])) +
+                       " m/s): the simulation is unstable; the time step (" + std::to_string(dt_) +
+                       " s, critical estimate " + std::to_string(critical_dt_) + " s) is probably too large");
 }
 
 void World::run(std::uint64_t steps) {

@@ -8,6 +8,9 @@
 //                   order — the same sums for any thread count;
 //   4. controllers  read wall resultants and set wall velocities;
 //   5. integrate    Cundall damping, leapfrog, rotation; walls move.
+// A sphere's integration needs only its own gathered force, and controllers act on
+// walls, so the spheres are gathered and advanced right after the contact passes, in
+// the same thread team, and the walls' gather, controllers and motion follow.
 // Users build a World, add materials, spheres and walls, then call step() or run();
 // the order of the stages is not theirs to get wrong.
 #pragma once
@@ -19,6 +22,7 @@
 
 #include "sandwall/contact/material.hpp"
 #include "sandwall/contact/pair_table.hpp"
+#include "sandwall/dynamics/integrator.hpp"
 #include "sandwall/particles/particle_store.hpp"
 #include "sandwall/walls/wall.hpp"
 #include "sandwall/walls/wall_contact_table.hpp"
@@ -57,7 +61,9 @@ class World {
   PairTable pairs;
   WallContactTable wall_contacts;
 
-  // Controllers run after the forces are known and before integration (stage 4).
+  // Controllers run after the forces are known and before the walls move (stage 4).
+  // They read wall resultants and set wall velocities; the spheres of this step have
+  // already been advanced when they run, so a controller must not change sphere forces.
   std::vector<std::function<void(World&)>> controllers;
 
   std::uint16_t add_material(const Material& m);
@@ -145,11 +151,19 @@ class World {
   template <class IO>
   void state_fields(IO& io);
   void rebuild_neighbors();
-  void compute_pair_forces();
-  void compute_wall_forces();
-  void gather_forces();
-  void integrate();
+  // Stages 2, 3 and 5 for the spheres in one thread team (world.cpp).
+  void advance_spheres();
+  // The passes over ranges of rows (contact_forces.cpp). compute_wall_forces returns
+  // the first candidate in the range that touches more mesh features than it has
+  // slots, or kNoOverflow.
+  void compute_pair_forces(std::size_t begin, std::size_t end);
+  std::size_t compute_wall_forces(std::size_t begin, std::size_t end);
+  [[noreturn]] void throw_wall_overflow(std::size_t candidate) const;
+  void gather_sphere_forces(std::size_t begin, std::size_t end);
+  void gather_wall_forces();
+  [[noreturn]] void throw_integration_failure(const IntegrationResult& checks) const;
   void update_time_step();
+  static constexpr std::size_t kNoOverflow = static_cast<std::size_t>(-1);
 };
 
 }  // namespace sandwall

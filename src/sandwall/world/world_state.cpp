@@ -36,6 +36,12 @@ class Writer {
   // Columns are written as rows: the file layout does not depend on the memory one.
   void array(const Vec3Columns& c) { array(c.rows()); }
   void array(const HistoryColumns& c) { array(c.rows()); }
+  // Pair images as the shift vectors (the file's layout since version 1).
+  void images(const PairTable& t) {
+    std::vector<Vec3> shifts(t.size());
+    for (std::size_t p = 0; p < shifts.size(); ++p) shifts[p] = t.shift(p);
+    array(shifts);
+  }
   void text(const std::string& s) {
     value<std::uint64_t>(s.size());
     out_.write(s.data(), static_cast<std::streamsize>(s.size()));
@@ -64,6 +70,13 @@ class Reader {
   }
   void array(Vec3Columns& c) { columns<Vec3>(c); }
   void array(HistoryColumns& c) { columns<ContactHistory>(c); }
+  // The image shifts are set from the domain after loading (PairTable::set_domain).
+  void images(PairTable& t) {
+    std::vector<Vec3> shifts;
+    array(shifts);
+    t.image.resize(shifts.size());
+    for (std::size_t p = 0; p < shifts.size(); ++p) t.image[p] = image_of_shift(shifts[p]);
+  }
   void text(std::string& s) {
     std::uint64_t n = 0;
     value(n);
@@ -109,7 +122,7 @@ template <class IO, class T>
 void pair_arrays(IO& io, T& t) {
   io.array(t.first);
   io.array(t.second);
-  io.array(t.shift);
+  io.images(t);
   io.array(t.history);
   io.array(t.touching);
   io.array(t.force_on_second);
@@ -231,6 +244,7 @@ void World::load_state(const std::string& path) {
                      std::to_string(walls.size()) + "; load it into the configuration that wrote it");
   for (Wall& wall : walls) wall_fields(r, wall);
   state_fields(r);
+  pairs.set_domain(domain);
   validate();
   build_laws();
   build_wall_grids();
