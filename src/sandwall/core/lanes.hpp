@@ -144,6 +144,38 @@ SANDWALL_LANE_INLINE Vec3Lanes gather_lanes(const Vec3* rows, const std::uint8_t
 SANDWALL_LANE_INLINE LaneReal gather_lanes(const std::vector<double>& column, const std::uint32_t* index) {
   return gather_lanes(column.data(), index, 1);
 }
+// kLanes consecutive rows, transposed into lanes and back.
+#if defined(__AVX512F__)
+// Eight rows are 24 doubles, three vector loads a, b, c:
+//   a = x0 y0 z0 x1 y1 z1 x2 y2 | b = z2 x3 y3 z3 x4 y4 z4 x5 | c = y5 z5 x6 y6 z6 x7 y7 z7
+// and each component is two two-source permutes of them (indices 0–7 pick from the
+// first source, 8–15 from the second); the stores run the permutes backwards. A
+// third of the instructions of strided gathers and element stores.
+SANDWALL_LANE_INLINE Vec3Lanes load_rows(const Vec3* rows) {
+  const double* base = &rows->x;
+  const __m512d a = _mm512_loadu_pd(base), b = _mm512_loadu_pd(base + 8), c = _mm512_loadu_pd(base + 16);
+  const auto pick = [&](__m512i from_ab, __m512i with_c) __attribute__((always_inline)) {
+    return LaneReal(_mm512_permutex2var_pd(_mm512_permutex2var_pd(a, from_ab, b), with_c, c));
+  };
+  return {pick(_mm512_setr_epi64(0, 3, 6, 9, 12, 15, 0, 0), _mm512_setr_epi64(0, 1, 2, 3, 4, 5, 10, 13)),
+          pick(_mm512_setr_epi64(1, 4, 7, 10, 13, 0, 0, 0), _mm512_setr_epi64(0, 1, 2, 3, 4, 8, 11, 14)),
+          pick(_mm512_setr_epi64(2, 5, 8, 11, 14, 0, 0, 0), _mm512_setr_epi64(0, 1, 2, 3, 4, 9, 12, 15))};
+}
+SANDWALL_LANE_INLINE void store_rows(const Vec3Lanes& v, Vec3* rows) {
+  double* base = &rows->x;
+  const __m512d x = static_cast<__m512d>(v.x), y = static_cast<__m512d>(v.y), z = static_cast<__m512d>(v.z);
+  const auto row_block = [&](__m512i from_xy, __m512i with_z) __attribute__((always_inline)) {
+    return _mm512_permutex2var_pd(_mm512_permutex2var_pd(x, from_xy, y), with_z, z);
+  };
+  // a: x0 y0 z0 x1 y1 z1 x2 y2; b: z2 x3 y3 z3 x4 y4 z4 x5; c: y5 z5 x6 y6 z6 x7 y7 z7.
+  _mm512_storeu_pd(base,
+                   row_block(_mm512_setr_epi64(0, 8, 0, 1, 9, 0, 2, 10), _mm512_setr_epi64(0, 1, 8, 3, 4, 9, 6, 7)));
+  _mm512_storeu_pd(
+      base + 8, row_block(_mm512_setr_epi64(0, 3, 11, 0, 4, 12, 0, 5), _mm512_setr_epi64(10, 1, 2, 11, 4, 5, 12, 7)));
+  _mm512_storeu_pd(
+      base + 16, row_block(_mm512_setr_epi64(13, 0, 6, 14, 0, 7, 15, 0), _mm512_setr_epi64(0, 13, 2, 3, 14, 5, 6, 15)));
+}
+#else
 SANDWALL_LANE_INLINE Vec3Lanes load_rows(const Vec3* rows) {
   const double* base = &rows->x;
   return {load_strided(base), load_strided(base + 1), load_strided(base + 2)};
@@ -154,6 +186,7 @@ SANDWALL_LANE_INLINE void store_rows(const Vec3Lanes& v, Vec3* rows) {
   store_strided(v.y, base + 1);
   store_strided(v.z, base + 2);
 }
+#endif
 
 // Loads and stores of lanes [p, p + kLanes) of structure-of-arrays columns.
 SANDWALL_LANE_INLINE LaneReal load_lanes(const double* column, std::size_t p) {
