@@ -229,55 +229,78 @@ void World::step() {
 }
 
 namespace {
-// Rows per chunk of work handed to a thread: small enough for a dozen chunks per
-// thread in a 5,000-sphere packing, large enough that taking one (an atomic
-// increment) costs nothing against its work, and multiples of any SIMD lane count, so
-// that only the last chunk has a remainder done one by one.
-constexpr std::size_t kPairChunk = 512;
-constexpr std::size_t kWallChunk = 64;
-constexpr std::size_t kSphereChunk = 256;
 
-std::size_t chunks(std::size_t rows, std::size_t chunk) { return (rows + chunk - 1) / chunk; }
+// The part of a step's work that thread t of a team of `threads` owns, the same in
+// every step: a contiguous range of spheres, the pairs whose first sphere lies in it
+// and the wall candidates of its spheres. With the spheres in Morton order most of
+// what a thread's pair pass reads and writes is what its own gather and integration
+// touch next, so the data stays in that core's cache from step to step (handing out
+// chunks dynamically instead cost 44 % of the 2-thread throughput: the rows moved
+// between the cores every step). The split balances pairs plus two per sphere (the
+// gather and integration of a sphere cost about two pairs); where it falls changes
+// no bit, since every range writes only its own rows.
+struct ThreadShare {
+  std::size_t sphere_begin, sphere_end, pair_begin, pair_end, candidate_begin, candidate_end;
+};
+
+std::size_t share_boundary(int t, int threads, const PairTable& pairs, std::size_t n) {
+  if (t == 0) return 0;
+  if (t == threads) return n;
+  const auto cost = [&](std::size_t s) { return static_cast<double>(pairs.first_start[s]) + 2.0 * s; };
+  const double target = cost(n) * t / threads;
+  std::size_t lo = 0, hi = n;  // the first sphere whose cost reaches the target
+  while (lo < hi) {
+    const std::size_t mid = lo + (hi - lo) / 2;
+    if (cost(mid) < target)
+      lo = mid + 1;
+    else
+      hi = mid;
+  }
+  // Multiples of 64 spheres and pairs: of any SIMD lane count, so that only the
+  // team's last range has a remainder done one by one.
+  return lo / 64 * 64;
+}
+
+ThreadShare thread_share(int t, int threads, const PairTable& pairs, const WallContactTable& walls, std::size_t n) {
+  const std::size_t s0 = share_boundary(t, threads, pairs, n), s1 = share_boundary(t + 1, threads, pairs, n);
+  const auto pair_at = [&](std::size_t s) { return s == n ? pairs.size() : pairs.first_start[s] / 64 * 64; };
+  return {s0, s1, pair_at(s0), pair_at(s1), walls.sphere_start[s0], walls.sphere_start[s1]};
+}
+
 }  // namespace
 
 void World::advance_spheres() {
   const std::size_t n = particles.size();
-  const std::size_t n_pairs = pairs.size();
-  const std::size_t n_candidates = wall_contacts.candidate_count();
   const double dt = dt_;
   std::size_t overflow = kNoOverflow;
   double max_drift2 = 0.0;
   std::size_t first_invalid = static_cast<std::size_t>(-1);
   std::size_t first_too_fast = static_cast<std::size_t>(-1);
   // One team, one barrier per step: every contact is written before any sphere sums
-  // its forces. Chunks go to whichever thread is free (the cores of a shared machine
-  // seldom run at one speed); no bit depends on who takes which, since each chunk
-  // writes only its own rows and the reductions (min, max) ignore order.
-#pragma omp parallel if (n + n_pairs >= kParallelMinItems) reduction(min                                        \
-                                                                     : overflow, first_invalid, first_too_fast) \
-    reduction(max                                                                                               \
+  // its forces. No bit depends on the team's size: each range writes only its own
+  // rows and the reductions (min, max) ignore order.
+#pragma omp parallel if (n + pairs.size() >= kParallelMinItems) reduction(min                                        \
+                                                                          : overflow, first_invalid, first_too_fast) \
+    reduction(max                                                                                                    \
               : max_drift2)
   {
-#pragma omp for schedule(dynamic, 1) nowait
-    for (std::size_t k = 0; k < chunks(n_pairs, kPairChunk); ++k)
-      compute_pair_forces(k * kPairChunk, std::min(n_pairs, (k + 1) * kPairChunk));
-#pragma omp for schedule(dynamic, 1)
-    for (std::size_t k = 0; k < chunks(n_candidates, kWallChunk); ++k)
-      overflow = std::min(overflow, compute_wall_forces(k * kWallChunk, std::min(n_candidates, (k + 1) * kWallChunk)));
-    // The implicit barrier above ends stage 2. A mesh wall with too many features
-    // under one sphere stops the step before any sphere moves; each thread sees
-    // only its own part of `overflow`, so the test is repeated on the full reduction
-    // after the team. (Skipping the integration on one thread only is harmless: the
-    // step throws.)
+    int t = 0, threads = 1;
+#ifdef _OPENMP
+    t = omp_get_thread_num();
+    threads = omp_get_num_threads();
+#endif
+    const ThreadShare share = thread_share(t, threads, pairs, wall_contacts, n);
+    compute_pair_forces(share.pair_begin, share.pair_end);
+    overflow = compute_wall_forces(share.candidate_begin, share.candidate_end);
+#pragma omp barrier
+    // Stage 2 is done. A mesh wall with too many features under one sphere stops
+    // the step before any sphere moves; each thread sees only its own part of
+    // `overflow`, so the test is repeated on the reduction after the team.
     if (overflow == kNoOverflow) {
       IntegrationResult c;
-#pragma omp for schedule(dynamic, 1) nowait
-      for (std::size_t k = 0; k < chunks(n, kSphereChunk); ++k) {
-        const std::size_t begin = k * kSphereChunk, end = std::min(n, (k + 1) * kSphereChunk);
-        gather_sphere_forces(begin, end);
-        integrate_spheres(particles, begin, end, dt, settings.local_damping, position_at_rebuild_, settings.simd_lanes,
-                          c);
-      }
+      gather_sphere_forces(share.sphere_begin, share.sphere_end);
+      integrate_spheres(particles, share.sphere_begin, share.sphere_end, dt, settings.local_damping,
+                        position_at_rebuild_, settings.simd_lanes, c);
       max_drift2 = c.max_drift2;
       first_invalid = c.first_invalid;
       first_too_fast = c.first_too_fast;
