@@ -123,7 +123,7 @@ TEST(CellAverage, CoupleStressOfOneRollingContact) {
   w.prepare();
   w.particles.angular_velocity[1] = {0, 0, 10.0};
   w.run(3);
-  const Vec3 m = w.pairs.torque_on_second.get(0);
+  const Vec3 m = w.pairs.torque_on_second[0];
   ASSERT_GT(std::abs(m.z), 0.0);
   const Vec3 lo{0.5 * gap, -2e-3, -2e-3}, hi{3e-3, 2e-3, 2e-3};
   const CellAverage c = average_cell(w, lo, hi);

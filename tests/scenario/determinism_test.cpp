@@ -67,7 +67,7 @@ std::string state_bytes(const World& w) {
   add(p.orientation);
   add(w.pairs.history.rows());
   add(w.pairs.touching);
-  for (const auto* c : {&w.pairs.force_on_second, &w.pairs.torque_on_first, &w.pairs.torque_on_second}) add(c->rows());
+  for (const auto* c : {&w.pairs.force_on_second, &w.pairs.torque_on_first, &w.pairs.torque_on_second}) add(*c);
   for (const Wall& wall : w.walls) bytes.append(reinterpret_cast<const char*>(&wall.force), sizeof wall.force);
   return bytes;
 }
@@ -108,7 +108,7 @@ TEST(Determinism, SimdLanesGiveTheBitsOfOneByOne) {
         for (std::size_t p = 0; p < world.pairs.size(); ++p) {
           if (!world.pairs.touching[p]) continue;
           const ContactHistory h = world.pairs.history.get(p);
-          const double fn = norm(world.pairs.force_on_second.get(p) - h.shear_force);
+          const double fn = norm(world.pairs.force_on_second[p] - h.shear_force);
           if (norm(h.shear_force) >= (1.0 - 1e-9) * std::tan(material.friction_angle) * fn) ++sliding;
         }
         EXPECT_GT(sliding, 10u) << "sliding contacts";

@@ -10,7 +10,7 @@ double unbalanced_force_ratio(const World& world) {
   std::size_t count = 0;
   for (std::size_t p = 0; p < world.pairs.size(); ++p)
     if (world.pairs.touching[p]) {
-      contact += norm(world.pairs.force_on_second.get(p));
+      contact += norm(world.pairs.force_on_second[p]);
       ++count;
     }
   const WallContactTable& w = world.wall_contacts;

@@ -77,9 +77,9 @@ CellAverage average_cell(const World& world, const Vec3& lower, const Vec3& uppe
     const Vec3 n = (1.0 / dist) * d;
     const double overlap = p.radius[a] + p.radius[b] - dist;
     const double arm_a = p.radius[a] - 0.5 * overlap, arm_b = p.radius[b] - 0.5 * overlap;
-    const Vec3 f_b = t.force_on_second.get(k);
+    const Vec3 f_b = t.force_on_second[k];
     // The torque on B is (x_c − x_B) × F + M = −arm_b·(n × F) + M.
-    const Vec3 m_b = t.torque_on_second.get(k) + arm_b * cross(n, f_b);
+    const Vec3 m_b = t.torque_on_second[k] + arm_b * cross(n, f_b);
     if (i == a) {  // branch arm_a·n, force −F, moment −M
       add_outer(c.stress, arm_a * n, f_b, inv_v);
       add_outer(c.couple_stress, arm_a * n, m_b, -inv_v);

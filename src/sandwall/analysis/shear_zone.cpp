@@ -32,7 +32,7 @@ ForceFabric contact_force_fabric(const World& world, int bins) {
     if (!t.touching[k]) continue;
     const Vec3 d = p.position[t.second[k]] + t.shift(k) - p.position[t.first[k]];
     const Vec3 n = (1.0 / norm(d)) * d;
-    const double fn = std::abs(dot(t.force_on_second.get(k), n));
+    const double fn = std::abs(dot(t.force_on_second[k], n));
     const double planar = std::hypot(n.x, n.y);
     if (planar == 0.0) continue;  // a normal along z has no x–y orientation
     double angle = std::atan2(n.y, n.x) * 180.0 / std::numbers::pi;

@@ -9,7 +9,7 @@ Tensor3 average_stress(const World& world, double volume) {
   for (std::size_t p = 0; p < t.size(); ++p) {
     if (!t.touching[p]) continue;
     const Vec3 d = s.position[t.second[p]] + t.shift(p) - s.position[t.first[p]];
-    const Vec3 f = t.force_on_second.get(p);
+    const Vec3 f = t.force_on_second[p];
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) sigma[i][j] += d[i] * f[j];
   }

@@ -5,9 +5,8 @@
 // one image within reach. The force pass writes each pair's force and the two
 // torques into per-pair arrays; the gather pass then sums them per sphere in
 // ascending pair order, so that the sums do not depend on the thread count.
-// Per-pair vectors are stored as columns (Vec3Columns, HistoryColumns): the force
-// pass computes kLanes consecutive pairs at once and loads each component of them
-// with one instruction.
+// The history is stored in columns (HistoryColumns): the force pass computes kLanes
+// consecutive pairs at once and loads each component of them with one instruction.
 #pragma once
 
 #include <array>
@@ -28,10 +27,13 @@ struct PairTable {
   HistoryColumns history;
   std::vector<std::uint8_t> touching;  // 1 while the overlap is positive
 
-  // Written by the force pass, read by the gather pass.
-  Vec3Columns force_on_second;   // N
-  Vec3Columns torque_on_first;   // N·m
-  Vec3Columns torque_on_second;  // N·m
+  // Written by the force pass, read by the gather pass. Rows, not columns: the
+  // gather reads a sphere's pairs as `second` at scattered rows, and one row is one
+  // cache line where three columns are three. A row apart before and after the
+  // step holds zeros.
+  std::vector<Vec3> force_on_second;   // N
+  std::vector<Vec3> torque_on_first;   // N·m
+  std::vector<Vec3> torque_on_second;  // N·m
 
   // Gather index: the pairs in which sphere s is `first` are [first_start[s],
   // first_start[s+1]); those in which it is `second` are listed, ascending, in

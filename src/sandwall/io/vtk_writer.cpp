@@ -102,7 +102,7 @@ void write_contacts_vtu(const World& world, const std::string& path) {
     // n from the first sphere to the second; the force on the second is along +n
     // when the contact pushes them apart, so the compressive normal force is F·n.
     const Vec3 n = (1.0 / norm(b - a)) * (b - a);
-    const Vec3 f = t.force_on_second.get(c);
+    const Vec3 f = t.force_on_second[c];
     const double fn = dot(f, n);
     add(normal.values, fn);
     add(tangential.values, norm(f - fn * n));

@@ -158,7 +158,7 @@ std::vector<std::string> analyze_wall_shear(const std::string& run_dir, const st
       const Vec3 a = ps.position[world.pairs.first[k]];
       const Vec3 b = ps.position[world.pairs.second[k]] + world.pairs.shift(k);
       const Vec3 n = (1.0 / norm(b - a)) * (b - a);
-      const Vec3 f = world.pairs.force_on_second.get(k);
+      const Vec3 f = world.pairs.force_on_second[k];
       const double fn = dot(f, n);
       contacts_csv +=
           fmt::format("{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e}\n", a.x, a.y, b.x, b.y, fn, norm(f - fn * n));

@@ -81,9 +81,9 @@ inline void pair_contact(const Law& law, std::size_t p, PairTable& t, const Part
     if (t.touching[p]) {
       t.touching[p] = 0;
       t.history.set(p, ContactHistory{});
-      t.force_on_second.set(p, Vec3{});
-      t.torque_on_first.set(p, Vec3{});
-      t.torque_on_second.set(p, Vec3{});
+      t.force_on_second[p] = Vec3{};
+      t.torque_on_first[p] = Vec3{};
+      t.torque_on_second[p] = Vec3{};
     }
     return;
   }
@@ -92,15 +92,16 @@ inline void pair_contact(const Law& law, std::size_t p, PairTable& t, const Part
   const PairForces<Vec3> f = touching_pair(law, s.position[a], d, dist2, ra, rb, s.velocity[a], s.velocity[b],
                                            s.angular_velocity[a], s.angular_velocity[b], h, rule, dt);
   t.history.set(p, h);
-  t.force_on_second.set(p, f.force_on_second);
-  t.torque_on_first.set(p, f.torque_on_first);
-  t.torque_on_second.set(p, f.torque_on_second);
+  t.force_on_second[p] = f.force_on_second;
+  t.torque_on_first[p] = f.torque_on_first;
+  t.torque_on_second[p] = f.torque_on_second;
 }
 
 // Rows [p, p + kLanes) of the pair table at once: the same arithmetic as
 // pair_contact, lane by lane. A row written is either a touching contact's new
-// state or, for a contact that has just separated, zeros; rows apart before and
-// after are left as they are, exactly as pair_contact leaves them.
+// state or, for a contact that has just separated, zeros; the history of rows apart
+// before and after is left as it is, exactly as pair_contact leaves it, and their
+// force rows are rewritten with the zeros they hold.
 template <class Law>
 inline void pair_contacts_lanes(const Law& law, std::size_t p, PairTable& t, const ParticleStore& s, LeverRule rule,
                                 double dt) {
@@ -137,9 +138,11 @@ inline void pair_contacts_lanes(const Law& law, std::size_t p, PairTable& t, con
   store(h.previous_normal, t.history.previous_normal);
   stdx::where(written, select(touching, h.twisting_moment, LaneReal(0.0)))
       .copy_to(t.history.twisting_moment.data() + p, stdx::element_aligned);
-  store(f.force_on_second, t.force_on_second);
-  store(f.torque_on_first, t.torque_on_first);
-  store(f.torque_on_second, t.torque_on_second);
+  // The force rows: all kLanes written, since a row apart before and after already
+  // holds the zeros written here.
+  store_rows(select(touching, f.force_on_second, zero), t.force_on_second.data() + p);
+  store_rows(select(touching, f.torque_on_first, zero), t.torque_on_first.data() + p);
+  store_rows(select(touching, f.torque_on_second, zero), t.torque_on_second.data() + p);
 }
 
 // The wall stands in as a sphere of radius k·R (PHYSICS.md "Sphere–wall contact").
@@ -331,12 +334,12 @@ void World::gather_sphere_forces(std::size_t begin, std::size_t end) {
     Vec3 m{};
     for (std::uint32_t k = t.second_start[i]; k < t.second_start[i + 1]; ++k) {
       const std::uint32_t p = t.second_pairs[k];
-      f += t.force_on_second.get(p);
-      m += t.torque_on_second.get(p);
+      f += t.force_on_second[p];
+      m += t.torque_on_second[p];
     }
     for (std::uint32_t p = t.first_start[i]; p < t.first_start[i + 1]; ++p) {
-      f -= t.force_on_second.get(p);
-      m += t.torque_on_first.get(p);
+      f -= t.force_on_second[p];
+      m += t.torque_on_first[p];
     }
     for (std::uint32_t c = w.sphere_start[i]; c < w.sphere_start[i + 1]; ++c)
       for (std::uint32_t slot = w.slot_start[c]; slot < w.slot_start[c + 1]; ++slot) {
