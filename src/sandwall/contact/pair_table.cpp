@@ -14,32 +14,59 @@ void PairTable::set_domain(const Domain& domain) {
   periodic = domain.any_periodic();
 }
 
+namespace {
+
+constexpr std::uint32_t kNewRow = 0xffffffffu;
+
+// The column for the new rows: row p takes old row from[p], a new pair zero.
+// Assigned over the old column, so only one column is ever held twice.
+template <class T>
+void carry(std::vector<T>& column, const std::vector<std::uint32_t>& from) {
+  std::vector<T> carried(from.size(), T{});
+  for (std::size_t p = 0; p < from.size(); ++p)
+    if (from[p] != kNewRow) carried[p] = column[from[p]];
+  column = std::move(carried);
+}
+
+}  // namespace
+
 void PairTable::rebuild(const std::vector<NeighborPair>& pairs, std::size_t sphere_count) {
   const std::size_t n = pairs.size();
-  std::vector<std::uint32_t> new_first(n), new_second(n);
-  std::vector<std::uint8_t> new_image(n);
-  HistoryColumns new_history;
-  new_history.resize(n);
-  std::vector<std::uint8_t> new_touching(n, 0);
+  // The next force pass rewrites every force: they are freed first, and the history
+  // is carried over one column at a time, so that a rebuild's peak memory stays
+  // close to the table's own size.
+  force_on_second = {};
+  torque_on_first = {};
+  torque_on_second = {};
 
-  // Both lists are sorted by (first, second): a linear merge carries the history.
+  // Both lists are sorted by (first, second): a linear merge finds each new row's
+  // old row, and the history of every pair present in both is carried.
+  std::vector<std::uint32_t> from(n, kNewRow);
   std::size_t old = 0;
   for (std::size_t p = 0; p < n; ++p) {
-    new_first[p] = pairs[p].first;
-    new_second[p] = pairs[p].second;
-    new_image[p] = pairs[p].image;
     const auto key = (static_cast<std::uint64_t>(pairs[p].first) << 32) | pairs[p].second;
     while (old < first.size() && ((static_cast<std::uint64_t>(first[old]) << 32) | second[old]) < key) ++old;
-    if (old < first.size() && ((static_cast<std::uint64_t>(first[old]) << 32) | second[old]) == key) {
-      new_history.set(p, history.get(old));
-      new_touching[p] = touching[old];
-    }
+    if (old < first.size() && ((static_cast<std::uint64_t>(first[old]) << 32) | second[old]) == key)
+      from[p] = static_cast<std::uint32_t>(old);
   }
-  first = std::move(new_first);
-  second = std::move(new_second);
-  image = std::move(new_image);
-  history = std::move(new_history);
-  touching = std::move(new_touching);
+  for (Vec3Columns* c : {&history.shear_force, &history.rolling_moment, &history.previous_normal}) {
+    carry(c->x, from);
+    carry(c->y, from);
+    carry(c->z, from);
+  }
+  carry(history.twisting_moment, from);
+  carry(touching, from);
+  first.resize(n);
+  second.resize(n);
+  image.resize(n);
+  for (std::size_t p = 0; p < n; ++p) {
+    first[p] = pairs[p].first;
+    second[p] = pairs[p].second;
+    image[p] = pairs[p].image;
+  }
+  first.shrink_to_fit();
+  second.shrink_to_fit();
+  image.shrink_to_fit();
   force_on_second.assign(n, Vec3{});
   torque_on_first.assign(n, Vec3{});
   torque_on_second.assign(n, Vec3{});
