@@ -1,5 +1,5 @@
 // Vec3Columns: a sequence of 3-vectors stored as three columns (x, y, z).
-// The layout of the contact table: the lane kernels load and store kLanes
+// The layout of the contact history: the lane kernels load and store kLanes
 // consecutive rows of one component with one instruction (core/lanes.hpp). Rows are
 // read and written whole through get/set; there is no reference to a row, so an
 // assignment cannot silently land in a temporary.
@@ -23,30 +23,10 @@ struct Vec3Columns {
     y[i] = v.y;
     z[i] = v.z;
   }
-  void assign(std::size_t n, const Vec3& v) {
-    x.assign(n, v.x);
-    y.assign(n, v.y);
-    z.assign(n, v.z);
-  }
   void resize(std::size_t n) {
     x.resize(n);
     y.resize(n);
     z.resize(n);
-  }
-  void push_back(const Vec3& v) {
-    x.push_back(v.x);
-    y.push_back(v.y);
-    z.push_back(v.z);
-  }
-  // The rows as an array of Vec3 (state files keep that layout) and back.
-  std::vector<Vec3> rows() const {
-    std::vector<Vec3> r(size());
-    for (std::size_t i = 0; i < r.size(); ++i) r[i] = get(i);
-    return r;
-  }
-  void set_rows(const std::vector<Vec3>& r) {
-    resize(r.size());
-    for (std::size_t i = 0; i < r.size(); ++i) set(i, r[i]);
   }
 };
 

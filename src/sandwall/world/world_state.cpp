@@ -34,7 +34,6 @@ class Writer {
       out_.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(T)));
   }
   // Columns are written as rows: the file layout does not depend on the memory one.
-  void array(const Vec3Columns& c) { array(c.rows()); }
   void array(const HistoryColumns& c) { array(c.rows()); }
   // Pair images as the shift vectors (the file's layout since version 1).
   void images(const PairTable& t) {
@@ -68,7 +67,6 @@ class Reader {
     if (n) in_.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
     check();
   }
-  void array(Vec3Columns& c) { columns<Vec3>(c); }
   void array(HistoryColumns& c) { columns<ContactHistory>(c); }
   // The image shifts are set from the domain after loading (PairTable::set_domain).
   void images(PairTable& t) {
