@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <numeric>
@@ -230,25 +231,27 @@ void World::step() {
 
 namespace {
 
-// The part of a step's work that thread t of a team of `threads` owns, the same in
-// every step: a contiguous range of spheres, the pairs whose first sphere lies in it
-// and the wall candidates of its spheres. With the spheres in Morton order most of
-// what a thread's pair pass reads and writes is what its own gather and integration
-// touch next, so the data stays in that core's cache from step to step (handing out
-// chunks dynamically instead cost 44 % of the 2-thread throughput: the rows moved
-// between the cores every step). The split balances pairs plus two per sphere (the
-// gather and integration of a sphere cost about two pairs); where it falls changes
-// no bit, since every range writes only its own rows.
+// The part of a step's work that thread t owns: in the contact phase a contiguous
+// range of pairs and the wall candidates of a range of spheres, in the sphere phase
+// a contiguous range of spheres. With the spheres in Morton order most of what a
+// thread's pair pass reads and writes is what its own gather and integration touch
+// next, so the data stays in that core's cache from step to step (handing out chunks
+// dynamically instead cost 44 % of the 2-thread throughput: the rows moved between
+// the cores every step). Each phase is split by its own fractions (TeamBalance),
+// measured on a cost of pairs plus two per sphere (the gather and integration of a
+// sphere cost about two pairs); where a split falls changes no bit, since every
+// range writes only its own rows.
 struct ThreadShare {
   std::size_t sphere_begin, sphere_end, pair_begin, pair_end, candidate_begin, candidate_end;
 };
 
-std::size_t share_boundary(int t, int threads, const PairTable& pairs, std::size_t n) {
-  if (t == 0) return 0;
-  if (t == threads) return n;
+// The first sphere at which `fraction` of the cost is reached.
+std::size_t share_boundary(double fraction, const PairTable& pairs, std::size_t n) {
+  if (fraction <= 0.0) return 0;
+  if (fraction >= 1.0) return n;
   const auto cost = [&](std::size_t s) { return static_cast<double>(pairs.first_start[s]) + 2.0 * s; };
-  const double target = cost(n) * t / threads;
-  std::size_t lo = 0, hi = n;  // the first sphere whose cost reaches the target
+  const double target = cost(n) * fraction;
+  std::size_t lo = 0, hi = n;
   while (lo < hi) {
     const std::size_t mid = lo + (hi - lo) / 2;
     if (cost(mid) < target)
@@ -261,10 +264,23 @@ std::size_t share_boundary(int t, int threads, const PairTable& pairs, std::size
   return lo / 64 * 64;
 }
 
-ThreadShare thread_share(int t, int threads, const PairTable& pairs, const WallContactTable& walls, std::size_t n) {
-  const std::size_t s0 = share_boundary(t, threads, pairs, n), s1 = share_boundary(t + 1, threads, pairs, n);
+ThreadShare thread_share(int t, int threads, const TeamBalance& balance, const PairTable& pairs,
+                         const WallContactTable& walls, std::size_t n) {
+  const auto boundary = [&](TeamBalance::Phase phase, int u) {
+    return share_boundary(balance.start_fraction(phase, u, threads), pairs, n);
+  };
+  const std::size_t c0 = boundary(TeamBalance::kContacts, t), c1 = boundary(TeamBalance::kContacts, t + 1);
   const auto pair_at = [&](std::size_t s) { return s == n ? pairs.size() : pairs.first_start[s] / 64 * 64; };
-  return {s0, s1, pair_at(s0), pair_at(s1), walls.sphere_start[s0], walls.sphere_start[s1]};
+  return {boundary(TeamBalance::kSpheres, t),
+          boundary(TeamBalance::kSpheres, t + 1),
+          pair_at(c0),
+          pair_at(c1),
+          walls.sphere_start[c0],
+          walls.sphere_start[c1]};
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 }  // namespace
@@ -276,12 +292,17 @@ void World::advance_spheres() {
   double max_drift2 = 0.0;
   std::size_t first_invalid = static_cast<std::size_t>(-1);
   std::size_t first_too_fast = static_cast<std::size_t>(-1);
+  int team = 1;
+#ifdef _OPENMP
+  if (n + pairs.size() >= kParallelMinItems) team = omp_get_max_threads();
+#endif
+  balance_.prepare(team);
   // One team, one barrier per step: every contact is written before any sphere sums
   // its forces. No bit depends on the team's size: each range writes only its own
   // rows and the reductions (min, max) ignore order.
-#pragma omp parallel if (n + pairs.size() >= kParallelMinItems) reduction(min                                        \
-                                                                          : overflow, first_invalid, first_too_fast) \
-    reduction(max                                                                                                    \
+#pragma omp parallel if (team > 1) num_threads(team) reduction(min                                        \
+                                                               : overflow, first_invalid, first_too_fast) \
+    reduction(max                                                                                         \
               : max_drift2)
   {
     int t = 0, threads = 1;
@@ -289,23 +310,28 @@ void World::advance_spheres() {
     t = omp_get_thread_num();
     threads = omp_get_num_threads();
 #endif
-    const ThreadShare share = thread_share(t, threads, pairs, wall_contacts, n);
+    const ThreadShare share = thread_share(t, threads, balance_, pairs, wall_contacts, n);
+    auto start = std::chrono::steady_clock::now();
     compute_pair_forces(share.pair_begin, share.pair_end);
     overflow = compute_wall_forces(share.candidate_begin, share.candidate_end);
+    balance_.record(TeamBalance::kContacts, t, seconds_since(start));
 #pragma omp barrier
     // Stage 2 is done. A mesh wall with too many features under one sphere stops
     // the step before any sphere moves; each thread sees only its own part of
     // `overflow`, so the test is repeated on the reduction after the team.
     if (overflow == kNoOverflow) {
       IntegrationResult c;
+      start = std::chrono::steady_clock::now();
       gather_sphere_forces(share.sphere_begin, share.sphere_end);
       integrate_spheres(particles, share.sphere_begin, share.sphere_end, dt, settings.local_damping,
                         position_at_rebuild_, settings.simd_lanes, c);
       max_drift2 = c.max_drift2;
       first_invalid = c.first_invalid;
       first_too_fast = c.first_too_fast;
+      balance_.record(TeamBalance::kSpheres, t, seconds_since(start));
     }
   }
+  balance_.end_step();
   if (overflow != kNoOverflow) throw_wall_overflow(overflow);
   const IntegrationResult checks{max_drift2, first_invalid, first_too_fast};
   if (checks.first_invalid != static_cast<std::size_t>(-1) || checks.first_too_fast != static_cast<std::size_t>(-1))

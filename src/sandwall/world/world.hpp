@@ -27,6 +27,7 @@
 #include "sandwall/walls/wall.hpp"
 #include "sandwall/walls/wall_contact_table.hpp"
 #include "sandwall/world/domain.hpp"
+#include "sandwall/world/team_balance.hpp"
 
 namespace sandwall {
 
@@ -143,6 +144,7 @@ class World {
   std::vector<Vec3> position_at_rebuild_;
   std::vector<Vec3> wall_translation_at_rebuild_;
   double max_sphere_drift2_ = 0.0;  // m², since the last rebuild
+  TeamBalance balance_;             // the team's split of a step (advance_spheres)
 
   void validate() const;
   void build_laws();
