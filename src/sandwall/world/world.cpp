@@ -220,9 +220,9 @@ void World::step() {
   if (rebuild) rebuild_neighbors();
   if (steps_ > 0 && steps_ % settings.time_step_interval == 0) update_time_step();
 
-  // Stages 2, 3 and 5 for the spheres; then the walls: gather, controllers, motion.
+  // Stages 2, 3 and 5 for the spheres and the walls' sums; then the walls'
+  // controllers and motion.
   advance_spheres();
-  gather_wall_forces();
   for (auto& control : controllers) control(*this);
   for (Wall& w : walls) w.translation += dt_ * w.velocity;
   time_ += dt_;
@@ -322,6 +322,10 @@ void World::advance_spheres() {
     if (overflow == kNoOverflow) {
       IntegrationResult c;
       start = std::chrono::steady_clock::now();
+      // The walls' sums read only the contact rows and write only the walls, which
+      // no sphere reads in this phase; the first thread adds them in its fixed order
+      // while the others start on their spheres (its share shrinks by what they cost).
+      if (t == 0) gather_wall_forces();
       gather_sphere_forces(share.sphere_begin, share.sphere_end);
       integrate_spheres(particles, share.sphere_begin, share.sphere_end, dt, settings.local_damping,
                         position_at_rebuild_, settings.simd_lanes, c);

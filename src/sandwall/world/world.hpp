@@ -153,7 +153,8 @@ class World {
   template <class IO>
   void state_fields(IO& io);
   void rebuild_neighbors();
-  // Stages 2, 3 and 5 for the spheres in one thread team (world.cpp).
+  // Stages 2, 3 and 5 for the spheres, and the walls' force sums, in one thread
+  // team (world.cpp).
   void advance_spheres();
   // The passes over ranges of rows (contact_forces.cpp). compute_wall_forces returns
   // the first candidate in the range that touches more mesh features than it has
