@@ -18,26 +18,50 @@ namespace {
 
 constexpr std::uint32_t kNewRow = 0xffffffffu;
 
-// The column for the new rows: row p takes old row from[p], a new pair zero.
-// Assigned over the old column, so only one column is ever held twice.
+// Makes room for n rows without the doubling of a growing vector (a column is a
+// few bytes a pair, its doubling up to that again): a buffer that must grow takes
+// a sixteenth more, so that a slowly growing list stops reallocating.
 template <class T>
-void carry(std::vector<T>& column, const std::vector<std::uint32_t>& from) {
-  std::vector<T> carried(from.size(), T{});
+void reserve_rows(std::vector<T>& column, std::size_t n) {
+  if (column.capacity() >= n) return;
+  std::vector<T> grown;
+  grown.reserve(n + n / 16);
+  grown.assign(column.begin(), column.end());
+  column.swap(grown);
+}
+
+// The column for the new rows: row p takes old row from[p], a new pair zero.
+// Written into `spare` and swapped with the column, so that the old column's
+// buffer is the spare of the next one: the columns and the spare keep passing the
+// same buffers round from rebuild to rebuild. Allocating each carried column
+// afresh instead left the heap a column's size larger at every rebuild (freed
+// buffers a little too small for the next, slightly longer, list).
+template <class T>
+void carry(std::vector<T>& column, const std::vector<std::uint32_t>& from, std::vector<T>& spare) {
+  if (spare.capacity() < from.size()) spare = std::vector<T>();
+  reserve_rows(spare, from.size());
+  spare.assign(from.size(), T{});
   for (std::size_t p = 0; p < from.size(); ++p)
-    if (from[p] != kNewRow) carried[p] = column[from[p]];
-  column = std::move(carried);
+    if (from[p] != kNewRow) spare[p] = column[from[p]];
+  column.swap(spare);
 }
 
 }  // namespace
 
-void PairTable::rebuild(const std::vector<NeighborPair>& pairs, std::size_t sphere_count) {
+void PairTable::drop_forces() {
+  // Assigned from empty vectors: `= {}` would pick the initializer-list
+  // assignment, which keeps the capacity.
+  force_on_second = std::vector<Vec3>();
+  torque_on_first = std::vector<Vec3>();
+  torque_on_second = std::vector<Vec3>();
+}
+
+void PairTable::rebuild(std::vector<NeighborPair> pairs, std::size_t sphere_count) {
   const std::size_t n = pairs.size();
-  // The next force pass rewrites every force: they are freed first, and the history
-  // is carried over one column at a time, so that a rebuild's peak memory stays
-  // close to the table's own size.
-  force_on_second = {};
-  torque_on_first = {};
-  torque_on_second = {};
+  // The next force pass rewrites every force: they are freed first (if the caller
+  // has not, see drop_forces), and the history is carried over one column at a
+  // time, so that a rebuild's peak memory stays below the table's own size.
+  drop_forces();
 
   // Both lists are sorted by (first, second): a linear merge finds each new row's
   // old row, and the history of every pair present in both is carried.
@@ -50,12 +74,16 @@ void PairTable::rebuild(const std::vector<NeighborPair>& pairs, std::size_t sphe
       from[p] = static_cast<std::uint32_t>(old);
   }
   for (Vec3Columns* c : {&history.shear_force, &history.rolling_moment, &history.previous_normal}) {
-    carry(c->x, from);
-    carry(c->y, from);
-    carry(c->z, from);
+    carry(c->x, from, spare_column);
+    carry(c->y, from, spare_column);
+    carry(c->z, from, spare_column);
   }
-  carry(history.twisting_moment, from);
-  carry(touching, from);
+  carry(history.twisting_moment, from, spare_column);
+  std::vector<std::uint8_t> spare_flags;
+  carry(touching, from, spare_flags);
+  reserve_rows(first, n);
+  reserve_rows(second, n);
+  reserve_rows(image, n);
   first.resize(n);
   second.resize(n);
   image.resize(n);
@@ -64,9 +92,7 @@ void PairTable::rebuild(const std::vector<NeighborPair>& pairs, std::size_t sphe
     second[p] = pairs[p].second;
     image[p] = pairs[p].image;
   }
-  first.shrink_to_fit();
-  second.shrink_to_fit();
-  image.shrink_to_fit();
+  pairs = std::vector<NeighborPair>();  // before the force rows take its place
   force_on_second.assign(n, Vec3{});
   torque_on_first.assign(n, Vec3{});
   torque_on_second.assign(n, Vec3{});
@@ -81,6 +107,7 @@ void PairTable::rebuild(const std::vector<NeighborPair>& pairs, std::size_t sphe
     first_start[s + 1] += first_start[s];
     second_start[s + 1] += second_start[s];
   }
+  reserve_rows(second_pairs, n);
   second_pairs.resize(n);
   std::vector<std::uint32_t> fill(second_start.begin(), second_start.end() - 1);
   for (std::size_t p = 0; p < n; ++p) second_pairs[fill[second[p]]++] = static_cast<std::uint32_t>(p);

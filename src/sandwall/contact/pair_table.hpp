@@ -43,6 +43,10 @@ struct PairTable {
   std::vector<std::uint32_t> second_start;
   std::vector<std::uint32_t> second_pairs;
 
+  // The buffer a rebuild carries a history column into (pair_table.cpp, carry):
+  // kept between rebuilds, one column's worth.
+  std::vector<double> spare_column;
+
   // m, the shift of each image code in the current domain (set_domain).
   std::array<Vec3, kImageCount> image_shifts{};
   bool periodic = false;  // whether the domain has a periodic axis
@@ -53,9 +57,15 @@ struct PairTable {
   void set_domain(const Domain& domain);
   std::size_t touching_count() const;
 
+  // Frees the force rows until the next rebuild: a step's force pass rewrites all
+  // of them, so a step that rebuilds the neighbours needs none of the last ones
+  // (72 bytes a pair, 2.5 times what the neighbour search holds at once).
+  void drop_forces();
+
   // Replaces the rows by `pairs` (sorted by (first, second)), keeping the history
-  // of every pair present in both lists and zeroing the rest.
-  void rebuild(const std::vector<NeighborPair>& pairs, std::size_t sphere_count);
+  // of every pair present in both lists and zeroing the rest. The list is taken
+  // and freed once copied, before the force rows are allocated.
+  void rebuild(std::vector<NeighborPair> pairs, std::size_t sphere_count);
 
   // Drops the rows of removed spheres and renumbers the rest: new_index[s] is the
   // sphere's new index or kRemovedSphere. Order (and history) of the kept rows is

@@ -155,6 +155,10 @@ void World::rebuild_neighbors() {
     for (Vec3& p : particles.position) p = domain.wrapped(p);
   const std::size_t n = particles.size();
   pairs.set_domain(domain);
+  // This step's force pass rewrites every force row: freed before the search, they
+  // leave room for its lists and cells (at 10⁶ spheres 40 % of their size) instead
+  // of those adding to the whole table.
+  pairs.drop_forces();
   pairs.rebuild(find_neighbors_grid(particles.position, particles.radius, skin_, domain), n);
 
   std::vector<WallCandidate> candidates;
