@@ -274,7 +274,9 @@ ThreadShare thread_share(int t, int threads, const TeamBalance& balance, const P
     return share_boundary(balance.start_fraction(phase, u, threads), pairs, n);
   };
   const std::size_t c0 = boundary(TeamBalance::kContacts, t), c1 = boundary(TeamBalance::kContacts, t + 1);
-  const auto pair_at = [&](std::size_t s) { return s == n ? pairs.size() : pairs.first_start[s] / 64 * 64; };
+  const auto pair_at = [&](std::size_t s) {
+    return s == n ? pairs.size() : std::size_t{pairs.first_start[s]} / 64 * 64;
+  };
   return {boundary(TeamBalance::kSpheres, t),
           boundary(TeamBalance::kSpheres, t + 1),
           pair_at(c0),
