@@ -8,6 +8,7 @@ void TeamBalance::prepare(int threads) {
   const auto size = static_cast<std::size_t>(std::max(threads, 1));
   if (busy_.size() == size) return;
   busy_.assign(size, Busy{});
+  speed_.assign(size, 0.0);
   for (auto& w : weights_) w.assign(size, 1.0 / static_cast<double>(size));
   steps_ = 0;
   update_cumulative();
@@ -27,7 +28,7 @@ void TeamBalance::end_step() {
     // A thread's speed in the phase is its fraction of the work per second; the
     // balanced split gives each thread a fraction proportional to its speed. Half
     // the step towards it, so that one noisy interval does not swing the split.
-    std::vector<double> speed(threads);
+    std::vector<double>& speed = speed_;
     double total = 0.0;
     bool measured = true;
     for (std::size_t t = 0; t < threads; ++t) {

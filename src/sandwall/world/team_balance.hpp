@@ -58,6 +58,7 @@ class TeamBalance {
   std::array<std::vector<double>, kPhases> weights_;
   std::array<std::vector<double>, kPhases> cumulative_;  // start fraction per thread
   std::vector<Busy> busy_;
+  std::vector<double> speed_;  // end_step's scratch, sized once: no allocation in a step
   std::uint64_t steps_ = 0;
 
   void update_cumulative();
