@@ -170,3 +170,23 @@ TEST(SawTooth, AreaBelowTheProfileMatchesTheMesh) {
   }
   EXPECT_EQ(sized(SawToothProfile::from_roughness(0.0, kD50)).area_below(0.0, 1e-3), 0.0);
 }
+
+TEST(SawToothClearance, DistancesFromTheProfile) {
+  // R_n = 1 with s_g = 2·d50: h_g = 0.5 mm, teeth of base 1 mm, no floor between;
+  // the first peak at x = 0.5 mm.
+  SawToothProfile p = SawToothProfile::from_roughness(1.0, 0.5e-3);
+  p.x_start = 0.0;
+  EXPECT_NEAR(p.clearance(0.5e-3, 0.8e-3), 0.3e-3, 1e-15);  // above a peak
+  // Above a valley bottom (x = 1 mm) both flanks are 45° away: y·cos 45°.
+  EXPECT_NEAR(p.clearance(1.0e-3, 0.2e-3), 0.2e-3 / std::sqrt(2.0), 1e-15);
+  // On a flank, and below it.
+  EXPECT_NEAR(p.clearance(0.25e-3, 0.25e-3), 0.0, 1e-15);
+  EXPECT_LT(p.clearance(0.25e-3, 0.1e-3), 0.0);
+  // A flat wall: the height.
+  const SawToothProfile flat = SawToothProfile::from_roughness(0.0, 0.5e-3);
+  EXPECT_DOUBLE_EQ(flat.clearance(0.3e-3, 0.7e-3), 0.7e-3);
+  // Groove type 3 (s_g = 8·d50): far from a tooth, the floor.
+  SawToothProfile t3 = SawToothProfile::groove_type(3, 0.5e-3);
+  t3.x_start = 0.0;
+  EXPECT_DOUBLE_EQ(t3.clearance(0.1e-3, 0.3e-3), 0.3e-3);
+}

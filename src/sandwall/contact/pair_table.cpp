@@ -1,5 +1,6 @@
 #include "sandwall/contact/pair_table.hpp"
 
+#include <algorithm>
 #include <numeric>
 
 namespace sandwall {
@@ -113,22 +114,55 @@ void PairTable::rebuild(std::vector<NeighborPair> pairs, std::size_t sphere_coun
   for (std::size_t p = 0; p < n; ++p) second_pairs[fill[second[p]]++] = static_cast<std::uint32_t>(p);
 }
 
-void PairTable::remove_spheres(const std::vector<std::uint32_t>& new_index) {
-  std::size_t kept = 0;
+void PairTable::renumber_spheres(const std::vector<std::uint32_t>& new_index) {
+  struct Row {
+    std::uint64_t key;
+    std::uint32_t from;
+    bool turned;
+  };
+  std::vector<Row> rows;
+  rows.reserve(first.size());
+  bool sorted = true;
   for (std::size_t p = 0; p < first.size(); ++p) {
-    const std::uint32_t a = new_index[first[p]], b = new_index[second[p]];
+    std::uint32_t a = new_index[first[p]], b = new_index[second[p]];
     if (a == kRemovedSphere || b == kRemovedSphere) continue;
-    first[kept] = a;
-    second[kept] = b;
-    image[kept] = image[p];
-    history.set(kept, history.get(p));
-    touching[kept] = touching[p];
-    ++kept;
+    const bool turned = a > b;
+    if (turned) std::swap(a, b);
+    const std::uint64_t key = (static_cast<std::uint64_t>(a) << 32) | b;
+    sorted = sorted && (rows.empty() || rows.back().key < key);
+    rows.push_back({key, static_cast<std::uint32_t>(p), turned});
   }
-  for (auto* v : {&first, &second}) v->resize(kept);
-  image.resize(kept);
-  history.resize(kept);
-  touching.resize(kept);
+  if (!sorted) std::sort(rows.begin(), rows.end(), [](const Row& x, const Row& y) { return x.key < y.key; });
+
+  PairTable next;
+  next.image_shifts = image_shifts;
+  next.periodic = periodic;
+  next.first.resize(rows.size());
+  next.second.resize(rows.size());
+  next.image.resize(rows.size());
+  next.touching.resize(rows.size());
+  next.history.resize(rows.size());
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const Row& r = rows[k];
+    next.first[k] = static_cast<std::uint32_t>(r.key >> 32);
+    next.second[k] = static_cast<std::uint32_t>(r.key & 0xffffffffu);
+    next.touching[k] = touching[r.from];
+    ContactHistory h = history.get(r.from);
+    std::uint8_t code = image[r.from];
+    if (r.turned) {
+      // Seen from the other sphere: the force and moment on the new B are minus those
+      // on the old B, the normal is reversed, the twist about it keeps its sign, and
+      // the image of the new B relative to the new A is the opposite shift.
+      h.shear_force = -h.shear_force;
+      h.rolling_moment = -h.rolling_moment;
+      h.previous_normal = -h.previous_normal;
+      code = static_cast<std::uint8_t>(kImageCount - 1 - code);
+    }
+    next.image[k] = code;
+    next.history.set(k, h);
+  }
+  next.spare_column = std::move(spare_column);
+  *this = std::move(next);
 }
 
 }  // namespace sandwall

@@ -67,11 +67,14 @@ struct PairTable {
   // and freed once copied, before the force rows are allocated.
   void rebuild(std::vector<NeighborPair> pairs, std::size_t sphere_count);
 
-  // Drops the rows of removed spheres and renumbers the rest: new_index[s] is the
-  // sphere's new index or kRemovedSphere. Order (and history) of the kept rows is
-  // unchanged since the renumbering is monotonic; the gather index is stale until
-  // the next rebuild.
-  void remove_spheres(const std::vector<std::uint32_t>& new_index);
+  // Renumbers the spheres of every row: new_index[s] is sphere s's new index, or
+  // kRemovedSphere to drop its rows (grains that left a box). A row whose spheres
+  // change order is turned round — A and B swapped, so its history (on B, along the
+  // normal from A to B) and its image change sign — and the rows are sorted by
+  // (first, second) again; the history stays each contact's own. A monotonic
+  // renumbering (removal only) keeps the rows' order. The gather index is stale
+  // until the next rebuild.
+  void renumber_spheres(const std::vector<std::uint32_t>& new_index);
 };
 
 inline constexpr std::uint32_t kRemovedSphere = 0xffffffffu;

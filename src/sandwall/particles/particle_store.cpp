@@ -6,23 +6,31 @@
 namespace sandwall {
 
 std::size_t ParticleStore::add(const Vec3& centre, double sphere_radius, double density, std::uint16_t material_index) {
-  const double m = density * 4.0 / 3.0 * std::numbers::pi * sphere_radius * sphere_radius * sphere_radius;
-  const double inertia = 0.4 * m * sphere_radius * sphere_radius;
   position.push_back(centre);
   velocity.push_back({});
   angular_velocity.push_back({});
   force.push_back({});
   torque.push_back({});
-  radius.push_back(sphere_radius);
-  mass.push_back(m);
-  inverse_mass.push_back(1.0 / m);
-  inverse_inertia.push_back(1.0 / inertia);
+  radius.push_back(0.0);
+  mass.push_back(0.0);
+  inverse_mass.push_back(0.0);
+  inverse_inertia.push_back(0.0);
+  set_radius(radius.size() - 1, sphere_radius, density);
   material.push_back(material_index);
   id.push_back(static_cast<std::uint32_t>(id.size()));
   rotation.push_back({});
   displacement.push_back({});
   orientation.push_back({});
   return position.size() - 1;
+}
+
+void ParticleStore::set_radius(std::size_t i, double sphere_radius, double density) {
+  const double m = density * 4.0 / 3.0 * std::numbers::pi * sphere_radius * sphere_radius * sphere_radius;
+  const double inertia = 0.4 * m * sphere_radius * sphere_radius;
+  radius[i] = sphere_radius;
+  mass[i] = m;
+  inverse_mass[i] = 1.0 / m;
+  inverse_inertia[i] = 1.0 / inertia;
 }
 
 namespace {

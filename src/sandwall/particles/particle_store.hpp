@@ -39,6 +39,10 @@ struct ParticleStore {
   // Adds a sphere at rest; returns its index.
   std::size_t add(const Vec3& centre, double sphere_radius, double density, std::uint16_t material_index);
 
+  // Changes sphere i's radius, and with it its mass and moment of inertia (a sphere
+  // of `density` growing in place: its position, velocity and history stay).
+  void set_radius(std::size_t i, double sphere_radius, double density);
+
   // Reorders every array so that new index k holds the sphere formerly at order[k].
   void permute(const std::vector<std::uint32_t>& order);
 

@@ -38,4 +38,13 @@ std::vector<std::uint32_t> morton_order(const std::vector<Vec3>& positions, cons
   return order;
 }
 
+double mean_index_distance(const std::vector<std::uint32_t>& first, const std::vector<std::uint32_t>& second,
+                           std::size_t n) {
+  if (first.empty() || n == 0) return 0.0;
+  double sum = 0.0;
+  for (std::size_t p = 0; p < first.size(); ++p)
+    sum += static_cast<double>(first[p] > second[p] ? first[p] - second[p] : second[p] - first[p]);
+  return sum / static_cast<double>(first.size()) / static_cast<double>(n);
+}
+
 }  // namespace sandwall

@@ -15,4 +15,10 @@ namespace sandwall {
 // (21 bits per axis); ties keep the input order, so the result is deterministic.
 std::vector<std::uint32_t> morton_order(const std::vector<Vec3>& positions, const Vec3& lower, const Vec3& upper);
 
+// Mean |i − j| over the index pairs (i, j) = (first[p], second[p]), as a fraction of
+// the sphere count n: how far apart in memory the spheres of a contact are. Small
+// right after a spatial sort; it grows as the specimen flows and mixes.
+double mean_index_distance(const std::vector<std::uint32_t>& first, const std::vector<std::uint32_t>& second,
+                           std::size_t n);
+
 }  // namespace sandwall

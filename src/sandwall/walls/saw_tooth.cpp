@@ -33,6 +33,30 @@ double SawToothProfile::area_below(double x0, double x1) const {
   return cumulative(x1) - cumulative(x0);
 }
 
+double SawToothProfile::clearance(double x, double y) const {
+  const double tooth = std::min(tooth_base(), spacing);
+  if (height <= 0.0 || tooth <= 0.0) return y;
+  const double half = 0.5 * tooth;
+  // The nearest flank lies in this period or a neighbour; the floor is y = 0 wherever
+  // no tooth stands.
+  const double period = std::floor((x - x_start) / spacing);
+  double distance = 1e300;
+  bool below = false;
+  for (double k = period - 1.0; k <= period + 1.0; k += 1.0) {
+    const double peak = x_start + (k + 0.5) * spacing;
+    for (double side : {-1.0, 1.0}) {
+      // The flank from (peak + side·half, 0) to (peak, h_g).
+      const double ax = peak + side * half, ex = -side * half, ey = height;
+      const double t = std::clamp(((x - ax) * ex + y * ey) / (ex * ex + ey * ey), 0.0, 1.0);
+      distance = std::min(distance, std::hypot(x - ax - t * ex, y - t * ey));
+    }
+    if (std::abs(x - peak) < half) below = below || y < height * (1.0 - std::abs(x - peak) / half);
+  }
+  const double to_tooth_x = std::abs(x - (x_start + (period + 0.5) * spacing));
+  if (to_tooth_x >= half) distance = std::min(distance, std::abs(y));  // over the floor
+  return (below || y < 0.0) ? -distance : distance;
+}
+
 SawToothProfile SawToothProfile::from_roughness(double normalized_roughness, double d50, double spacing_d50) {
   SawToothProfile p;
   p.height = normalized_roughness * d50;

@@ -36,6 +36,11 @@ struct SawToothProfile {
   // section above the valley floor, which the specimen's enclosed volume excludes.
   double area_below(double x0, double x1) const;
 
+  // m, distance of the point (x, y) from the profile in the x–y plane (the grooves
+  // run along z), negative below it: a sphere of radius r centred there clears the
+  // wall where clearance ≥ r.
+  double clearance(double x, double y) const;
+
   // The paper's roughness series: h_g = R_n·d50, s_g = spacing_d50·d50, α_g following.
   static SawToothProfile from_roughness(double normalized_roughness, double d50, double spacing_d50 = 2.0);
   // The groove types 1–5 of Fig. 26 (InputError for any other number).

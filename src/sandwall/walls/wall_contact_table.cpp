@@ -49,14 +49,21 @@ void WallContactTable::rebuild(const std::vector<WallCandidate>& candidates, std
   *this = std::move(next);
 }
 
-void WallContactTable::remove_spheres(const std::vector<std::uint32_t>& new_index) {
+void WallContactTable::renumber_spheres(const std::vector<std::uint32_t>& new_index) {
+  // (new sphere, wall) of each kept candidate; a sphere's candidates keep their
+  // wall order, so a stable sort by the new sphere restores the table's order.
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> order;
+  for (std::size_t c = 0; c < sphere.size(); ++c) {
+    const std::uint32_t s = new_index[sphere[c]];
+    if (s != kRemovedSphere)
+      order.emplace_back((static_cast<std::uint64_t>(s) << 32) | wall[c], static_cast<std::uint32_t>(c));
+  }
+  std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   WallContactTable next;
   next.slot_start.push_back(0);
   next.triangle_start.push_back(0);
-  for (std::size_t c = 0; c < sphere.size(); ++c) {
-    const std::uint32_t s = new_index[sphere[c]];
-    if (s == kRemovedSphere) continue;
-    next.sphere.push_back(s);
+  for (const auto& [key, c] : order) {
+    next.sphere.push_back(static_cast<std::uint32_t>(key >> 32));
     next.wall.push_back(wall[c]);
     next.triangles.insert(next.triangles.end(), triangles.begin() + triangle_start[c],
                           triangles.begin() + triangle_start[c + 1]);

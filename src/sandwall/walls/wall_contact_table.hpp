@@ -49,10 +49,11 @@ struct WallContactTable {
   // (sphere, wall) present before.
   void rebuild(const std::vector<WallCandidate>& candidates, std::size_t sphere_count);
 
-  // Drops the candidates of removed spheres and renumbers the rest (new_index as in
-  // PairTable::remove_spheres), keeping every kept slot's feature and history; the
-  // per-sphere index is stale until the next rebuild.
-  void remove_spheres(const std::vector<std::uint32_t>& new_index);
+  // Renumbers the candidates' spheres (new_index as in PairTable::renumber_spheres:
+  // kRemovedSphere drops a sphere's candidates) and sorts them by (sphere, wall)
+  // again, keeping every kept slot's feature and history; the per-sphere index is
+  // stale until the next rebuild.
+  void renumber_spheres(const std::vector<std::uint32_t>& new_index);
 };
 
 }  // namespace sandwall

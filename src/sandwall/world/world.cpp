@@ -48,7 +48,6 @@ std::size_t World::add_wall(Wall wall) {
 }
 
 void World::sort_spatially() {
-  if (prepared_) throw std::logic_error("World::sort_spatially() must be called before prepare()");
   if (particles.size() == 0) return;
   Vec3 lo = particles.position[0], hi = lo;
   for (const Vec3& p : particles.position)
@@ -56,7 +55,35 @@ void World::sort_spatially() {
       lo[k] = std::min(lo[k], p[k]);
       hi[k] = std::max(hi[k], p[k]);
     }
-  particles.permute(morton_order(particles.position, lo, hi));
+  reorder_spheres(morton_order(particles.position, lo, hi));
+}
+
+void World::reorder_spheres(const std::vector<std::uint32_t>& order) {
+  particles.permute(order);
+  if (!prepared_) return;
+  std::vector<std::uint32_t> new_index(order.size());
+  for (std::uint32_t k = 0; k < order.size(); ++k) new_index[order[k]] = k;
+  renumber_contacts(new_index);
+}
+
+void World::renumber_contacts(const std::vector<std::uint32_t>& new_index) {
+  pairs.renumber_spheres(new_index);
+  wall_contacts.renumber_spheres(new_index);
+  // A rebuild now restores the gather indices, merging the renumbered history.
+  rebuild_neighbors();
+}
+
+void World::set_radii(const std::vector<double>& radius) {
+  double growth = 0.0, r_max = 0.0;
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    growth = std::max(growth, radius[i] - particles.radius[i]);
+    r_max = std::max(r_max, radius[i]);
+    particles.set_radius(i, radius[i], materials[particles.material[i]].density);
+  }
+  if (!prepared_) return;
+  radius_growth_ += growth;
+  // A mesh's grid has cells of 2·R_max + skin: built again for larger spheres.
+  if (r_max > wall_grid_radius_) build_wall_grids();
 }
 
 std::size_t World::remove_spheres(const std::vector<std::uint8_t>& remove) {
@@ -70,12 +97,7 @@ std::size_t World::remove_spheres(const std::vector<std::uint8_t>& remove) {
   const std::size_t removed = particles.size() - kept.size();
   if (removed == 0) return 0;
   particles.permute(kept);
-  if (prepared_) {
-    pairs.remove_spheres(new_index);
-    wall_contacts.remove_spheres(new_index);
-    // A rebuild now restores the gather indices, merging the renumbered history.
-    rebuild_neighbors();
-  }
+  if (prepared_) renumber_contacts(new_index);
   return removed;
 }
 
@@ -121,6 +143,7 @@ void World::build_laws() {
 
 void World::build_wall_grids() {
   const double r_max = particles.size() ? *std::max_element(particles.radius.begin(), particles.radius.end()) : 0.0;
+  wall_grid_radius_ = r_max;
   for (Wall& w : walls)
     if (auto* mesh = std::get_if<MeshShape>(&w.shape))
       mesh->grid = MeshGrid(mesh->mesh, std::max(2.0 * r_max + skin_, 1e-12));
@@ -190,6 +213,7 @@ void World::rebuild_neighbors() {
   wall_translation_at_rebuild_.resize(walls.size());
   for (std::size_t w = 0; w < walls.size(); ++w) wall_translation_at_rebuild_[w] = walls[w].translation;
   max_sphere_drift2_ = 0.0;
+  radius_growth_ = 0.0;
   rebuild_needed_ = false;
   ++rebuilds_;
 }
@@ -218,7 +242,9 @@ void World::step() {
   if (!prepared_) prepare();
   // Stage 1: neighbours. Spheres and walls each moved less than half the skin since the
   // last rebuild, so no pair within reach can have been missed.
-  bool rebuild = rebuild_needed_ || 4.0 * max_sphere_drift2_ > skin_ * skin_;
+  // Spheres that grew (set_radii) reach further by their growth as well.
+  bool rebuild = rebuild_needed_ || (radius_growth_ > 0.0 ? 2.0 * (std::sqrt(max_sphere_drift2_) + radius_growth_) > skin_
+                                                          : 4.0 * max_sphere_drift2_ > skin_ * skin_);
   for (std::size_t w = 0; w < walls.size() && !rebuild; ++w)
     rebuild = 4.0 * norm2(walls[w].translation - wall_translation_at_rebuild_[w]) > skin_ * skin_;
   if (rebuild) rebuild_neighbors();

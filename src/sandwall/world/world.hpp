@@ -71,10 +71,20 @@ class World {
   std::size_t add_sphere(const Vec3& centre, double radius, std::uint16_t material = 0);
   std::size_t add_wall(Wall wall);
 
-  // Reorders the spheres along a Morton curve for memory locality (see
-  // spatial_order.hpp); `particles.id` keeps each sphere's original index. Only
-  // before prepare(), while no contact history exists.
+  // Reorders the spheres along a Morton curve of their current positions for memory
+  // locality (see spatial_order.hpp); `particles.id` keeps each sphere's original
+  // index. At any time: every contact keeps its history (PairTable::renumber_spheres).
+  // Sums over a sphere's contacts then run in another order, so the bits after a
+  // reordering differ from those without it in the last places.
   void sort_spatially();
+  // New index k holds the sphere formerly at order[k], contacts carried along.
+  void reorder_spheres(const std::vector<std::uint32_t>& order);
+
+  // Sets every sphere's radius (m, by index), its mass and inertia following: grains
+  // grown in place while a specimen is prepared. Contacts keep their history; the
+  // neighbour lists are rebuilt once the growth and drift since the last rebuild
+  // could close the skin.
+  void set_radii(const std::vector<double>& radius);
 
   // Validates the setup and builds laws, grids and the first neighbour lists. Called
   // by the first step(); call it explicitly to see input errors before running.
@@ -94,6 +104,7 @@ class World {
   void save_state(const std::string& path) const;
   void load_state(const std::string& path);
 
+  bool prepared() const { return prepared_; }
   double time() const { return time_; }  // s
   std::uint64_t step_count() const { return steps_; }
   double time_step() const { return dt_; }                    // s
@@ -144,6 +155,8 @@ class World {
   std::vector<Vec3> position_at_rebuild_;
   std::vector<Vec3> wall_translation_at_rebuild_;
   double max_sphere_drift2_ = 0.0;  // m², since the last rebuild
+  double radius_growth_ = 0.0;      // m, largest growth of a radius since the last rebuild (set_radii)
+  double wall_grid_radius_ = 0.0;   // m, the R_max the mesh grids were built for
   TeamBalance balance_;             // the team's split of a step (advance_spheres)
 
   void validate() const;
@@ -153,6 +166,9 @@ class World {
   template <class IO>
   void state_fields(IO& io);
   void rebuild_neighbors();
+  // Renumbers both contact tables (new_index as in PairTable::renumber_spheres) and
+  // rebuilds the neighbours.
+  void renumber_contacts(const std::vector<std::uint32_t>& new_index);
   // Stages 2, 3 and 5 for the spheres, and the walls' force sums, in one thread
   // team (world.cpp).
   void advance_spheres();
