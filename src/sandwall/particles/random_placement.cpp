@@ -111,9 +111,10 @@ std::vector<Vec3> place_randomly(const std::vector<double>& radius, const Placem
       done = true;
     }
     if (!done)
-      throw InputError(fmt::format("{}: no room for sphere {} of {} (radius {:.4g} m) after {} random tries; the "
-                                   "box is too small for the grains at the placement density",
-                                   what, placed + 1, radius.size(), r, max_tries));
+      throw InputError(
+          fmt::format("{}: no room for sphere {} of {} (radius {:.4g} m) after {} random tries; the "
+                      "box is too small for the grains at the placement density",
+                      what, placed + 1, radius.size(), r, max_tries));
     ++placed;
   }
   return centre;

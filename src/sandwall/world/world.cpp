@@ -243,8 +243,9 @@ void World::step() {
   // Stage 1: neighbours. Spheres and walls each moved less than half the skin since the
   // last rebuild, so no pair within reach can have been missed.
   // Spheres that grew (set_radii) reach further by their growth as well.
-  bool rebuild = rebuild_needed_ || (radius_growth_ > 0.0 ? 2.0 * (std::sqrt(max_sphere_drift2_) + radius_growth_) > skin_
-                                                          : 4.0 * max_sphere_drift2_ > skin_ * skin_);
+  bool rebuild =
+      rebuild_needed_ || (radius_growth_ > 0.0 ? 2.0 * (std::sqrt(max_sphere_drift2_) + radius_growth_) > skin_
+                                               : 4.0 * max_sphere_drift2_ > skin_ * skin_);
   for (std::size_t w = 0; w < walls.size() && !rebuild; ++w)
     rebuild = 4.0 * norm2(walls[w].translation - wall_translation_at_rebuild_[w]) > skin_ * skin_;
   if (rebuild) rebuild_neighbors();
