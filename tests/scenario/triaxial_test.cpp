@@ -91,7 +91,7 @@ CubeSpecimen small_specimen() {
   MaterialSettings m;
   WorldSettings w;
   w.threads = 2;
-  return CubeSpecimen::place(g, m, w, 11);
+  return CubeSpecimen::place(g, m, w, PlacementSettings{}, 0.55, 11);
 }
 
 }  // namespace

@@ -142,3 +142,26 @@ TEST(WallShear, BoxClosedForPreparationKeepsItsGrains) {
   EXPECT_GT(s["spheres"].get<int>(), 1000);
   EXPECT_LT(s["e0"].get<double>(), 0.7);
 }
+
+// The specimen grown in place (the default) against the grid route: fewer steps to
+// the same criteria, the grooves filled, and the stage costs in the summary.
+TEST(WallShear, GrownSpecimenPreparesInFewerSteps) {
+  const std::vector<std::string> brief = {"shear.displacement=1e-4", "shear.residual_from=0", "output.vtk_interval=0"};
+  std::vector<std::string> grid = brief;
+  grid.push_back("specimen.placement=\"grid\"");
+  const ShearRun grown = run_small("wall_shear_grown", brief), gridded = run_small("wall_shear_grid", grid);
+  const auto steps = [](const ShearRun& r) { return r.summary["preparation_steps"].get<double>(); };
+  // The series starts where the preparation ended.
+  EXPECT_EQ(steps(grown), grown.series.front().at("step"));
+  EXPECT_EQ(steps(gridded), gridded.series.front().at("step"));
+  // Measured when this was written: 62,600 grown against 142,200 from the grid (the
+  // runs are deterministic; the bound says "less than half", which the design is for).
+  EXPECT_LT(steps(grown), 0.5 * steps(gridded));
+  EXPECT_GT(grown.summary["preparation_wall_s"].get<double>(), 0.0);
+  EXPECT_GT(grown.summary["shear_wall_s"].get<double>(), 0.0);
+  // Both dense: the densest these grains get in this small box (measured 0.592 grown,
+  // 0.610 from the grid).
+  EXPECT_LT(grown.summary["e0"].get<double>(), 0.65);
+  EXPECT_LT(gridded.summary["e0"].get<double>(), 0.65);
+  EXPECT_EQ(grown.summary["leaked_preparation"].get<int>(), 0) << "a box closed for preparation keeps its grains";
+}

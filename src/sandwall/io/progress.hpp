@@ -8,6 +8,11 @@
 
 namespace sandwall {
 
+// s of wall time since `start` (a stage's cost, for logs and summaries).
+inline double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 class Progress {
  public:
   Progress(bool enabled, double interval_s);

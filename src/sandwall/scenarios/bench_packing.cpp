@@ -20,7 +20,8 @@ Packing compact_tile(std::size_t m, std::uint64_t seed, const ProgressReport& pr
   MaterialSettings material;  // Table 1
   material.material.friction_angle = 0.0;
   WorldSettings settings;
-  CubeSpecimen tile = CubeSpecimen::place(grains, material, settings, seed);
+  // The grid route: the benchmark packings (and their cached files) stay as they were.
+  CubeSpecimen tile = CubeSpecimen::place(grains, material, settings, {PlacementMethod::grid}, 0.55, seed);
   CompactionParams p;
   p.stress = 100e3;
   p.wall_max_speed = 1.0;

@@ -73,8 +73,22 @@ CompactionParams read_compaction(Config& c, double stress, double test_friction,
   k.servo_gain = c.real("specimen.servo_gain", defaults.servo_gain, Bounds{0.0, 1.0, true, false}, "-");
   k.max_steps = static_cast<std::uint64_t>(
       c.integer("specimen.max_steps", static_cast<std::int64_t>(defaults.max_steps), 1, 1'000'000'000));
+  if (c.has("specimen.local_damping") || defaults.local_damping)
+    k.local_damping = c.real("specimen.local_damping", defaults.local_damping.value_or(0.08),
+                             Bounds::half_open(0.0, 1.0), "α_d while compacting at μ_c");
   k.max_iterations = static_cast<int>(c.integer("specimen.max_iterations", defaults.max_iterations, 2, 100));
   return k;
+}
+
+PlacementSettings read_placement(Config& c) {
+  PlacementSettings s;
+  const std::string method = c.choice("specimen.placement", "growth", {"growth", "grid"});
+  s.method = method == "growth" ? PlacementMethod::growth : PlacementMethod::grid;
+  s.solid_fraction = c.real("specimen.placement_solid_fraction", s.solid_fraction, Bounds::closed(0.01, 0.35),
+                            "-, of the grains at their reduced size when placed");
+  s.growth_steps = static_cast<std::uint64_t>(
+      c.integer("specimen.growth_steps", static_cast<std::int64_t>(s.growth_steps), 1, 100'000'000));
+  return s;
 }
 
 void read_time(Config& c, WorldSettings& s) {

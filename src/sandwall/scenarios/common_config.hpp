@@ -14,6 +14,7 @@
 #include "sandwall/io/config.hpp"
 #include "sandwall/particles/grain_size_distribution.hpp"
 #include "sandwall/scenarios/compaction_search.hpp"
+#include "sandwall/scenarios/grain_growth.hpp"
 #include "sandwall/world/world.hpp"
 
 namespace sandwall {
@@ -42,6 +43,8 @@ GrainSettings read_grains(Config& c, double default_d_min, double default_d_max,
 // The [specimen] preparation keys, with the scenario's defaults; `stress` is the
 // compaction target, `test_friction` (rad) the default μ_c without a target.
 CompactionParams read_compaction(Config& c, double stress, double test_friction, const CompactionParams& defaults);
+// specimen.placement, specimen.placement_solid_fraction, specimen.growth_steps.
+PlacementSettings read_placement(Config& c);
 void read_time(Config& c, WorldSettings& s);
 RunSettings read_run(Config& c, const std::string& default_output);
 

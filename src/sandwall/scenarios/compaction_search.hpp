@@ -25,7 +25,11 @@ struct CompactionParams {
   double wall_max_speed = 0.2;              // m/s
   double servo_gain = 0.2;                  // -
   std::uint64_t max_steps = 3'000'000;      // per compaction
-  int max_iterations = 12;                  // of the μ_c search
+  // -, α_d while the grains grow and settle at μ_c (absent: the material's): heavier
+  // damping settles sooner. The test's own α_d returns for the settling at the
+  // test friction that ends the preparation, so the test starts from its own state.
+  std::optional<double> local_damping;
+  int max_iterations = 12;  // of the μ_c search
 };
 
 struct CompactionTrial {

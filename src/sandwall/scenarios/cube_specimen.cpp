@@ -8,11 +8,13 @@
 #include "sandwall/analysis/balance.hpp"
 #include "sandwall/core/error.hpp"
 #include "sandwall/core/random.hpp"
+#include "sandwall/particles/random_placement.hpp"
 
 namespace sandwall {
 
 CubeSpecimen CubeSpecimen::place(const GrainSettings& grains, const MaterialSettings& material,
-                                 const WorldSettings& settings, std::uint64_t seed) {
+                                 const WorldSettings& settings, const PlacementSettings& placement,
+                                 double estimated_void_ratio, std::uint64_t seed) {
   CubeSpecimen s;
   World& w = s.world;
   w.settings = settings;
@@ -20,29 +22,55 @@ CubeSpecimen CubeSpecimen::place(const GrainSettings& grains, const MaterialSett
   w.settings.rolling_limit_radius = material.rolling_limit_radius;
   w.add_material(material.material);
   const std::size_t n = grains.count;
-  const auto per_side = static_cast<std::size_t>(std::ceil(std::cbrt(static_cast<double>(n)) - 1e-9));
-  const double spacing = 1.05 * grains.distribution.d_max();
-  const double side = static_cast<double>(per_side) * spacing;
   Random random(seed);
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t ix = i % per_side, iy = (i / per_side) % per_side, iz = i / (per_side * per_side);
-    const double r = 0.5 * grains.distribution.sample_diameter(random);
-    w.add_sphere({(static_cast<double>(ix) + 0.5) * spacing, (static_cast<double>(iy) + 0.5) * spacing,
-                  (static_cast<double>(iz) + 0.5) * spacing},
-                 r);
+  std::vector<double> radii(n);
+  for (double& r : radii) {
+    r = 0.5 * grains.distribution.sample_diameter(random);
     s.solid_volume += 4.0 / 3.0 * std::numbers::pi * r * r * r;
   }
-  // The top layer may be partly filled: close the box over the grains only.
-  const std::size_t layers = (n + per_side * per_side - 1) / (per_side * per_side);  // ceil
-  const double height_z = static_cast<double>(layers) * spacing;
+  Vec3 size;
+  if (placement.method == PlacementMethod::growth) {
+    // Random places at the reduced size f in the cube the specimen is estimated to
+    // fill; the walls on its faces.
+    const double f = placement_radius_factor(placement, estimated_void_ratio);
+    const double side = std::cbrt(s.solid_volume * (1.0 + estimated_void_ratio));
+    size = {side, side, side};
+    std::vector<double> reduced(n);
+    for (std::size_t i = 0; i < n; ++i) reduced[i] = f * radii[i];
+    const std::vector<Vec3> centre =
+        place_randomly(reduced, {{0, 0, 0}, size, {false, false, false}, {}}, random, "grains (random placement)");
+    for (std::size_t i = 0; i < n; ++i) w.add_sphere(centre[i], reduced[i]);
+    s.growth = {radii, f, f >= 1.0};
+    s.growth_steps = placement.growth_steps;
+    // The Verlet skin of the grains' own size (the default's 0.1·R_mean).
+    if (!(w.settings.skin > 0.0) && n > 0) {
+      double sum = 0.0;
+      for (double r : radii) sum += r;
+      w.settings.skin = 0.1 * sum / static_cast<double>(n);
+    }
+  } else {
+    // The old route: a cubic grid of spacing 1.05·d_max, the top layer perhaps part full.
+    const auto per_side = static_cast<std::size_t>(std::ceil(std::cbrt(static_cast<double>(n)) - 1e-9));
+    const double spacing = 1.05 * grains.distribution.d_max();
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t ix = i % per_side, iy = (i / per_side) % per_side, iz = i / (per_side * per_side);
+      w.add_sphere({(static_cast<double>(ix) + 0.5) * spacing, (static_cast<double>(iy) + 0.5) * spacing,
+                    (static_cast<double>(iz) + 0.5) * spacing},
+                   radii[i]);
+    }
+    // Close the box over the grains only.
+    const std::size_t layers = (n + per_side * per_side - 1) / (per_side * per_side);  // ceil
+    const double side = static_cast<double>(per_side) * spacing;
+    size = {side, side, static_cast<double>(layers) * spacing};
+  }
   const WallSurface smooth{0.0, false, 2.0, false};  // rigid smooth walls (paper §3)
   w.add_wall(make_plane_wall("x-", {0, 0, 0}, {1, 0, 0}, smooth));
-  w.add_wall(make_plane_wall("x+", {side, 0, 0}, {-1, 0, 0}, smooth));
+  w.add_wall(make_plane_wall("x+", {size.x, 0, 0}, {-1, 0, 0}, smooth));
   w.add_wall(make_plane_wall("y-", {0, 0, 0}, {0, 1, 0}, smooth));
-  w.add_wall(make_plane_wall("y+", {0, side, 0}, {0, -1, 0}, smooth));
+  w.add_wall(make_plane_wall("y+", {0, size.y, 0}, {0, -1, 0}, smooth));
   w.add_wall(make_plane_wall("z-", {0, 0, 0}, {0, 0, 1}, smooth));
-  w.add_wall(make_plane_wall("z+", {0, 0, height_z}, {0, 0, -1}, smooth));
-  w.domain = {{0, 0, 0}, {side, side, height_z}, {false, false, false}};
+  w.add_wall(make_plane_wall("z+", {0, 0, size.z}, {0, 0, -1}, smooth));
+  w.domain = {{0, 0, 0}, size, {false, false, false}};
   w.sort_spatially();
   return s;
 }
@@ -114,7 +142,22 @@ std::uint64_t CubeSpecimen::settle(const CompactionParams& p, const std::string&
 std::uint64_t CubeSpecimen::compact(const CompactionParams& p, double friction, const ProgressReport& progress) {
   world.materials[0].friction_angle = friction;
   world.update_materials();
-  return settle(p, fmt::format("compaction (μ_c = {:.2f}°)", friction * 180.0 / std::numbers::pi), progress);
+  const double test_damping = world.settings.local_damping;
+  if (p.local_damping) world.settings.local_damping = *p.local_damping;
+  const std::string stage = fmt::format("compaction (μ_c = {:.2f}°)", friction * 180.0 / std::numbers::pi);
+  std::uint64_t steps = 0;
+  if (!growth.done) {
+    world.controllers.clear();
+    for (std::size_t wall = 0; wall < 6; ++wall)
+      world.controllers.push_back(servo(wall, p.stress, p.servo_gain, p.wall_max_speed));
+    steps = grow_grains(world, growth, growth_steps, 100, [&](std::uint64_t done) {
+      if (progress && done % 5000 == 0)
+        progress(stage, fmt::format("growing: radii {:.3f}·R  steps={}", growth.factor_at(done, growth_steps), done));
+    });
+  }
+  steps += settle(p, stage, progress);
+  world.settings.local_damping = test_damping;
+  return steps;
 }
 
 CompactionResult prepare_specimen(const std::function<CubeSpecimen()>& make, const CompactionParams& p,

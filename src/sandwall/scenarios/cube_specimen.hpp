@@ -1,6 +1,7 @@
 // CubeSpecimen: grains in a box of six rigid, frictionless plane walls — the
 // triaxial cell of the paper (§3) — and its preparation to a target void ratio
-// (SCENARIOS.md §1): grid placement without overlap, servo compaction of all six
+// (SCENARIOS.md §1): placement without overlap (random at a reduced size, grown in
+// place; or a grid), servo compaction of all six
 // walls to a stress with the compaction friction μ_c, settling, and a search over μ_c
 // until the settled void ratio e0 is within tolerance of the target.
 #pragma once
@@ -13,6 +14,7 @@
 #include "sandwall/control/stress_servo.hpp"
 #include "sandwall/scenarios/common_config.hpp"
 #include "sandwall/scenarios/compaction_search.hpp"
+#include "sandwall/scenarios/grain_growth.hpp"
 #include "sandwall/world/world.hpp"
 
 namespace sandwall {
@@ -22,13 +24,19 @@ enum CubeWall : std::size_t { x_minus = 0, x_plus, y_minus, y_plus, z_minus, z_p
 
 class CubeSpecimen {
  public:
-  // Places `grains.count` spheres on a cubic grid (spacing 1.05·d_max) and closes the
-  // box with six walls; sizes drawn from the distribution with `seed`.
+  // Places `grains.count` spheres, sizes drawn from the distribution with `seed`, and
+  // closes the box with six walls: PlacementMethod::growth puts them at random at a
+  // reduced size in the cube they are estimated to fill at `estimated_void_ratio`,
+  // to grow there in compact(); PlacementMethod::grid on a cubic grid (spacing
+  // 1.05·d_max).
   static CubeSpecimen place(const GrainSettings& grains, const MaterialSettings& material,
-                            const WorldSettings& settings, std::uint64_t seed);
+                            const WorldSettings& settings, const PlacementSettings& placement,
+                            double estimated_void_ratio, std::uint64_t seed);
 
   World world;
   double solid_volume = 0.0;  // m³
+  GrainGrowth growth;         // the grains' growth still to come in compact()
+  std::uint64_t growth_steps = PlacementSettings{}.growth_steps;
 
   Vec3 size() const;  // m, current box lengths
   double volume() const {

@@ -8,11 +8,18 @@
 #include "sandwall/analysis/balance.hpp"
 #include "sandwall/core/error.hpp"
 #include "sandwall/core/random.hpp"
+#include "sandwall/particles/random_placement.hpp"
 
 namespace sandwall {
 namespace {
 
 double sphere_volume(double r) { return 4.0 / 3.0 * std::numbers::pi * r * r * r; }
+
+double mean_radius(const std::vector<double>& radii) {
+  double sum = 0.0;
+  for (double r : radii) sum += r;
+  return radii.empty() ? 0.0 : sum / static_cast<double>(radii.size());
+}
 
 // A rectangle in the plane x = const over y ∈ [y0, y1], z ∈ [z0, z1], its two
 // triangles wound so that the face normal is `facing`·x̂ (towards the sand).
@@ -27,10 +34,37 @@ TriMesh side_wall_mesh(double x, double y0, double y1, double z0, double z1, dou
   return TriMesh::from_triangles(tris, name);
 }
 
+// The old route: layers of a grid above the gap, whole cells along the periodic
+// width and the length (cells of at least 1.05·d_max, so each leaves room
+// ≥ 0.05·d_max); y_top is set to the top wall's height above them.
+void place_on_grid(World& w, const std::vector<double>& radii, const ShearBoxGeometry& g, std::size_t nx,
+                   std::size_t nz, double spacing, Random& random, double& y_top) {
+  const double sx = g.length / static_cast<double>(nx), sz = g.width / static_cast<double>(nz);
+  const double y_first = g.bottom.height + g.gap + 0.5 * spacing;
+  const std::size_t per_layer = nx * nz;
+  const std::size_t layers = (radii.size() + per_layer - 1) / per_layer;
+  // Each centre is moved at random within the free room of its cell: on an exact
+  // grid, vertical columns of grains carry the top wall without buckling and the
+  // specimen "settles" at the loose grid density; the room keeps every grain in its
+  // own cell, so there is still no overlap.
+  for (std::size_t i = 0; i < radii.size(); ++i) {
+    const std::size_t ix = i % nx, iz = (i / nx) % nz, iy = i / per_layer;
+    const double d = 2.0 * radii[i];
+    const Vec3 jitter{random.uniform(-0.5, 0.5) * (sx - d), random.uniform(-0.5, 0.5) * (spacing - d),
+                      random.uniform(-0.5, 0.5) * (sz - d)};
+    w.add_sphere(Vec3{(static_cast<double>(ix) + 0.5) * sx, y_first + static_cast<double>(iy) * spacing,
+                      (static_cast<double>(iz) + 0.5) * sz} +
+                     jitter,
+                 radii[i]);
+  }
+  y_top = y_first + (static_cast<double>(layers) - 0.5) * spacing;
+}
+
 }  // namespace
 
 ShearBox ShearBox::place(const ShearBoxGeometry& geometry, const GrainSettings& grains,
-                         const MaterialSettings& material, const WorldSettings& settings, std::uint64_t seed) {
+                         const MaterialSettings& material, const WorldSettings& settings,
+                         const PlacementSettings& placement, std::uint64_t seed) {
   ShearBox s;
   s.geometry = geometry;
   ShearBoxGeometry& g = s.geometry;
@@ -82,31 +116,33 @@ ShearBox ShearBox::place(const ShearBoxGeometry& geometry, const GrainSettings& 
   }
   s.solid_volume = solid;
 
-  // The grid: whole cells along the periodic width and the length, layers upwards
-  // from above the gap (cells of at least 1.05·d_max, so each leaves room ≥ 0.05·d_max).
-  const double sx = g.length / static_cast<double>(nx), sz = g.width / static_cast<double>(nz);
-  const double y_first = profile.height + g.gap + 0.5 * spacing;
-  const std::size_t per_layer = nx * nz;
-  const std::size_t layers = (radii.size() + per_layer - 1) / per_layer;
-  // Each centre is moved at random within the free room of its cell: on an exact
-  // grid, vertical columns of grains carry the top wall without buckling and the
-  // specimen "settles" at the loose grid density; the room keeps every grain in its
-  // own cell, so there is still no overlap.
-  for (std::size_t i = 0; i < radii.size(); ++i) {
-    const std::size_t ix = i % nx, iz = (i / nx) % nz, iy = i / per_layer;
-    const double d = 2.0 * radii[i];
-    const Vec3 jitter{random.uniform(-0.5, 0.5) * (sx - d), random.uniform(-0.5, 0.5) * (spacing - d),
-                      random.uniform(-0.5, 0.5) * (sz - d)};
-    w.add_sphere(Vec3{(static_cast<double>(ix) + 0.5) * sx, y_first + static_cast<double>(iy) * spacing,
-                      (static_cast<double>(iz) + 0.5) * sz} +
-                     jitter,
-                 radii[i]);
+  double y_top = 0.0;
+  if (placement.method == PlacementMethod::growth) {
+    // Random places at the reduced size f in the volume the specimen is estimated
+    // to fill, above the groove profile; the top wall on it.
+    const double f = placement_radius_factor(placement, g.estimated_void_ratio);
+    y_top = (solid * (1.0 + g.estimated_void_ratio) / g.width + profile.area_below(0.0, g.length)) / g.length;
+    y_top = std::max(y_top, profile.height + 2.0 * d_max);
+    std::vector<double> reduced(radii.size());
+    for (std::size_t i = 0; i < radii.size(); ++i) reduced[i] = f * radii[i];
+    PlacementBox room{{0.0, 0.0, 0.0}, {g.length, y_top, g.width}, {false, false, true}, {}};
+    room.clearance = [&profile](const Vec3& x) { return profile.clearance(x.x, x.y); };
+    const std::vector<Vec3> centre = place_randomly(reduced, room, random, "box (random placement of the grains)");
+    for (std::size_t i = 0; i < radii.size(); ++i) w.add_sphere(centre[i], reduced[i]);
+    s.growth = {radii, f, f >= 1.0};
+    s.growth_steps = placement.growth_steps;
+    // The Verlet skin of the grains' own size (the default's 0.1·R_mean), not of
+    // the reduced ones the World is prepared with.
+    if (!(w.settings.skin > 0.0)) w.settings.skin = 0.1 * mean_radius(radii);
+  } else {
+    place_on_grid(w, radii, g, nx, nz, spacing, random, y_top);
   }
-  const double y_top = y_first + (static_cast<double>(layers) - 0.5) * spacing;
 
-  // Side walls from the gap's upper edge to above the top wall's highest place.
+  // Side walls from the gap's upper edge to above the top wall's highest place: a
+  // specimen grown in place may settle looser than estimated, and its top rise.
   const double y0 = profile.height + g.gap;
-  const double y1 = y_top + 4.0 * d_max + (g.gap_open_during_preparation ? 0.0 : y0);
+  const double reach = placement.method == PlacementMethod::growth ? 0.5 * y_top : 0.0;
+  const double y1 = y_top + reach + 4.0 * d_max + (g.gap_open_during_preparation ? 0.0 : y0);
   const double z0 = -profile.overhang, z1 = g.width + profile.overhang;
   w.add_wall(make_mesh_wall("left", side_wall_mesh(0.0, y0, y1, z0, z1, +1.0, "left wall"), box_surface));
   w.add_wall(make_mesh_wall("right", side_wall_mesh(g.length, y0, y1, z0, z1, -1.0, "right wall"), box_surface));
@@ -211,7 +247,22 @@ std::uint64_t ShearBox::settle(const CompactionParams& p, const std::string& sta
 std::uint64_t ShearBox::compact(const CompactionParams& p, double friction, const ProgressReport& progress) {
   world.materials[0].friction_angle = friction;
   world.update_materials();
-  return settle(p, fmt::format("compaction (μ_c = {:.2f}°)", friction * 180.0 / std::numbers::pi), progress);
+  const double test_damping = world.settings.local_damping;
+  if (p.local_damping) world.settings.local_damping = *p.local_damping;
+  const std::string stage = fmt::format("compaction (μ_c = {:.2f}°)", friction * 180.0 / std::numbers::pi);
+  std::uint64_t steps = 0;
+  if (!growth.done) {
+    world.controllers.assign(1, top_servo(p.stress, p.servo_gain, p.wall_max_speed));
+    steps = grow_grains(world, growth, growth_steps, 100, [&](std::uint64_t done) {
+      remove_leaked();
+      if (progress && done % 5000 == 0)
+        progress(stage, fmt::format("growing: radii {:.3f}·R  h={:.3f} mm  steps={}",
+                                    growth.factor_at(done, growth_steps), 1e3 * height(), done));
+    });
+  }
+  steps += settle(p, stage, progress);
+  world.settings.local_damping = test_damping;
+  return steps;
 }
 
 }  // namespace sandwall

@@ -5,9 +5,10 @@
 //   left, right  rigid walls at x = 0 and x = l (meshes), stopping a gap above the
 //           peaks, moving with the box;
 //   top     a rigid plane holding σn by servo control, moving with the box.
-// The specimen is prepared in the box itself: grains on a grid above the gap, the top
-// wall servo-compacts them to σn with the compaction friction μ_c, the assembly
-// settles. Grains that pass under a side wall and lie wholly outside the box have
+// The specimen is prepared in the box itself: grains placed at random at a reduced
+// size and grown in place (grain_growth.hpp) — or, the old route, on a grid above
+// the gap — while the top wall servo-compacts them to σn with the compaction
+// friction μ_c; the assembly settles. Grains that pass under a side wall and lie wholly outside the box have
 // left it: they are removed and counted.
 #pragma once
 
@@ -17,6 +18,7 @@
 #include "sandwall/control/stress_servo.hpp"
 #include "sandwall/scenarios/common_config.hpp"
 #include "sandwall/scenarios/compaction_search.hpp"
+#include "sandwall/scenarios/grain_growth.hpp"
 #include "sandwall/walls/saw_tooth.hpp"
 #include "sandwall/world/world.hpp"
 
@@ -41,7 +43,7 @@ struct ShearBoxGeometry {
   // until open_gap() — a box closed for preparation, as in the laboratory. Over the
   // flat floors of groove types 2–4 the gap is h_g + d_max high, and an open box
   // drains through it while the top wall compacts.
-  bool gap_open_during_preparation = true;
+  bool gap_open_during_preparation = false;
 };
 
 class ShearBox {
@@ -49,13 +51,18 @@ class ShearBox {
   // Draws grains (seeded) until their volume fills the box at the estimated void
   // ratio, unless `grains.count` is set, places them on a grid (spacing ≥ 1.05·d_max)
   // above the gap and closes the box; an InputError if the box is too small for them.
+  // With PlacementMethod::growth the grains start at random places at a reduced size
+  // in the volume they are estimated to fill and grow there in compact();
+  // with PlacementMethod::grid they start on the old grid above the gap.
   static ShearBox place(const ShearBoxGeometry& geometry, const GrainSettings& grains, const MaterialSettings& material,
-                        const WorldSettings& settings, std::uint64_t seed);
+                        const WorldSettings& settings, const PlacementSettings& placement, std::uint64_t seed);
 
   World world;
   ShearBoxGeometry geometry;
   double solid_volume = 0.0;  // m³, of the grains still in the box
   std::size_t leaked = 0;     // grains removed since the last reset_leaked()
+  GrainGrowth growth;         // the grains' growth still to come in compact()
+  std::uint64_t growth_steps = PlacementSettings{}.growth_steps;
 
   double shear_displacement() const;                                // m, u_x of the box
   double top() const;                                               // m, y of the top wall

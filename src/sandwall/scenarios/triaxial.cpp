@@ -20,6 +20,7 @@
 #include "sandwall/io/run_directory.hpp"
 #include "sandwall/scenarios/common_config.hpp"
 #include "sandwall/scenarios/cube_specimen.hpp"
+#include "sandwall/scenarios/sphere_order.hpp"
 
 namespace sandwall {
 namespace {
@@ -35,6 +36,7 @@ struct TriaxialParams {
   GrainSettings grains;
   WorldSettings world;
   CompactionParams compaction;
+  PlacementSettings placement;
   std::string specimen_file;               // a saved specimen to start from (skips preparation)
   double confining_stress = 200e3;         // Pa, σc
   double strain_rate = 0.0;                // 1/s, axial
@@ -60,6 +62,7 @@ TriaxialParams read_params(Config& c) {
 
   p.confining_stress = c.real("triaxial.confining_stress", 200e3, Bounds::positive(), "Pa");
   p.compaction = read_compaction(c, p.confining_stress, p.material.material.friction_angle, CompactionParams{});
+  p.placement = read_placement(c);
   p.specimen_file = c.text("specimen.load", "");
 
   const double d50 = p.grains.distribution.nominal_d50();
@@ -99,11 +102,16 @@ struct ShearState {
   std::uint64_t step0 = 0;  // World step at which shearing began
   CompactionResult compaction;
   bool from_saved_specimen = false;
+  SphereOrder order;                // the spheres' spatial order while shearing
+  double preparation_wall_s = 0.0;  // s of wall time the preparation took (0 for a loaded specimen)
+  double shear_wall_s = 0.0;        // s of wall time of the shear up to the last checkpoint
 };
 
-// Checkpoints carry it as JSON, one field list for both directions.
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(ShearState, h0, v0, e0, next_record, max_sigma3_error, inertial_sum, inertial_count,
-                                   step0, compaction, from_saved_specimen)
+// Checkpoints carry it as JSON, one field list for both directions (fields missing
+// from an older checkpoint keep their defaults).
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(ShearState, h0, v0, e0, next_record, max_sigma3_error, inertial_sum,
+                                                inertial_count, step0, compaction, from_saved_specimen, order,
+                                                preparation_wall_s, shear_wall_s)
 
 std::vector<TriaxialPoint> read_series_points(const std::string& path) {
   std::vector<TriaxialPoint> points;
@@ -126,7 +134,10 @@ std::string execute(const TriaxialParams& p, const RunDirectory& dir, const Tria
     if (interrupt_signal() != 0) throw Interrupted("interrupted during " + stage);
     progress(stage, text);
   };
-  const auto make = [&] { return CubeSpecimen::place(p.grains, p.material, p.world, p.run.seed); };
+  const auto make = [&] {
+    return CubeSpecimen::place(p.grains, p.material, p.world, p.placement,
+                               p.compaction.target_void_ratio.value_or(0.55), p.run.seed);
+  };
   CubeSpecimen specimen;
   ShearState st;
   std::optional<CsvSeries> series;
@@ -154,15 +165,25 @@ std::string execute(const TriaxialParams& p, const RunDirectory& dir, const Tria
         dir.log(fmt::format("preparing {} grains ({}, d = {:.3g}–{:.3g} m) at σc = {:.0f} kPa", p.grains.count,
                             p.grains.distribution.describe(), p.grains.distribution.d_min(),
                             p.grains.distribution.d_max(), p.confining_stress / 1e3));
+        const auto prepare_start = std::chrono::steady_clock::now();
         st.compaction = prepare_specimen(make, p.compaction, specimen, report);
         progress.end_line();
-        dir.log(fmt::format("compacted: μ_c = {:.3f}°, e = {:.4f} after {} compaction(s)", st.compaction.friction_deg,
-                            st.compaction.void_ratio, st.compaction.iterations));
+        const double compacted_s = seconds_since(prepare_start);
+        dir.log(fmt::format("compacted: μ_c = {:.3f}°, e = {:.4f} after {} compaction(s), {} steps, {:.1f} s",
+                            st.compaction.friction_deg, st.compaction.void_ratio, st.compaction.iterations,
+                            specimen.world.step_count(), compacted_s));
         // --- isotropic: the test friction, settled again at σc ----------------------
+        // The spheres first put in the order of where they now are: the settling
+        // then leaves every force fresh for the first record.
+        st.order.sort(specimen.world);
         specimen.world.materials[0].friction_angle = p.material.material.friction_angle;
         specimen.world.update_materials();
-        specimen.settle(p.compaction, "isotropic", report);
+        const std::uint64_t isotropic_steps = specimen.settle(p.compaction, "isotropic", report);
         progress.end_line();
+        st.preparation_wall_s = seconds_since(prepare_start);
+        dir.log(fmt::format("isotropic: settled at σc in {} steps, {:.1f} s; preparation {} steps, {:.1f} s",
+                            isotropic_steps, st.preparation_wall_s - compacted_s, specimen.world.step_count(),
+                            st.preparation_wall_s));
         specimen.world.save_state(dir.file("specimen.state"));
       }
       st.h0 = specimen.size().y;
@@ -190,6 +211,7 @@ std::string execute(const TriaxialParams& p, const RunDirectory& dir, const Tria
     const double d50 = p.grains.distribution.nominal_d50();
 
     const auto start = std::chrono::steady_clock::now();
+    const double shear_wall_before = st.shear_wall_s;  // s, by the processes before a resume
     auto last_checkpoint = start;
     const std::uint64_t resumed_at = world.step_count();
     for (;;) {
@@ -227,6 +249,9 @@ std::string execute(const TriaxialParams& p, const RunDirectory& dir, const Tria
                         s1 / 1e3, s3 / 1e3, ev, steps_per_s, steps_per_s > 0 ? remaining / steps_per_s : 0.0));
         if (strain >= p.final_strain) break;
       }
+      // A sort rebuilds the contact table and its force rows: before a step, so that
+      // a record reads the forces of the step before it.
+      st.order.keep(world, world.step_count() - st.step0);
       world.step();
       // A checkpoint between steps: resuming re-enters the loop at its top.
       const auto now = std::chrono::steady_clock::now();
@@ -235,6 +260,7 @@ std::string execute(const TriaxialParams& p, const RunDirectory& dir, const Tria
       if (due || interrupt_signal() != 0) {
         nlohmann::json driver = st;
         driver["stage"] = "shear";
+        driver["shear_wall_s"] = shear_wall_before + seconds_since(start);
         write_checkpoint(dir, world, driver, series->bytes());
         last_checkpoint = now;
         if (interrupt_signal() != 0)
@@ -246,6 +272,9 @@ std::string execute(const TriaxialParams& p, const RunDirectory& dir, const Tria
     }
     progress.end_line();
     series.reset();
+    st.shear_wall_s = shear_wall_before + seconds_since(start);
+    dir.log(fmt::format("shear: {} steps, {:.1f} s (spheres re-sorted {} times)", world.step_count() - st.step0,
+                        st.shear_wall_s, st.order.sorts));
 
     // The analysis reads the recorded series, so a resumed run and an uninterrupted
     // one derive their numbers from the same digits.
@@ -285,7 +314,11 @@ std::string execute(const TriaxialParams& p, const RunDirectory& dir, const Tria
         {"sigma3_max_relative_error", st.max_sigma3_error},
         {"time_step_s", world.time_step()},
         {"time_step_fraction_of_critical", world.time_step() / world.critical_time_step()},
+        {"preparation_steps", st.step0},
         {"shear_steps", world.step_count() - st.step0},
+        {"preparation_wall_s", st.preparation_wall_s},
+        {"shear_wall_s", st.shear_wall_s},
+        {"sphere_order_sorts", st.order.sorts},
         {"final_axial_strain", p.final_strain},
         {"state_hash", hash},
     };

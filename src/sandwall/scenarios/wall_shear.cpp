@@ -21,6 +21,7 @@
 #include "sandwall/scenarios/common_config.hpp"
 #include "sandwall/scenarios/run_outputs.hpp"
 #include "sandwall/scenarios/shear_box.hpp"
+#include "sandwall/scenarios/sphere_order.hpp"
 
 namespace sandwall {
 namespace {
@@ -38,6 +39,7 @@ struct WallShearParams {
   GrainSettings grains;
   WorldSettings world;
   CompactionParams compaction;
+  PlacementSettings placement;
   ShearBoxGeometry geometry;
   std::string specimen_file;          // a saved specimen to start from (skips preparation)
   double roughness = 1.0;             // -, R_n (when no groove type is given)
@@ -84,7 +86,7 @@ WallShearParams read_params(Config& c) {
   // The box's side and top walls are smooth by default: the paper gives a wall
   // friction only between grains and grooves, and in a box this short a rough side
   // wall adds its own shear to T (docs/engine.md "Shear box").
-  g.gap_open_during_preparation = c.boolean("box.gap_open_during_preparation", true);
+  g.gap_open_during_preparation = c.boolean("box.gap_open_during_preparation", false);
   g.box_friction =
       degrees(c.real("box.wall_friction_deg", 0.0, Bounds::half_open(0.0, 90.0), "degrees, side and top walls"));
 
@@ -115,6 +117,7 @@ WallShearParams read_params(Config& c) {
   box_defaults.wall_max_speed = 1.0;
   box_defaults.max_steps = 5'000'000;
   p.compaction = read_compaction(c, p.normal_stress, p.material.material.friction_angle, box_defaults);
+  p.placement = read_placement(c);
   p.specimen_file = c.text("specimen.load", "");
   g.estimated_void_ratio = p.compaction.target_void_ratio.value_or(0.55);
 
@@ -171,12 +174,17 @@ struct ShearState {
   std::int64_t leaked_shear = 0;
   CompactionResult compaction;
   bool from_saved_specimen = false;
+  SphereOrder order;                // the spheres' spatial order while shearing
+  double preparation_wall_s = 0.0;  // s of wall time the preparation took (0 for a loaded specimen)
+  double shear_wall_s = 0.0;        // s of wall time of the shear up to the last checkpoint
 };
 
-// Checkpoints carry it as JSON, one field list for both directions.
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(ShearState, h0, e0, next_record, max_sigma_n_error, sigma_n_error_sum, inertial_sum,
-                                   record_count, step0, time0, leaked_preparation, leaked_shear, compaction,
-                                   from_saved_specimen)
+// Checkpoints carry it as JSON, one field list for both directions (fields missing
+// from an older checkpoint keep their defaults).
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(ShearState, h0, e0, next_record, max_sigma_n_error, sigma_n_error_sum,
+                                                inertial_sum, record_count, step0, time0, leaked_preparation,
+                                                leaked_shear, compaction, from_saved_specimen, order,
+                                                preparation_wall_s, shear_wall_s)
 
 const char* kSeriesHeader =
     "step,time_s,u_x_m,N_N,T_N,phi_w_deg,sigma_n_Pa,tau_Pa,eps_v,h_m,void_ratio,coordination_number,leaked,"
@@ -198,7 +206,7 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
     if (interrupt_signal() != 0) throw Interrupted("interrupted during " + stage);
     progress(stage, text);
   };
-  const auto make = [&] { return ShearBox::place(p.geometry, p.grains, p.material, p.world, p.run.seed); };
+  const auto make = [&] { return ShearBox::place(p.geometry, p.grains, p.material, p.world, p.placement, p.run.seed); };
   ShearBox box;
   ShearState st;
   std::optional<CsvSeries> series;
@@ -248,13 +256,22 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
             },
             report);
         progress.end_line();
-        dir.log(fmt::format("compacted: μ_c = {:.3f}°, e = {:.4f} after {} compaction(s)", st.compaction.friction_deg,
-                            st.compaction.void_ratio, st.compaction.iterations));
+        const double compacted_s = seconds_since(process_start);
+        dir.log(fmt::format("compacted: μ_c = {:.3f}°, e = {:.4f} after {} compaction(s), {} steps, {:.1f} s",
+                            st.compaction.friction_deg, st.compaction.void_ratio, st.compaction.iterations,
+                            box.world.step_count(), compacted_s));
         // --- normal: the test friction, settled again at σn ------------------------
+        // The spheres first put in the order of where they now are: the settling
+        // then leaves every force fresh for the first record.
+        st.order.sort(box.world);
         box.world.materials[0].friction_angle = p.material.material.friction_angle;
         box.world.update_materials();
-        box.settle(p.compaction, "normal load", report);
+        const std::uint64_t normal_steps = box.settle(p.compaction, "normal load", report);
         progress.end_line();
+        st.preparation_wall_s = seconds_since(process_start);
+        dir.log(fmt::format("normal load: settled at σn in {} steps, {:.1f} s; preparation {} steps, {:.1f} s",
+                            normal_steps, st.preparation_wall_s - compacted_s, box.world.step_count(),
+                            st.preparation_wall_s));
         st.leaked_preparation = static_cast<std::int64_t>(box.leaked);
         box.world.save_state(dir.file("specimen.state"));
         dir.write_json(
@@ -295,6 +312,7 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
     if (checkpoint) outputs.from_json(checkpoint->at("outputs"));
     const double area = box.area();
     const auto start = std::chrono::steady_clock::now();
+    const double shear_wall_before = st.shear_wall_s;  // s, by the processes before a resume
     auto last_checkpoint = start;
     const std::uint64_t resumed_at = world.step_count();
     for (;;) {
@@ -336,9 +354,14 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
                                       steps_per_s > 0 ? remaining / steps_per_s : 0.0));
         if (u >= p.displacement) break;
       }
-      world.step();
-      if ((world.step_count() - st.step0) % kLeakCheckSteps == 0)
+      // Removing grains and sorting rebuild the contact table and with it every
+      // force row: both come before a step, so that a record reads the forces of
+      // the step before it.
+      const std::uint64_t stage_steps = world.step_count() - st.step0;
+      if (stage_steps > 0 && stage_steps % kLeakCheckSteps == 0)
         st.leaked_shear += static_cast<std::int64_t>(box.remove_leaked());
+      st.order.keep(world, stage_steps);
+      world.step();
       // A checkpoint between steps: resuming re-enters the loop at its top.
       const auto now = std::chrono::steady_clock::now();
       const bool due = (world.step_count() - st.step0) % p.checkpoint_steps == 0 ||
@@ -348,6 +371,7 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
         driver["stage"] = "shear";
         driver["solid_volume"] = box.solid_volume;
         driver["outputs"] = outputs.to_json();
+        driver["shear_wall_s"] = shear_wall_before + seconds_since(start);
         write_checkpoint(dir, world, driver, series->bytes());
         last_checkpoint = now;
         if (interrupt_signal() != 0)
@@ -359,6 +383,9 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
     }
     progress.end_line();
     series.reset();
+    st.shear_wall_s = shear_wall_before + seconds_since(start);
+    dir.log(fmt::format("shear: {} steps, {:.1f} s (spheres re-sorted {} times)", world.step_count() - st.step0,
+                        st.shear_wall_s, st.order.sorts));
 
     // The analysis reads the recorded series, so a resumed run and an uninterrupted
     // one derive their numbers from the same digits.
@@ -402,7 +429,11 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
         {"sigma_n_mean_relative_error", st.sigma_n_error_sum / records},
         {"time_step_s", world.time_step()},
         {"time_step_fraction_of_critical", world.time_step() / world.critical_time_step()},
+        {"preparation_steps", st.step0},
         {"shear_steps", world.step_count() - st.step0},
+        {"preparation_wall_s", st.preparation_wall_s},
+        {"shear_wall_s", st.shear_wall_s},
+        {"sphere_order_sorts", st.order.sorts},
         {"final_displacement_mm", 1e3 * p.displacement},
         {"state_hash", hash},
         // Wall-clock time spent by this process (a resumed run counts from its resume).
@@ -437,7 +468,7 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
 
 ShearBox wall_shear_box(Config& config) {
   const WallShearParams p = read_params(config);
-  return ShearBox::place(p.geometry, p.grains, p.material, p.world, p.run.seed);
+  return ShearBox::place(p.geometry, p.grains, p.material, p.world, p.placement, p.run.seed);
 }
 
 std::string run_wall_shear(Config& config, bool check_only, const WallShearOptions& options) {
