@@ -37,8 +37,8 @@ CubeSpecimen CubeSpecimen::place(const GrainSettings& grains, const MaterialSett
     size = {side, side, side};
     std::vector<double> reduced(n);
     for (std::size_t i = 0; i < n; ++i) reduced[i] = f * radii[i];
-    const std::vector<Vec3> centre =
-        place_randomly(reduced, {{0, 0, 0}, size, {false, false, false}, {}}, random, "grains (random placement)");
+    const std::vector<Vec3> centre = place_randomly(reduced, {{0, 0, 0}, size, {false, false, false}, {}}, random,
+                                                    "grains.count (the grains placed at random)");
     for (std::size_t i = 0; i < n; ++i) w.add_sphere(centre[i], reduced[i]);
     s.growth = {radii, f, f >= 1.0};
     s.growth_steps = placement.growth_steps;

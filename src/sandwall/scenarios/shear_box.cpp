@@ -127,7 +127,8 @@ ShearBox ShearBox::place(const ShearBoxGeometry& geometry, const GrainSettings& 
     for (std::size_t i = 0; i < radii.size(); ++i) reduced[i] = f * radii[i];
     PlacementBox room{{0.0, 0.0, 0.0}, {g.length, y_top, g.width}, {false, false, true}, {}};
     room.clearance = [&profile](const Vec3& x) { return profile.clearance(x.x, x.y); };
-    const std::vector<Vec3> centre = place_randomly(reduced, room, random, "box (random placement of the grains)");
+    const std::vector<Vec3> centre =
+        place_randomly(reduced, room, random, "box.height_d50 (the grains placed at random)");
     for (std::size_t i = 0; i < radii.size(); ++i) w.add_sphere(centre[i], reduced[i]);
     s.growth = {radii, f, f >= 1.0};
     s.growth_steps = placement.growth_steps;
