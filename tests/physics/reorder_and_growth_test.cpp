@@ -9,6 +9,8 @@
 #include <numeric>
 
 #include "sandwall/particles/random_placement.hpp"
+#include "sandwall/particles/spatial_order.hpp"
+#include "sandwall/scenarios/sphere_order.hpp"
 #include "sandwall/world/world.hpp"
 #include "test_support.hpp"
 
@@ -133,4 +135,27 @@ TEST(SetRadii, GrowthReachesNeighboursWithoutAnyMotion) {
     w.run(1);
   }
   EXPECT_EQ(w.contact_count(), 1u);
+}
+
+TEST(SphereOrder, SortsAgainOnlyWhenTheOrderHasDrifted) {
+  World w = pressed_grains();
+  SphereOrder order;
+  order.sort(w);
+  const double sorted = mean_index_distance(w.pairs.first, w.pairs.second, w.particles.size());
+  EXPECT_DOUBLE_EQ(order.reference, sorted);
+  // Still in order: no sort at a check.
+  EXPECT_FALSE(order.keep(w, SphereOrder::kCheckSteps));
+  // Shuffled (a specimen that has mixed completely): sorted again at the next check,
+  // not between checks.
+  std::vector<std::uint32_t> shuffled(w.particles.size());
+  std::iota(shuffled.begin(), shuffled.end(), 0u);
+  Random random(9);
+  for (std::size_t i = shuffled.size() - 1; i > 0; --i)
+    std::swap(shuffled[i], shuffled[static_cast<std::size_t>(random.uniform() * static_cast<double>(i + 1))]);
+  w.reorder_spheres(shuffled);
+  ASSERT_GT(mean_index_distance(w.pairs.first, w.pairs.second, w.particles.size()), SphereOrder::kDrift * sorted);
+  EXPECT_FALSE(order.keep(w, SphereOrder::kCheckSteps + 1));
+  EXPECT_TRUE(order.keep(w, 2 * SphereOrder::kCheckSteps));
+  EXPECT_EQ(order.sorts, 1);
+  EXPECT_LE(mean_index_distance(w.pairs.first, w.pairs.second, w.particles.size()), 1.0000001 * sorted);
 }
