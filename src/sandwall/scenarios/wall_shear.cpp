@@ -436,10 +436,7 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
         {"sphere_order_sorts", st.order.sorts},
         {"final_displacement_mm", 1e3 * p.displacement},
         {"state_hash", hash},
-        // Wall-clock time spent by this process (a resumed run counts from its resume).
-        {"wall_clock_s",
-         {{"preparation", std::chrono::duration<double>(start - process_start).count()},
-          {"shear", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}}},
+        // Of this process's shear (a resumed run counts from its resume).
         {"particle_steps_per_s",
          static_cast<double>(world.step_count() - resumed_at) * static_cast<double>(world.particles.size()) /
              std::max(1e-9, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count())},
