@@ -9,7 +9,7 @@ seconds=${1:-30}
 bash scripts/setup.sh
 bash scripts/build.sh fuzz
 mkdir -p build/fuzz/findings
-for target in config stl packing; do
+for target in config stl packing state; do
   work=$(mktemp -d)
   cp -r "fuzz/corpus/$target/." "$work/"
   echo "fuzz: $target for ${seconds}s"

@@ -35,10 +35,11 @@ std::string source_file(const std::string& relative) {
 int run_default(int threads) {
   const std::string file = source_file("examples/quick/wall_shear_Rn1.toml");
   sandwall::Config config = sandwall::Config::from_file(file);
-  config.set("run.output=\"runs/quick_wall_shear\"");
+  config.set_text("run.output", "runs/quick_wall_shear");
   if (threads >= 0) config.set("run.threads=" + std::to_string(threads));
   fmt::print("sandwall: the quick direct wall shear test (R_n = 1, a reduced box) from {}\n", file);
-  const std::string dir = sandwall::run_scenario(config, false, true, true);
+  // The demonstration replaces its own earlier run (only the files a run writes).
+  const std::string dir = sandwall::run_scenario(config, false, true, true, /*overwrite=*/true);
   fmt::print("results: {}/ (series.csv, summary.json, log.txt); plots: {}/plots/\n", dir, dir);
   return 0;
 }
@@ -60,11 +61,12 @@ int main(int argc, char** argv) try {
   app.require_subcommand(0, 1);
 
   int default_threads = -1;
-  app.add_option("--threads", default_threads, "OpenMP threads of the default quick test (0: all cores)");
+  app.add_option("--threads", default_threads, "OpenMP threads of the default quick test (0: all cores)")
+      ->check(CLI::Range(0, 1024));
 
   sandwall::SettleOptions settle;
   auto* settle_cmd = app.add_subcommand("settle", "a small demo: grains settling under gravity in a walled box");
-  settle_cmd->add_option("--threads", settle.threads, "OpenMP threads (0: all cores)");
+  settle_cmd->add_option("--threads", settle.threads, "OpenMP threads (0: all cores)")->check(CLI::Range(0, 1024));
   settle_cmd->add_option("--output", settle.run_directory, "run directory (default runs/settle-<date-time>)");
 
   sandwall::BenchOptions bench;
@@ -97,7 +99,11 @@ int main(int argc, char** argv) try {
   std::string run_output;
   int run_threads = -1;
   run_cmd->add_option("--output", run_output, "run directory (same as --set run.output=DIR)");
-  run_cmd->add_option("--threads", run_threads, "OpenMP threads (same as --set run.threads=N)");
+  run_cmd->add_option("--threads", run_threads, "OpenMP threads (same as --set run.threads=N; 0: all cores)")
+      ->check(CLI::Range(0, 1024));
+  bool overwrite = false;
+  run_cmd->add_flag("--overwrite", overwrite,
+                    "replace the run already in the run directory (only the files a run writes are removed)");
   std::string resume_dir;
   auto* resume_cmd = app.add_subcommand("resume", "continue an interrupted run from its last checkpoint");
   resume_cmd->add_option("run_dir", resume_dir, "run directory of the interrupted run")->required();
@@ -130,8 +136,12 @@ int main(int argc, char** argv) try {
 
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::Success& e) {  // --help
     return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // One line, and the status of every other input error.
+    std::fprintf(stderr, "sandwall: error: %s (see sandwall --help)\n", e.what());
+    return 2;
   }
   try {
     if (resume_cmd->parsed()) {
@@ -141,14 +151,17 @@ int main(int argc, char** argv) try {
     if (run_cmd->parsed() || check_cmd->parsed()) {
       sandwall::Config config = sandwall::Config::from_file(config_file);
       for (const auto& o : overrides) config.set(o);
-      if (!run_output.empty()) config.set("run.output=\"" + run_output + "\"");
+      if (!run_output.empty()) config.set_text("run.output", run_output);
       if (run_threads >= 0) config.set("run.threads=" + std::to_string(run_threads));
-      const std::string dir = sandwall::run_scenario(config, check_cmd->parsed(), !quiet);
+      const std::string dir = sandwall::run_scenario(config, check_cmd->parsed(), !quiet, true, overwrite);
       if (check_cmd->parsed()) {
         if (print_effective) fmt::print("{}", config.effective());
         // With --effective stdout is a configuration file; the verdict goes to stderr.
-        fmt::print(print_effective ? stderr : stdout, "{}: configuration is valid; it would run into {}/\n",
-                   config_file, dir);
+        std::error_code ec;
+        const bool occupied = std::filesystem::is_directory(dir, ec) && !std::filesystem::is_empty(dir, ec);
+        fmt::print(print_effective ? stderr : stdout, "{}: configuration is valid; it would run into {}/{}\n",
+                   config_file, dir,
+                   occupied ? " (not empty: `run` replaces what is there only with --overwrite)" : "");
       }
       return 0;
     }

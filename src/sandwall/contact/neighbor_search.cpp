@@ -1,5 +1,7 @@
 #include "sandwall/contact/neighbor_search.hpp"
 
+#include <fmt/core.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -65,8 +67,10 @@ Grid make_grid(const std::vector<Vec3>& position, const std::vector<double>& rad
     if (domain.periodic[k]) {
       const int n = static_cast<int>(std::floor(extent / min_cell));
       if (n < 3)
-        throw InputError(std::string("periodic length along ") + axis_name(k) + " (" + std::to_string(extent) +
-                         " m) must be at least 3 × (2·R_max + skin) = " + std::to_string(3.0 * min_cell) + " m");
+        throw InputError(
+            fmt::format("periodic length along {} ({:.4g} m) must be at least 3 × (2·R_max + skin) = "
+                        "{:.4g} m",
+                        axis_name(k), extent, 3.0 * min_cell));
       g.cells[k] = std::max(3, static_cast<int>(std::floor(extent / cell)));
       g.cell_size[k] = extent / g.cells[k];
       g.period[k] = extent;

@@ -9,10 +9,11 @@
 
 namespace sandwall {
 
-void write_checkpoint(const RunDirectory& dir, const World& world, nlohmann::json driver, long series_bytes) {
+void write_checkpoint(const RunDirectory& dir, const World& world, nlohmann::json driver, long series_bytes,
+                      const std::string& note) {
   std::filesystem::create_directories(dir.file("checkpoint"));
   const std::string name = fmt::format("state-{:012d}.bin", world.step_count());
-  world.save_state(dir.file("checkpoint/" + name));
+  world.save_state(dir.file("checkpoint/" + name), note);
   driver["state_file"] = name;
   driver["series_bytes"] = series_bytes;
   driver["step"] = world.step_count();
@@ -33,8 +34,8 @@ std::optional<nlohmann::json> read_checkpoint(const RunDirectory& dir) {
   }
 }
 
-void load_checkpoint_state(const RunDirectory& dir, const nlohmann::json& driver, World& world) {
-  world.load_state(dir.file("checkpoint/" + driver.at("state_file").get<std::string>()));
+std::string load_checkpoint_state(const RunDirectory& dir, const nlohmann::json& driver, World& world) {
+  return world.load_state(dir.file("checkpoint/" + driver.at("state_file").get<std::string>()));
 }
 
 }  // namespace sandwall

@@ -15,13 +15,16 @@
 namespace sandwall {
 
 // Writes a checkpoint of `world` with `driver` (the stage's state; the keys
-// state_file, series_bytes and step are added).
-void write_checkpoint(const RunDirectory& dir, const World& world, nlohmann::json driver, long series_bytes);
+// state_file, series_bytes and step are added); `note` goes into the state file
+// (World::save_state).
+void write_checkpoint(const RunDirectory& dir, const World& world, nlohmann::json driver, long series_bytes,
+                      const std::string& note);
 
 // The driver state of the last checkpoint, if there is one.
 std::optional<nlohmann::json> read_checkpoint(const RunDirectory& dir);
 
-// Loads the checkpoint's World state into `world` (built with the same walls).
-void load_checkpoint_state(const RunDirectory& dir, const nlohmann::json& driver, World& world);
+// Loads the checkpoint's World state into `world` (built with the same walls);
+// returns the state's note.
+std::string load_checkpoint_state(const RunDirectory& dir, const nlohmann::json& driver, World& world);
 
 }  // namespace sandwall

@@ -125,6 +125,12 @@ void Config::set(const std::string& assignment) {
   overridden_.insert(key);
 }
 
+void Config::set_text(const std::string& key, const std::string& value) {
+  const auto parts = split_key(key);
+  parent_table(table_, parts).insert_or_assign(parts.back(), value);
+  overridden_.insert(key);
+}
+
 const toml::node* Config::find(const std::string& key) const { return table_.at_path(key).node(); }
 
 bool Config::has(const std::string& key) const { return find(key) != nullptr; }

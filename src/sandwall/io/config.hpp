@@ -40,6 +40,9 @@ class Config {
   // "section.key=value"; the value is read as TOML (numbers, true/false, "strings",
   // [arrays]); a bare word is taken as a string.
   void set(const std::string& assignment);
+  // Sets a string key to `value` as it is (a path from the command line: no TOML
+  // parsing, so quotes and backslashes in it stay what they are).
+  void set_text(const std::string& key, const std::string& value);
 
   double real(const std::string& key, double fallback, Bounds bounds, const std::string& unit);
   std::int64_t integer(const std::string& key, std::int64_t fallback, std::int64_t min, std::int64_t max);

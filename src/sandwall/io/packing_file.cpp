@@ -1,9 +1,15 @@
 #include "sandwall/io/packing_file.hpp"
 
+#include <fmt/core.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <numeric>
 #include <sstream>
+#include <tuple>
+#include <vector>
 
 #include "sandwall/core/error.hpp"
 
@@ -16,6 +22,7 @@ Packing read_packing(const std::string& path) {
   std::string line;
   long line_no = 0;
   bool have_box = false;
+  std::vector<long> lines;  // of each sphere
   while (std::getline(in, line)) {
     ++line_no;
     std::istringstream words(line);
@@ -40,12 +47,26 @@ Packing read_packing(const std::string& path) {
     if (values >> extra) throw input_error_at(path, line_no, "unexpected text after 'x y z r': '" + extra + "'");
     if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z) || !std::isfinite(r))
       throw input_error_at(path, line_no, "a value is not a finite number");
-    if (!(r > 0.0)) throw input_error_at(path, line_no, "radius must be positive, got " + std::to_string(r));
+    if (!(r > 0.0)) throw input_error_at(path, line_no, fmt::format("radius must be positive, got {:.4g}", r));
     p.centres.push_back({x, y, z});
     p.radii.push_back(r);
+    lines.push_back(line_no);
   }
   if (!have_box) throw InputError(path + ": missing the '# box Lx Ly Lz' header");
   if (p.centres.empty()) throw InputError(path + ": the packing holds no spheres");
+  // Two spheres at one centre have no contact normal: say so here, not as a
+  // numerical failure later.
+  std::vector<std::size_t> order(p.centres.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  const auto key = [&](std::size_t i) { return std::tuple(p.centres[i].x, p.centres[i].y, p.centres[i].z); };
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
+  for (std::size_t k = 1; k < order.size(); ++k)
+    if (key(order[k]) == key(order[k - 1])) {
+      const auto [first, second] = std::minmax(lines[order[k]], lines[order[k - 1]]);
+      throw input_error_at(
+          path, second,
+          "a sphere at the same centre as the one of line " + std::to_string(first) + " (a duplicated line?)");
+    }
   return p;
 }
 

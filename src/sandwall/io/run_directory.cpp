@@ -1,5 +1,14 @@
 #include "sandwall/io/run_directory.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -31,10 +40,58 @@ void write_file_atomically(const std::string& target, const std::string& text) {
   if (ec) throw InputError(target + ": cannot rename into place (" + ec.message() + ")");
 }
 
-void RunDirectory::start_fresh(const std::string& effective_config) const {
+const std::vector<std::string> kRunFiles{
+    "config.effective.toml", "log.txt",    "series.csv", "summary.json", "specimen.state", "specimen.state.json",
+    "failure.state",         "checkpoint", "snapshots",  "vtk",          "plots",          "analysis"};
+
+void RunDirectory::lock(const std::string& command) {
+  const std::string path = file("run.lock");
+  const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) throw InputError(path + ": cannot open the run directory's lock (" + std::strerror(errno) + ")");
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    const int error = errno;
+    std::string holder;
+    char buffer[256] = {};
+    if (::pread(fd, buffer, sizeof buffer - 1, 0) > 0) holder = buffer;
+    ::close(fd);
+    while (!holder.empty() && (holder.back() == '\n' || holder.back() == ' ')) holder.pop_back();
+    if (error != EWOULDBLOCK) throw InputError(path + ": cannot lock the run directory (" + std::strerror(error) + ")");
+    throw InputError(path_ + ": in use by another sandwall process (" + (holder.empty() ? "unknown" : holder) +
+                     "); wait for it to finish or stop it, or choose another run directory");
+  }
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  char since[32] = {};
+  std::strftime(since, sizeof since, "%Y-%m-%d %H:%M:%S", std::localtime(&now));
+  const std::string holder = "pid " + std::to_string(::getpid()) + ", sandwall " + command + ", since " + since + "\n";
+  // Without the note the lock still holds; only a second process's message is poorer.
+  const bool noted =
+      ::ftruncate(fd, 0) == 0 && ::pwrite(fd, holder.data(), holder.size(), 0) == static_cast<ssize_t>(holder.size());
+  static_cast<void>(noted);
+  lock_fd_ = std::shared_ptr<int>(new int(fd), [](int* f) {
+    ::close(*f);
+    delete f;
+  });
+}
+
+void RunDirectory::start_fresh(const std::string& effective_config, bool overwrite) const {
+  std::vector<std::string> present;
+  for (const auto& entry : std::filesystem::directory_iterator(path_)) {
+    // A run that stopped at an input error leaves only these: no result to keep.
+    const std::string name = entry.path().filename().string();
+    if (name != "run.lock" && name != "config.effective.toml" && name != "log.txt") present.push_back(name);
+  }
+  if (!present.empty() && !overwrite) {
+    std::sort(present.begin(), present.end());
+    std::string listed;
+    for (std::size_t k = 0; k < present.size() && k < 4; ++k) listed += (k ? ", " : "") + present[k];
+    if (present.size() > 4) listed += ", …";
+    throw InputError(path_ + ": the run directory is not empty (" + listed +
+                     "); to replace the run in it pass --overwrite (only what a run writes is removed), "
+                     "to continue it `sandwall resume " +
+                     path_ + "`, or choose another --output");
+  }
+  for (const std::string& name : kRunFiles) std::filesystem::remove_all(file(name));
   write_text("config.effective.toml", effective_config);
-  for (const char* old : {"log.txt", "summary.json", "checkpoint", "snapshots", "vtk"})
-    std::filesystem::remove_all(file(old));
 }
 
 void RunDirectory::write_text(const std::string& name, const std::string& text) const {
@@ -79,6 +136,14 @@ CsvSeries::~CsvSeries() {
 void CsvSeries::row(const std::string& line) {
   if (std::fputs(line.c_str(), file_) < 0 || std::fputc('\n', file_) == EOF || std::fflush(file_) != 0)
     throw InputError(path_ + ": writing failed (disk full?)");
+}
+
+std::string read_text_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot be read");
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 std::vector<std::vector<double>> read_csv_rows(const std::string& path) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdio>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -22,9 +23,18 @@ class RunDirectory {
   const std::string& path() const { return path_; }
   std::string file(const std::string& name) const { return path_ + "/" + name; }
 
-  // A new run in this directory: writes its effective configuration and removes what
-  // an earlier run left (log, checkpoint, summary, snapshots, ParaView frames).
-  void start_fresh(const std::string& effective_config) const;
+  // Takes the directory's lock (run.lock, flock) for this process's lifetime, so that
+  // no second process writes into it meanwhile; `command` (run, resume, sweep,
+  // analyze) is recorded in the lock file for the message the second one gets: an
+  // InputError naming the holder. The operating system releases it when the process
+  // ends, however it ends.
+  void lock(const std::string& command);
+
+  // A new run in this directory: an InputError if it holds anything already (but
+  // the configuration and log of a run that stopped at an input error), unless
+  // `overwrite`, which removes only what a run writes (kRunFiles); then writes the
+  // run's effective configuration.
+  void start_fresh(const std::string& effective_config, bool overwrite) const;
 
   void write_text(const std::string& name, const std::string& text) const;
   void write_json(const std::string& name, const nlohmann::json& value) const;
@@ -34,7 +44,13 @@ class RunDirectory {
 
  private:
   std::string path_;
+  std::shared_ptr<int> lock_fd_;  // open while the lock is held; copies share it
 };
+
+// The files and folders a run writes into its directory (docs/configuration.md "The run
+// directory"); the only
+// ones `start_fresh(…, true)` removes.
+extern const std::vector<std::string> kRunFiles;
 
 // A CSV file written row by row and flushed every row, so that a crash loses nothing
 // that was recorded. The header carries the units.
@@ -56,6 +72,9 @@ class CsvSeries {
   std::FILE* file_ = nullptr;
   std::string path_;
 };
+
+// The whole of a text file; an InputError naming it when it cannot be read.
+std::string read_text_file(const std::string& path);
 
 // The rows of a CSV series as numbers (the header line skipped): what the analysis
 // of a finished run reads back, so that a resumed run and an uninterrupted one

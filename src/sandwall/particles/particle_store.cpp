@@ -66,4 +66,10 @@ void ParticleStore::clear_forces() {
 
 void ParticleStore::reset_displacement() { std::fill(displacement.begin(), displacement.end(), Vec3{}); }
 
+double ParticleStore::solid_volume() const {
+  double v = 0.0;
+  for (double r : radius) v += 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  return v;
+}
+
 }  // namespace sandwall

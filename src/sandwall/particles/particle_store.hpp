@@ -35,6 +35,7 @@ struct ParticleStore {
   std::vector<Quaternion> orientation;  // output only
 
   std::size_t size() const { return position.size(); }
+  double solid_volume() const;  // m³, Σ 4/3·π·R³
 
   // Adds a sphere at rest; returns its index.
   std::size_t add(const Vec3& centre, double sphere_radius, double density, std::uint16_t material_index);

@@ -1,5 +1,7 @@
 #include "sandwall/scenarios/common_config.hpp"
 
+#include <fmt/core.h>
+
 #include <algorithm>
 #include <numbers>
 
@@ -12,9 +14,18 @@ MaterialSettings read_material(Config& c) {
   Material& m = s.material;
   const std::string model = c.choice("material.contact_model", "linear", {"linear", "hertz_mindlin"});
   m.normal_model = model == "linear" ? NormalModel::linear : NormalModel::hertz_mindlin;
-  m.density = c.real("material.density", 2600.0, Bounds::positive(), "kg/m³");
+  // From a light grain to mass scaling by 10⁴ (quasi-static runs sped up); beyond,
+  // a specimen never settles and the run ends late, blaming max_steps.
+  m.density = c.real("material.density", 2600.0, Bounds::closed(10.0, 1e8), "kg/m³");
   m.contact_modulus = c.real("material.contact_modulus", 300e6, Bounds::positive(), "Pa, E_c");
   m.stiffness_ratio = c.real("material.stiffness_ratio", 0.3, Bounds::closed(1e-6, 1.0), "ν_c = K_s/K_n");
+  // In the Hertz–Mindlin law it is the grains' Poisson ratio: E/(1 − ν²) and
+  // G = E/(2(1 + ν)) (docs/engine.md "Contact law") need ν < 0.5 to stay physical.
+  if (m.normal_model == NormalModel::hertz_mindlin && m.stiffness_ratio >= 0.5)
+    c.fail("material.stiffness_ratio",
+           fmt::format("with contact_model = \"hertz_mindlin\" it is the Poisson ratio ν and must be below 0.5 "
+                       "({:.4g} here)",
+                       m.stiffness_ratio));
   m.friction_angle = degrees(c.real("material.friction_angle_deg", 18.0, Bounds::half_open(0.0, 90.0), "degrees"));
   m.rolling = c.boolean("material.rolling", true);
   m.rolling_stiffness = c.real("material.rolling_stiffness", 0.7, Bounds::non_negative(), "β");
@@ -35,7 +46,7 @@ GrainSettings read_grains(Config& c, double default_d_min, double default_d_max,
   if (kind == "linear") {
     const double d_min = c.real("grains.d_min", default_d_min, Bounds::positive(), "m");
     const double d_max = c.real("grains.d_max", default_d_max, Bounds::positive(), "m");
-    if (d_min > d_max) c.fail("grains.d_min", "d_min must not exceed d_max (" + std::to_string(d_max) + " m)");
+    if (d_min > d_max) c.fail("grains.d_min", fmt::format("d_min must not exceed d_max ({:.4g} m)", d_max));
     g.distribution = GrainSizeDistribution::linear(d_min, d_max);
   } else {
     const auto d = c.reals("grains.diameters", {}, Bounds::positive(), "m");
@@ -102,6 +113,7 @@ void read_time(Config& c, WorldSettings& s) {
 RunSettings read_run(Config& c, const std::string& default_output) {
   RunSettings r;
   r.output = c.text("run.output", default_output);
+  if (r.output.empty()) c.fail("run.output", "must name a directory (empty here)");
   r.threads = static_cast<int>(c.integer("run.threads", 0, 0, 1024));
   r.seed = static_cast<std::uint64_t>(c.integer("run.seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
   r.progress_interval = c.real("run.progress_interval", 10.0, Bounds::positive(), "s of wall time");

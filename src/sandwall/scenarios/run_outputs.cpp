@@ -17,7 +17,7 @@ RunOutputs::RunOutputs(const RunDirectory& dir, RunOutputSettings settings)
 void RunOutputs::snapshot(const World& world, const std::string& label, double u, double phi) {
   std::filesystem::create_directories(dir_.file("snapshots"));
   const std::string file = label + ".state";
-  world.save_state(dir_.file("snapshots/" + file));
+  world.save_state(dir_.file("snapshots/" + file), settings_.state_note);
   nlohmann::json index = nlohmann::json::object();
   if (std::filesystem::exists(dir_.file("snapshots/index.json")))
     index = nlohmann::json::parse(std::ifstream(dir_.file("snapshots/index.json")));

@@ -28,6 +28,7 @@ struct RunOutputSettings {
   std::vector<double> snapshot_displacements;  // m
   double peak_window = 2.5e-4;                 // m, trailing window of the peak snapshot
   double vtk_interval = 1e-3;                  // m of u_x; 0: no ParaView output
+  std::string state_note;                      // stored with every snapshot (saved_state.hpp)
 };
 
 class RunOutputs {

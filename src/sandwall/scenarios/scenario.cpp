@@ -8,12 +8,12 @@
 
 namespace sandwall {
 
-std::string run_scenario(Config& config, bool check_only, bool progress, bool plots) {
+std::string run_scenario(Config& config, bool check_only, bool progress, bool plots, bool overwrite) {
   if (!config.has("scenario"))
     config.fail("scenario", "missing: say which test this file runs, e.g. scenario = \"wall_shear\"");
   const std::string name = config.choice("scenario", "wall_shear", kScenarios);
-  if (name == "triaxial") return run_triaxial(config, check_only, {progress, plots, false});
-  return run_wall_shear(config, check_only, {progress, plots, false});
+  if (name == "triaxial") return run_triaxial(config, check_only, {progress, plots, false, overwrite});
+  return run_wall_shear(config, check_only, {progress, plots, false, overwrite});
 }
 
 std::string resume_scenario(const std::string& run_dir, bool progress, bool plots) {
@@ -24,10 +24,10 @@ std::string resume_scenario(const std::string& run_dir, bool progress, bool plot
       !std::filesystem::exists(run_dir + "/checkpoint/driver.json"))
     throw InputError(run_dir + ": this run has finished (summary.json exists); nothing to resume");
   Config config = Config::from_file(config_path);
-  config.set("run.output=\"" + run_dir + "\"");
+  config.set_text("run.output", run_dir);
   const std::string name = config.choice("scenario", "wall_shear", kScenarios);
-  if (name == "triaxial") return resume_triaxial(config, run_dir, {progress, plots, true});
-  return resume_wall_shear(config, run_dir, {progress, plots, true});
+  if (name == "triaxial") return resume_triaxial(config, run_dir, {progress, plots, true, false});
+  return resume_wall_shear(config, run_dir, {progress, plots, true, false});
 }
 
 }  // namespace sandwall

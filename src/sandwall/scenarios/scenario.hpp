@@ -12,7 +12,9 @@ namespace sandwall {
 inline const std::vector<std::string> kScenarios{"wall_shear", "triaxial"};
 
 // Validates every key; runs the scenario unless check_only. Returns the run directory.
-std::string run_scenario(Config& config, bool check_only, bool progress = true, bool plots = true);
+// A run directory that holds files already is refused unless `overwrite`.
+std::string run_scenario(Config& config, bool check_only, bool progress = true, bool plots = true,
+                         bool overwrite = false);
 
 // Continues the interrupted run in `run_dir` (see resume_triaxial, resume_wall_shear).
 std::string resume_scenario(const std::string& run_dir, bool progress = true, bool plots = true);

@@ -2,11 +2,13 @@
 
 #include <fcntl.h>
 #include <fmt/core.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -15,6 +17,7 @@
 #include <thread>
 
 #include "sandwall/core/error.hpp"
+#include "sandwall/core/interrupt.hpp"
 #include "sandwall/io/config.hpp"
 #include "sandwall/io/plotting.hpp"
 #include "sandwall/io/run_directory.hpp"
@@ -30,9 +33,10 @@ struct Variant {
   std::vector<std::string> assignments;  // key=value, one per axis
   std::string name;                      // its run directory's name
   std::string directory;
-  std::string effective;  // its effective configuration
-  bool done = false;      // finished before, with the same configuration
-  int status = 0;         // exit status of its run
+  std::string effective;   // its effective configuration
+  bool done = false;       // finished before, with the same configuration
+  bool resumable = false;  // stopped before, with the same configuration, after its preparation
+  int status = 0;          // exit status of its run
 };
 
 // The summary keys of each scenario that go into the table, in order.
@@ -43,13 +47,6 @@ const std::map<std::string, std::vector<std::string>> kTableColumns{
       "contact_force_orientation_deg"}},
     {"triaxial", {"e0", "E_MPa", "nu", "phi_max_deg", "psi_deg", "inertial_number", "spheres"}},
 };
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // A value as a directory-name component: letters, digits, '.', '-', '+' kept.
 std::string name_part(const std::string& value) {
@@ -85,10 +82,15 @@ std::string self_executable() {
 
 pid_t spawn_run(const std::string& exe, const SweepOptions& o, const Variant& v, int threads) {
   // Threads through the environment, not run.threads, so that the run's effective
-  // configuration is the one validated (and compared on the next sweep).
-  std::vector<std::string> args{exe, "run", o.config_file, "--quiet", "--output", v.directory};
-  for (const auto& s : o.overrides) args.insert(args.end(), {"--set", s});
-  for (const auto& s : v.assignments) args.insert(args.end(), {"--set", s});
+  // configuration is the one validated (and compared on the next sweep). The sweep
+  // owns its variants' directories: a variant not finished before starts afresh
+  // there (--overwrite) unless it left a checkpoint of the same configuration.
+  std::vector<std::string> args{exe, "resume", v.directory, "--quiet"};
+  if (!v.resumable) {
+    args = {exe, "run", o.config_file, "--quiet", "--overwrite", "--output", v.directory};
+    for (const auto& s : o.overrides) args.insert(args.end(), {"--set", s});
+    for (const auto& s : v.assignments) args.insert(args.end(), {"--set", s});
+  }
   std::vector<char*> argv;
   argv.reserve(args.size() + 1);
   for (auto& a : args) argv.push_back(a.data());
@@ -96,7 +98,8 @@ pid_t spawn_run(const std::string& exe, const SweepOptions& o, const Variant& v,
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   const std::string log = v.directory + "/stdout.txt";
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | (v.resumable ? O_APPEND : O_TRUNC),
+                                   0644);
   posix_spawn_file_actions_adddup2(&actions, 1, 2);
   std::vector<std::string> env{"OMP_NUM_THREADS=" + std::to_string(threads)};
   for (char** e = environ; *e != nullptr; ++e)
@@ -140,6 +143,8 @@ std::string run_sweep(const SweepOptions& o) {
   const std::string stem = std::filesystem::path(o.config_file).stem().string();
   std::string root = o.output.empty() ? "runs/sweep-" + stem : o.output;
   RunDirectory dir(root);
+  dir.lock("sweep");
+  install_interrupt_handlers();
 
   // Validate every variant before anything runs.
   std::string scenario;
@@ -148,7 +153,7 @@ std::string run_sweep(const SweepOptions& o) {
     Config config = Config::from_file(o.config_file);
     for (const auto& s : o.overrides) config.set(s);
     for (const auto& s : v.assignments) config.set(s);
-    config.set("run.output=\"" + v.directory + "\"");
+    config.set_text("run.output", v.directory);
     try {
       run_scenario(config, true, false, false);
     } catch (const InputError& e) {
@@ -157,8 +162,13 @@ std::string run_sweep(const SweepOptions& o) {
     scenario = config.choice("scenario", "wall_shear", kScenarios);
     v.effective = config.effective();
     std::filesystem::create_directories(v.directory);
-    v.done = std::filesystem::exists(v.directory + "/summary.json") &&
-             read_text(v.directory + "/config.effective.toml") == v.effective;
+    const std::string effective_file = v.directory + "/config.effective.toml";
+    const bool same = std::filesystem::exists(effective_file) && read_text_file(effective_file) == v.effective;
+    v.done = same && std::filesystem::exists(v.directory + "/summary.json");
+    // A checkpoint, or the prepared specimen: `resume` continues from either.
+    v.resumable = same && !v.done &&
+                  (std::filesystem::exists(v.directory + "/checkpoint/driver.json") ||
+                   std::filesystem::exists(v.directory + "/specimen.state"));
   }
 
   // Run: as many at once as there are cores (or --jobs), each with its share of them.
@@ -172,28 +182,48 @@ std::string run_sweep(const SweepOptions& o) {
   const std::string exe = self_executable();
   std::map<pid_t, std::size_t> running;
   std::size_t next = 0;
+  // SIGINT or SIGTERM (to the sweep alone or to its process group) is passed on to
+  // the running variants, which checkpoint and stop; no new one starts, and the
+  // sweep stops with them. Polled, because the handler restarts waitpid.
+  bool stopping = false;
   auto wait_one = [&] {
     int status = 0;
-    const pid_t pid = waitpid(-1, &status, 0);
-    if (pid <= 0) return;
+    pid_t pid = 0;
+    while ((pid = waitpid(-1, &status, WNOHANG)) == 0) {
+      if (interrupt_signal() != 0 && !stopping) {
+        stopping = true;
+        dir.log("sweep: interrupted; stopping the running variants at their next checkpoint");
+        for (const auto& [child, index] : running) kill(child, SIGINT);
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    if (pid < 0) return;
     Variant& v = variants[running.at(pid)];
     v.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     running.erase(pid);
     dir.log(fmt::format("sweep: {} {} (see {}/log.txt)", v.name,
-                        v.status == 0 ? "finished" : fmt::format("failed with status {}", v.status), v.directory));
+                        v.status == 0     ? "finished"
+                        : v.status == 130 ? "stopped (rerun the sweep to continue it)"
+                                          : fmt::format("failed with status {}", v.status),
+                        v.directory));
   };
   while (next < variants.size() || !running.empty()) {
-    if (next < variants.size() && static_cast<int>(running.size()) < jobs) {
+    if (interrupt_signal() != 0 && running.empty()) break;
+    if (next < variants.size() && static_cast<int>(running.size()) < jobs && interrupt_signal() == 0) {
       Variant& v = variants[next];
       if (!v.done) {
         running[spawn_run(exe, o, v, threads)] = next;
-        if (o.progress) dir.log("sweep: started " + v.name);
+        if (o.progress) dir.log(std::string("sweep: ") + (v.resumable ? "resumed " : "started ") + v.name);
       }
       ++next;
       continue;
     }
     wait_one();
   }
+  if (interrupt_signal() != 0)
+    throw Interrupted(
+        "sweep interrupted; run the same command again to continue it (finished variants are kept, "
+        "stopped ones resume from their checkpoints)");
 
   // The micro-scale analysis of each finished wall shear run that has an end
   // snapshot and no analysis yet (its keys then join the table).
@@ -203,7 +233,7 @@ std::string run_sweep(const SweepOptions& o) {
       if (v.status != 0 || !std::filesystem::exists(summary) ||
           !std::filesystem::exists(v.directory + "/snapshots/index.json"))
         continue;
-      if (nlohmann::json::parse(read_text(summary)).contains("analysis")) continue;
+      if (nlohmann::json::parse(read_text_file(summary)).contains("analysis")) continue;
       try {
         analyze_wall_shear(v.directory, {"end"});
       } catch (const InputError& e) {
@@ -231,7 +261,7 @@ std::string run_sweep(const SweepOptions& o) {
   for (const Variant& v : variants) {
     nlohmann::json summary = nlohmann::json::object();
     const std::string path = v.directory + "/summary.json";
-    if (v.status == 0 && std::filesystem::exists(path)) summary = nlohmann::json::parse(read_text(path));
+    if (v.status == 0 && std::filesystem::exists(path)) summary = nlohmann::json::parse(read_text_file(path));
     const bool ok = v.status == 0 && !summary.empty();
     failed += ok ? 0 : 1;
     std::vector<std::string> row;

@@ -1,11 +1,13 @@
-// Sweeps (SCENARIOS.md §5): one configuration file run over a list of variants — the
+// Sweeps (docs/configuration.md "Sweeps"): one configuration file run over a list of variants — the
 // Cartesian product of every `--vary key=v1,v2,...` — as independent runs in child
 // processes (as many at once as the cores allow), then one table of their results
 // (table.md, table.csv, like the paper's Table 2) and trend plots (Fig. 8).
 //
 // Every variant is validated before any runs. A variant whose run directory already
 // holds a summary.json written from the same effective configuration is not run
-// again, so an interrupted sweep continues where it stopped.
+// again, and one stopped after its preparation is resumed, so an interrupted sweep
+// continues where it stopped. SIGINT or SIGTERM stops the running variants at a
+// checkpoint and the sweep with them (Interrupted).
 #pragma once
 
 #include <string>

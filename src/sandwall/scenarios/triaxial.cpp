@@ -20,6 +20,8 @@
 #include "sandwall/io/run_directory.hpp"
 #include "sandwall/scenarios/common_config.hpp"
 #include "sandwall/scenarios/cube_specimen.hpp"
+#include "sandwall/scenarios/memory_estimate.hpp"
+#include "sandwall/scenarios/saved_state.hpp"
 #include "sandwall/scenarios/sphere_order.hpp"
 
 namespace sandwall {
@@ -46,9 +48,16 @@ struct TriaxialParams {
   double fine_until = 5e-3;                // -
   double elastic_strain = 1e-3;            // -, E and ν fitted over ε1 ∈ [0, this]
   double dilatancy_window = 0.01;          // -
+  double ramp_strain = 1e-4;               // -, ε1 over which the axial walls speed up to their rate
   std::uint64_t checkpoint_steps = 50000;  // shear steps between checkpoints
   double checkpoint_minutes = 10.0;        // wall-clock minutes between checkpoints
+  std::string state_note;                  // stored with every state (saved_state.hpp)
 };
+
+// What a loaded specimen must share with the configuration that loads it: the grains
+// and the seed that drew them, which also size the cube its walls are placed from
+// (the state holds where they moved).
+const KeySelection kSpecimenKeys{{"scenario", "grains.", "run.seed"}, {}};
 
 TriaxialParams read_params(Config& c) {
   TriaxialParams p;
@@ -57,6 +66,7 @@ TriaxialParams read_params(Config& c) {
   p.run = read_run(c, "runs/" + (stem.empty() ? std::string("triaxial") : stem));
   p.material = read_material(c);
   p.grains = read_grains(c, 2.5e-3, 7.5e-3, 8000);
+  check_memory(c, "grains.count", static_cast<double>(p.grains.count), 0.0);
   read_time(c, p.world);
   p.world.threads = p.run.threads;
 
@@ -64,6 +74,8 @@ TriaxialParams read_params(Config& c) {
   p.compaction = read_compaction(c, p.confining_stress, p.material.material.friction_angle, CompactionParams{});
   p.placement = read_placement(c);
   p.specimen_file = c.text("specimen.load", "");
+  if (!p.specimen_file.empty() && !std::filesystem::exists(p.specimen_file))
+    c.fail("specimen.load", "'" + p.specimen_file + "' does not exist (a specimen.state of an earlier triaxial run)");
 
   const double d50 = p.grains.distribution.nominal_d50();
   const bool has_rate = c.has("triaxial.axial_strain_rate"), has_i = c.has("triaxial.inertial_number");
@@ -82,6 +94,8 @@ TriaxialParams read_params(Config& c) {
   p.fine_until = c.real("triaxial.fine_until", 5e-3, Bounds::non_negative(), "-");
   p.elastic_strain = c.real("triaxial.elastic_strain", 1e-3, Bounds::positive(), "-");
   p.dilatancy_window = c.real("triaxial.dilatancy_window", 0.01, Bounds::positive(), "-");
+  p.ramp_strain = c.real("triaxial.ramp_strain", 1e-4, Bounds::non_negative(),
+                         "-, axial strain over which the walls speed up to the strain rate");
   p.checkpoint_steps = static_cast<std::uint64_t>(c.integer("checkpoint.every_steps", 50'000, 1, 1'000'000'000'000));
   p.checkpoint_minutes = c.real("checkpoint.every_minutes", 10.0, Bounds::positive(), "minutes of wall time");
   if (p.elastic_strain >= p.final_strain)
@@ -95,11 +109,13 @@ TriaxialParams read_params(Config& c) {
 struct ShearState {
   double h0 = 0.0, v0 = 0.0;  // m, m³: height and volume when shearing began
   double e0 = 0.0;
-  double next_record = 0.0;  // -, axial strain of the next record
+  double solid_volume = 0.0;  // m³, of the grains being sheared
+  double next_record = 0.0;   // -, axial strain of the next record
   double max_sigma3_error = 0.0;
   double inertial_sum = 0.0;
   std::int64_t inertial_count = 0;
   std::uint64_t step0 = 0;  // World step at which shearing began
+  double time0 = 0.0;       // s, World time at which shearing began (0 in older checkpoints: no ramp)
   CompactionResult compaction;
   bool from_saved_specimen = false;
   SphereOrder order;                // the spheres' spatial order while shearing
@@ -109,9 +125,9 @@ struct ShearState {
 
 // Checkpoints carry it as JSON, one field list for both directions (fields missing
 // from an older checkpoint keep their defaults).
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(ShearState, h0, v0, e0, next_record, max_sigma3_error, inertial_sum,
-                                                inertial_count, step0, compaction, from_saved_specimen, order,
-                                                preparation_wall_s, shear_wall_s)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(ShearState, h0, v0, e0, solid_volume, next_record, max_sigma3_error,
+                                                inertial_sum, inertial_count, step0, time0, compaction,
+                                                from_saved_specimen, order, preparation_wall_s, shear_wall_s)
 
 std::vector<TriaxialPoint> read_series_points(const std::string& path) {
   std::vector<TriaxialPoint> points;
@@ -147,7 +163,8 @@ std::string execute(const TriaxialParams& p, const RunDirectory& dir, const Tria
       const nlohmann::json j = *read_checkpoint(dir);
       st = j.get<ShearState>();
       specimen = make();
-      load_checkpoint_state(dir, j, specimen.world);
+      check_resumed_state(dir.path(), "the checkpoint", load_checkpoint_state(dir, j, specimen.world), p.state_note);
+      if (st.solid_volume > 0.0) specimen.solid_volume = st.solid_volume;  // 0: a checkpoint of before 2026-12
       series.emplace(CsvSeries::resume(dir.file("series.csv"), j.at("series_bytes").get<long>()));
       dir.log(fmt::format("resumed from checkpoint at step {}", specimen.world.step_count()));
     } else {
@@ -157,8 +174,14 @@ std::string execute(const TriaxialParams& p, const RunDirectory& dir, const Tria
                                     ? dir.file("specimen.state")
                                     : std::string();
       if (!saved.empty()) {
-        specimen = make();  // same walls and grains as the run that saved it
-        specimen.world.load_state(saved);
+        specimen = make();  // same walls as the run that saved it
+        const std::string note = specimen.world.load_state(saved);
+        if (saved == p.specimen_file)
+          check_loaded_specimen(saved, note, p.state_note, kSpecimenKeys);
+        else
+          check_resumed_state(dir.path(), "the prepared specimen", note, p.state_note);
+        // The material is this run's configuration's (saved_state.hpp).
+        apply_configured_materials(specimen.world, make().world);
         st.from_saved_specimen = true;
         dir.log("loaded specimen " + saved);
       } else {
@@ -184,12 +207,17 @@ std::string execute(const TriaxialParams& p, const RunDirectory& dir, const Tria
         dir.log(fmt::format("isotropic: settled at σc in {} steps, {:.1f} s; preparation {} steps, {:.1f} s",
                             isotropic_steps, st.preparation_wall_s - compacted_s, specimen.world.step_count(),
                             st.preparation_wall_s));
-        specimen.world.save_state(dir.file("specimen.state"));
+        specimen.world.save_state(dir.file("specimen.state"), p.state_note);
       }
+      // The void ratio while shearing counts the grains in the World, in its order:
+      // the same bits whether the specimen was prepared here or loaded.
+      specimen.solid_volume = specimen.world.particles.solid_volume();
+      st.solid_volume = specimen.solid_volume;
       st.h0 = specimen.size().y;
       st.v0 = specimen.volume();
       st.e0 = specimen.void_ratio();
       st.step0 = specimen.world.step_count();
+      st.time0 = specimen.world.time();
       series.emplace(dir.file("series.csv"), kSeriesHeader);
     }
     std::vector<double> diameters;
@@ -205,9 +233,16 @@ std::string execute(const TriaxialParams& p, const RunDirectory& dir, const Tria
     for (std::size_t wall : {x_minus, x_plus, z_minus, z_plus})
       world.controllers.push_back(
           specimen.servo(wall, p.confining_stress, p.compaction.servo_gain, p.compaction.wall_max_speed));
+    // The axial walls speed up linearly in time over the ramp: at full speed from the
+    // first step, q would rise in stress-wave steps and the modulus fitted over the
+    // first 0.1 % of strain depend on where a step falls.
     const double axial_speed = 0.5 * p.strain_rate * st.h0;  // m/s, each axial wall
-    world.walls[y_minus].velocity = {0, axial_speed, 0};
-    world.walls[y_plus].velocity = {0, -axial_speed, 0};
+    const double ramp_time = 2.0 * p.ramp_strain / p.strain_rate;
+    world.controllers.push_back([axial_speed, ramp_time, time0 = st.time0](World& w) {
+      const double ramp = ramp_time > 0.0 ? std::min(1.0, (w.time() - time0 + w.time_step()) / ramp_time) : 1.0;
+      w.walls[y_minus].velocity = {0, ramp * axial_speed, 0};
+      w.walls[y_plus].velocity = {0, -ramp * axial_speed, 0};
+    });
     const double d50 = p.grains.distribution.nominal_d50();
 
     const auto start = std::chrono::steady_clock::now();
@@ -261,7 +296,7 @@ std::string execute(const TriaxialParams& p, const RunDirectory& dir, const Tria
         nlohmann::json driver = st;
         driver["stage"] = "shear";
         driver["shear_wall_s"] = shear_wall_before + seconds_since(start);
-        write_checkpoint(dir, world, driver, series->bytes());
+        write_checkpoint(dir, world, driver, series->bytes(), p.state_note);
         last_checkpoint = now;
         if (interrupt_signal() != 0)
           throw Interrupted(
@@ -330,7 +365,7 @@ std::string execute(const TriaxialParams& p, const RunDirectory& dir, const Tria
                         r.dilatancy_angle * kRadToDeg, dir.path()));
   } catch (const NumericalError& e) {
     // A final checkpoint of the failing state (for inspection; resuming would fail again).
-    if (specimen.world.particles.size() > 0) specimen.world.save_state(dir.file("failure.state"));
+    if (specimen.world.particles.size() > 0) specimen.world.save_state(dir.file("failure.state"), p.state_note);
     dir.log(std::string("numerical failure: ") + e.what());
     throw;
   } catch (const Interrupted& e) {
@@ -344,18 +379,23 @@ std::string execute(const TriaxialParams& p, const RunDirectory& dir, const Tria
 }  // namespace
 
 std::string run_triaxial(Config& config, bool check_only, const TriaxialOptions& options) {
-  const TriaxialParams p = read_params(config);
+  TriaxialParams p = read_params(config);
+  p.state_note = state_note(config.effective());
   if (check_only) return p.run.output;
   RunDirectory dir(p.run.output);
-  dir.start_fresh(config.effective());
+  dir.lock("run");
+  dir.start_fresh(config.effective(), options.overwrite);
   TriaxialOptions fresh = options;
   fresh.reuse_specimen = false;
   return execute(p, dir, fresh, "");
 }
 
 std::string resume_triaxial(Config& config, const std::string& run_dir, const TriaxialOptions& options) {
-  const TriaxialParams p = read_params(config);
+  TriaxialParams p = read_params(config);
+  p.state_note = state_note(config.effective());
+  check_effective_file(run_dir, read_text_file(run_dir + "/config.effective.toml"), config.effective());
   RunDirectory dir(run_dir);
+  dir.lock("resume");
   const std::string driver = dir.file("checkpoint/driver.json");
   TriaxialOptions again = options;
   again.reuse_specimen = true;  // without a checkpoint, shear again from the saved specimen

@@ -19,6 +19,7 @@ struct TriaxialOptions {
   bool progress = true;
   bool plots = true;            // run tools/plot/triaxial.py at the end
   bool reuse_specimen = false;  // (resume) start from the run directory's specimen.state
+  bool overwrite = false;       // replace a run already in the run directory
 };
 
 // Reads every key from `config` (rejecting unknown ones), then runs unless `check_only`.

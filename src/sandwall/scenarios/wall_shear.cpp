@@ -19,7 +19,9 @@
 #include "sandwall/io/progress.hpp"
 #include "sandwall/io/run_directory.hpp"
 #include "sandwall/scenarios/common_config.hpp"
+#include "sandwall/scenarios/memory_estimate.hpp"
 #include "sandwall/scenarios/run_outputs.hpp"
+#include "sandwall/scenarios/saved_state.hpp"
 #include "sandwall/scenarios/shear_box.hpp"
 #include "sandwall/scenarios/sphere_order.hpp"
 
@@ -56,7 +58,13 @@ struct WallShearParams {
   RunOutputSettings outputs;
   std::uint64_t checkpoint_steps = 200000;
   double checkpoint_minutes = 10.0;
+  std::string state_note;  // stored with every state (saved_state.hpp)
 };
+
+// What a loaded specimen must share with the configuration that loads it: the
+// grains, the box and the groove profile (the wall's friction is the test's).
+const KeySelection kSpecimenKeys{{"scenario", "grains.", "box.", "wall."},
+                                 {"box.wall_friction_deg", "wall.friction_deg"}};
 
 WallShearParams read_params(Config& c) {
   WallShearParams p;
@@ -82,6 +90,13 @@ WallShearParams read_params(Config& c) {
     c.fail("box.width_d50", fmt::format("the periodic width {:.4g} m is below 3 × (d_max + skin) = {:.4g} m "
                                         "({:.2f}·d50) that the periodic neighbour search needs",
                                         g.width, min_width, min_width / d50));
+  // What ShearBox::place would refuse, refused here already so that `check` does.
+  if (g.length < 2.0 * 1.05 * d_max)
+    c.fail("box.length_d50",
+           fmt::format("the box length {:.4g} m holds fewer than two grains (d_max = {:.4g} m)", g.length, d_max));
+  if (g.height < 2.0 * d_max)
+    c.fail("box.height_d50",
+           fmt::format("the specimen height {:.4g} m is less than two grains (d_max = {:.4g} m)", g.height, d_max));
   g.gap = d_max * c.real("box.gap_dmax", 1.0, Bounds::non_negative(), "d_max, side walls above the groove peaks");
   // The box's side and top walls are smooth by default: the paper gives a wall
   // friction only between grains and grooves, and in a box this short a rough side
@@ -119,6 +134,11 @@ WallShearParams read_params(Config& c) {
   p.compaction = read_compaction(c, p.normal_stress, p.material.material.friction_angle, box_defaults);
   p.placement = read_placement(c);
   p.specimen_file = c.text("specimen.load", "");
+  if (!p.specimen_file.empty() &&
+      (!std::filesystem::exists(p.specimen_file) || !std::filesystem::exists(p.specimen_file + ".json")))
+    c.fail("specimen.load", "'" + p.specimen_file +
+                                "' or its '.json' beside it does not exist (a specimen.state "
+                                "of an earlier wall shear run)");
   g.estimated_void_ratio = p.compaction.target_void_ratio.value_or(0.55);
 
   const bool has_v = c.has("shear.velocity"), has_i = c.has("shear.inertial_number");
@@ -133,6 +153,12 @@ WallShearParams read_params(Config& c) {
   }
   p.displacement = c.real("shear.displacement", 7e-3, Bounds::positive(), "m, final u_x");
   g.travel = p.displacement;
+  // The grains that fill the box, and the saw-tooth mesh (4 triangles a period)
+  // over the box's length, its travel and the margins.
+  check_memory(
+      c, c.has("box.length_d50") ? "box.length_d50" : "grains.d_min",
+      g.length * g.height * g.width / (1.0 + g.estimated_void_ratio) / mean_grain_volume(p.grains.distribution),
+      4.0 * (g.length + g.travel + 8.0 * d_max) / g.bottom.spacing);
   p.record_displacement = c.real("shear.record_displacement", 1e-5, Bounds::positive(), "m");
   p.ramp_displacement = c.real("shear.ramp_displacement", 0.1 * d50, Bounds::non_negative(),
                                "m, u_x over which the box speeds up to its velocity");
@@ -140,7 +166,7 @@ WallShearParams read_params(Config& c) {
   p.peak_window = c.real("shear.peak_window", 0.5 * d50, Bounds::non_negative(),
                          "m of u_x over which φw is averaged to find φw,max (0: raw records)");
   if (p.residual_from >= p.displacement)
-    c.fail("shear.residual_from", "must be smaller than shear.displacement (" + std::to_string(p.displacement) + " m)");
+    c.fail("shear.residual_from", fmt::format("must be smaller than shear.displacement ({:.4g} m)", p.displacement));
   p.servo_max_speed = c.real("shear.servo_max_speed", 0.2, Bounds::positive(), "m/s, top wall while shearing");
   // A gain of 1 corrects the whole force error against the top contacts' own
   // stiffness, an upper bound of the specimen's: no overshoot, and the lag behind a
@@ -215,7 +241,8 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
     if (checkpoint) {
       st = checkpoint->get<ShearState>();
       box = make();
-      load_checkpoint_state(dir, *checkpoint, box.world);
+      check_resumed_state(dir.path(), "the checkpoint", load_checkpoint_state(dir, *checkpoint, box.world),
+                          p.state_note);
       box.solid_volume = checkpoint->at("solid_volume");
       series.emplace(CsvSeries::resume(dir.file("series.csv"), checkpoint->at("series_bytes").get<long>()));
       dir.log(fmt::format("resumed from checkpoint at step {}", box.world.step_count()));
@@ -226,19 +253,25 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
                                     : std::string();
       if (!saved.empty()) {
         box = make();  // same walls as the run that saved it
-        box.world.load_state(saved);
-        // The state holds the walls' surfaces as they were; this run's configuration
-        // decides them (e.g. a specimen reused with another wall friction).
-        const ShearBox fresh = make();
-        for (std::size_t w = 0; w < fresh.world.walls.size(); ++w)
-          box.world.walls[w].surface = fresh.world.walls[w].surface;
-        box.world.update_materials();
+        const std::string note = box.world.load_state(saved);
+        if (saved == p.specimen_file)
+          check_loaded_specimen(saved, note, p.state_note, kSpecimenKeys);
+        else
+          check_resumed_state(dir.path(), "the prepared specimen", note, p.state_note);
+        // The state holds the material and the walls' surfaces as they were; this
+        // run's configuration decides them (e.g. a specimen reused with another
+        // friction). The solid volume is the specimen's own (its JSON).
+        apply_configured_materials(box.world, make().world);
         std::ifstream in(saved + ".json");
-        if (!in) throw InputError(saved + ".json: missing (the specimen's solid volume and leak count)");
-        const nlohmann::json meta = nlohmann::json::parse(in);
-        box.solid_volume = meta.at("solid_volume");
-        st.leaked_preparation = meta.at("leaked");
-        st.compaction = meta.at("compaction").get<CompactionResult>();
+        if (!in) throw InputError(saved + ".json: missing (the specimen's solid volume, leak count and compaction)");
+        try {
+          const nlohmann::json meta = nlohmann::json::parse(in);
+          box.solid_volume = meta.at("solid_volume");
+          st.leaked_preparation = meta.at("leaked");
+          st.compaction = meta.at("compaction").get<CompactionResult>();
+        } catch (const nlohmann::json::exception& e) {
+          throw InputError(saved + ".json: unreadable (" + std::string(e.what()) + ")");
+        }
         st.from_saved_specimen = true;
         dir.log("loaded specimen " + saved);
       } else {
@@ -273,7 +306,7 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
                             normal_steps, st.preparation_wall_s - compacted_s, box.world.step_count(),
                             st.preparation_wall_s));
         st.leaked_preparation = static_cast<std::int64_t>(box.leaked);
-        box.world.save_state(dir.file("specimen.state"));
+        box.world.save_state(dir.file("specimen.state"), p.state_note);
         dir.write_json(
             "specimen.state.json",
             {{"solid_volume", box.solid_volume}, {"leaked", st.leaked_preparation}, {"compaction", st.compaction}});
@@ -372,7 +405,7 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
         driver["solid_volume"] = box.solid_volume;
         driver["outputs"] = outputs.to_json();
         driver["shear_wall_s"] = shear_wall_before + seconds_since(start);
-        write_checkpoint(dir, world, driver, series->bytes());
+        write_checkpoint(dir, world, driver, series->bytes(), p.state_note);
         last_checkpoint = now;
         if (interrupt_signal() != 0)
           throw Interrupted(
@@ -450,7 +483,7 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
                     r.peak_friction * kRadToDeg, 1e3 * r.displacement_at_peak, r.residual_friction * kRadToDeg,
                     1e3 * r.residual_from, 100.0 * r.final_volumetric_strain, st.leaked_shear, dir.path()));
   } catch (const NumericalError& e) {
-    if (box.world.particles.size() > 0) box.world.save_state(dir.file("failure.state"));
+    if (box.world.particles.size() > 0) box.world.save_state(dir.file("failure.state"), p.state_note);
     dir.log(std::string("numerical failure: ") + e.what());
     throw;
   } catch (const Interrupted& e) {
@@ -469,18 +502,25 @@ ShearBox wall_shear_box(Config& config) {
 }
 
 std::string run_wall_shear(Config& config, bool check_only, const WallShearOptions& options) {
-  const WallShearParams p = read_params(config);
+  WallShearParams p = read_params(config);
+  p.state_note = state_note(config.effective());
+  p.outputs.state_note = p.state_note;
   if (check_only) return p.run.output;
   RunDirectory dir(p.run.output);
-  dir.start_fresh(config.effective());
+  dir.lock("run");
+  dir.start_fresh(config.effective(), options.overwrite);
   WallShearOptions fresh = options;
   fresh.reuse_specimen = false;
   return execute(p, dir, fresh, false);
 }
 
 std::string resume_wall_shear(Config& config, const std::string& run_dir, const WallShearOptions& options) {
-  const WallShearParams p = read_params(config);
+  WallShearParams p = read_params(config);
+  p.state_note = state_note(config.effective());
+  p.outputs.state_note = p.state_note;
+  check_effective_file(run_dir, read_text_file(run_dir + "/config.effective.toml"), config.effective());
   RunDirectory dir(run_dir);
+  dir.lock("resume");
   WallShearOptions again = options;
   again.reuse_specimen = true;  // without a checkpoint, shear again from the saved specimen
   return execute(p, dir, again, true);

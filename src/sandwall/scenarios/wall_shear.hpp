@@ -21,6 +21,7 @@ struct WallShearOptions {
   bool progress = true;
   bool plots = true;            // run tools/plot/wall_shear.py at the end
   bool reuse_specimen = false;  // (resume) start from the run directory's specimen.state
+  bool overwrite = false;       // replace a run already in the run directory
 };
 
 // Reads every key from `config` (rejecting unknown ones), then runs unless `check_only`.

@@ -56,6 +56,7 @@ WallLoads bottom_loads(const World& world, double x0, double x1) {
 
 std::vector<std::string> analyze_wall_shear(const std::string& run_dir, const std::vector<std::string>& wanted) {
   RunDirectory dir(run_dir);
+  dir.lock("analyze");
   const std::string index_path = dir.file("snapshots/index.json");
   if (!std::filesystem::exists(index_path))
     throw InputError(run_dir + ": no snapshots (snapshots/index.json); run the test with output.snapshot_end = true");

@@ -1,5 +1,7 @@
 #include "sandwall/walls/saw_tooth.hpp"
 
+#include <fmt/core.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -101,9 +103,10 @@ TriMesh make_saw_tooth_mesh(const SawToothProfile& p, const std::string& source)
   if (p.height > 0.0 && !(p.inclination > 0.0 && p.inclination < std::numbers::pi / 2))
     throw InputError(source + ": groove inclination must lie in (0°, 90°)");
   if (base > p.spacing * (1.0 + 1e-9))  // 1e-9: round-off of tan at the exact fit
-    throw InputError(source + ": a tooth of height " + std::to_string(p.height) + " m at " +
-                     std::to_string(p.inclination * 180.0 / std::numbers::pi) + "° has a base of " +
-                     std::to_string(base) + " m, wider than the groove spacing " + std::to_string(p.spacing) + " m");
+    throw InputError(
+        fmt::format("{}: a tooth of height {:.4g} m at {:.4g}° has a base of {:.4g} m, wider than the "
+                    "groove spacing {:.4g} m",
+                    source, p.height, p.inclination * 180.0 / std::numbers::pi, base, p.spacing));
   const double tooth = std::min(base, p.spacing);
   const double flat = p.spacing - tooth;
 

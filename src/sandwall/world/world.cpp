@@ -30,8 +30,8 @@ std::uint16_t World::add_material(const Material& m) {
 
 std::size_t World::add_sphere(const Vec3& centre, double radius, std::uint16_t material) {
   if (!(radius > 0.0) || !std::isfinite(radius))
-    throw InputError("sphere " + std::to_string(particles.size()) + ": radius must be a positive finite number, got " +
-                     std::to_string(radius));
+    throw InputError(
+        fmt::format("sphere {}: radius must be a positive finite number, got {:.4g}", particles.size(), radius));
   if (!is_finite(centre)) throw InputError("sphere " + std::to_string(particles.size()) + ": centre is not finite");
   if (material >= materials.size())
     throw InputError("sphere " + std::to_string(particles.size()) + ": material index " + std::to_string(material) +
@@ -378,16 +378,17 @@ void World::advance_spheres() {
 
 void World::throw_integration_failure(const IntegrationResult& r) const {
   if (r.first_invalid != static_cast<std::size_t>(-1))
-    throw NumericalError("step " + std::to_string(steps_) + ": sphere " + std::to_string(r.first_invalid) +
-                         " has a position or velocity that is not finite; the time step (" + std::to_string(dt_) +
-                         " s) is probably too large for the contact stiffness");
+    throw NumericalError(
+        fmt::format("step {}: sphere {} has a position or velocity that is not finite; the time "
+                    "step ({:.3g} s) is probably too large for the contact stiffness",
+                    steps_, r.first_invalid, dt_));
   const std::size_t i = r.first_too_fast;
-  throw NumericalError("step " + std::to_string(steps_) + ": sphere " + std::to_string(i) + " (id " +
-                       std::to_string(particles.id[i]) + ") moved " +
-                       std::to_string(norm(particles.velocity[i]) * dt_ / particles.radius[i]) +
-                       " of its radius in one step (speed " + std::to_string(norm(particles.velocity[i])) +
-                       " m/s): the simulation is unstable; the time step (" + std::to_string(dt_) +
-                       " s, critical estimate " + std::to_string(critical_dt_) + " s) is probably too large");
+  const double speed = norm(particles.velocity[i]);
+  throw NumericalError(
+      fmt::format("step {}: sphere {} (id {}) moved {:.3g} of its radius in one step (speed {:.3g} "
+                  "m/s): the simulation is unstable; the time step ({:.3g} s, critical estimate "
+                  "{:.3g} s) is probably too large",
+                  steps_, i, particles.id[i], speed * dt_ / particles.radius[i], speed, dt_, critical_dt_));
 }
 
 void World::run(std::uint64_t steps) {

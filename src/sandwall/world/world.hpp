@@ -100,9 +100,12 @@ class World {
   // The complete dynamic state — spheres, wall motion and resultants, both contact
   // tables with their history, materials, clock and neighbour bookkeeping — so that a
   // World built with the same walls and loaded from the file continues bit for bit as
-  // the saved one would have. Written to a temporary file and renamed into place.
-  void save_state(const std::string& path) const;
-  void load_state(const std::string& path);
+  // the saved one would have. Written to a temporary file and renamed into place,
+  // with a checksum (a damaged file is an InputError). `note` is stored with it and
+  // returned by load_state: the scenario's record of the setup that wrote the state,
+  // to check a loading configuration against (empty in files of format version 1).
+  void save_state(const std::string& path, const std::string& note = {}) const;
+  std::string load_state(const std::string& path);
 
   bool prepared() const { return prepared_; }
   double time() const { return time_; }  // s

@@ -1,9 +1,18 @@
 // World::save_state / load_state: a versioned little-endian binary image of the
 // dynamic state (see world.hpp). Geometry (wall shapes) is not stored: the loading
 // World is built from the same configuration and must have the same walls.
+//
+// Version 2 adds, after the version, a text note (the scenario's record of the setup
+// that wrote the state, docs/configuration.md "Loading a saved state"), and at the
+// end a 64-bit FNV-1a checksum of every byte after the magic: a damaged file is
+// refused instead of resumed. Only padding-free types are written as raw bytes, so
+// identical states give identical files. Version 1 files (no note, no checksum) are
+// still read.
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <limits>
 #include <type_traits>
 
 #include "sandwall/core/error.hpp"
@@ -17,21 +26,47 @@ namespace sandwall {
 namespace {
 
 constexpr char kMagic[16] = "SANDWALL-STATE";
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;
+constexpr std::uint32_t kOldestVersion = 1;
+constexpr std::uint64_t kNoteLimit = 1u << 20;  // bytes of the setup note
+
+// Types written as their bytes: numbers and enums, and the structs of doubles only
+// (no padding, whose bytes would be whatever memory held).
+template <class T>
+constexpr bool kPlainBytes = std::is_arithmetic_v<T> || std::is_enum_v<T> || std::is_same_v<T, Vec3> ||
+                             std::is_same_v<T, Quaternion> || std::is_same_v<T, ContactHistory>;
+static_assert(sizeof(Vec3) == 3 * sizeof(double));
+static_assert(sizeof(Quaternion) == 4 * sizeof(double));
+static_assert(sizeof(ContactHistory) == 10 * sizeof(double));
+
+// FNV-1a over a byte stream (the state file's checksum).
+class Checksum {
+ public:
+  void add(const char* bytes, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) {
+      hash_ ^= static_cast<unsigned char>(bytes[i]);
+      hash_ *= 1099511628211ull;
+    }
+  }
+  std::uint64_t value() const { return hash_; }
+
+ private:
+  std::uint64_t hash_ = 14695981039346656037ull;
+};
 
 class Writer {
  public:
   explicit Writer(std::ofstream& out) : out_(out) {}
   template <class T>
   void value(const T& v) {
-    static_assert(std::is_trivially_copyable_v<T>);
-    out_.write(reinterpret_cast<const char*>(&v), sizeof(T));
+    static_assert(kPlainBytes<T>, "write the fields of a struct one by one (padding)");
+    bytes(reinterpret_cast<const char*>(&v), sizeof(T));
   }
   template <class T>
   void array(const std::vector<T>& v) {
+    static_assert(kPlainBytes<T>, "write the fields of a struct one by one (padding)");
     value<std::uint64_t>(v.size());
-    if (!v.empty())
-      out_.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(T)));
+    if (!v.empty()) bytes(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
   }
   // Columns are written as rows: the file layout does not depend on the memory one.
   void array(const HistoryColumns& c) { array(c.rows()); }
@@ -43,29 +78,46 @@ class Writer {
   }
   void text(const std::string& s) {
     value<std::uint64_t>(s.size());
-    out_.write(s.data(), static_cast<std::streamsize>(s.size()));
+    bytes(s.data(), s.size());
+  }
+  void padding(std::size_t n) {
+    static constexpr char kZeros[8] = {};
+    bytes(kZeros, n);
+  }
+  void checksum() {
+    const std::uint64_t sum = checksum_.value();
+    out_.write(reinterpret_cast<const char*>(&sum), sizeof sum);
   }
 
  private:
+  void bytes(const char* data, std::size_t n) {
+    out_.write(data, static_cast<std::streamsize>(n));
+    checksum_.add(data, n);
+  }
   std::ofstream& out_;
+  Checksum checksum_;
 };
 
 class Reader {
  public:
-  Reader(std::ifstream& in, const std::string& path) : in_(in), path_(path) {}
+  Reader(std::ifstream& in, const std::string& path, std::uint64_t file_size)
+      : in_(in), path_(path), file_size_(file_size) {}
   template <class T>
   void value(T& v) {
-    in_.read(reinterpret_cast<char*>(&v), sizeof(T));
-    check();
+    static_assert(kPlainBytes<T>);
+    bytes(reinterpret_cast<char*>(&v), sizeof(T));
   }
   template <class T>
   void array(std::vector<T>& v) {
+    static_assert(kPlainBytes<T>);
     std::uint64_t n = 0;
     value(n);
-    if (n > (1ull << 40) / sizeof(T)) throw InputError(path_ + ": corrupt state file (absurd array size)");
+    // Bounded by what the file still holds before anything is allocated.
+    if (n > remaining() / sizeof(T))
+      throw InputError(path_ + ": corrupt state file (an array of " + std::to_string(n) + " entries in a file of " +
+                       std::to_string(file_size_) + " bytes)");
     v.resize(n);
-    if (n) in_.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
-    check();
+    if (n) bytes(reinterpret_cast<char*>(v.data()), n * sizeof(T));
   }
   void array(HistoryColumns& c) { columns<ContactHistory>(c); }
   // The image shifts are set from the domain after loading (PairTable::set_domain).
@@ -75,13 +127,26 @@ class Reader {
     t.image.resize(shifts.size());
     for (std::size_t p = 0; p < shifts.size(); ++p) t.image[p] = image_of_shift(shifts[p]);
   }
-  void text(std::string& s) {
+  void text(std::string& s, std::uint64_t limit = 4096) {
     std::uint64_t n = 0;
     value(n);
-    if (n > 4096) throw InputError(path_ + ": corrupt state file (absurd name length)");
+    if (n > limit || n > remaining()) throw InputError(path_ + ": corrupt state file (absurd text length)");
     s.resize(n);
-    in_.read(s.data(), static_cast<std::streamsize>(n));
-    check();
+    bytes(s.data(), n);
+  }
+  void padding(std::size_t n) {
+    char skipped[8];
+    bytes(skipped, n);
+  }
+  // The stored checksum against that of everything read, and nothing after it.
+  void verify_checksum() {
+    std::uint64_t stored = 0;
+    in_.read(reinterpret_cast<char*>(&stored), sizeof stored);
+    if (!in_) throw InputError(path_ + ": state file is truncated (no checksum)");
+    if (stored != checksum_.value())
+      throw InputError(path_ + ": state file is damaged (checksum mismatch); use an earlier copy or prepare again");
+    if (in_.peek() != std::char_traits<char>::eof())
+      throw InputError(path_ + ": state file has bytes after its checksum");
   }
 
  private:
@@ -91,11 +156,19 @@ class Reader {
     array(rows);
     c.set_rows(rows);
   }
-  void check() {
+  std::uint64_t remaining() {
+    const auto at = in_.tellg();
+    return at < 0 ? 0 : file_size_ - static_cast<std::uint64_t>(at);
+  }
+  void bytes(char* data, std::size_t n) {
+    in_.read(data, static_cast<std::streamsize>(n));
     if (!in_) throw InputError(path_ + ": state file is truncated or unreadable");
+    checksum_.add(data, n);
   }
   std::ifstream& in_;
   const std::string& path_;
+  std::uint64_t file_size_;
+  Checksum checksum_;
 };
 
 template <class IO, class P>
@@ -151,7 +224,15 @@ void wall_contact_arrays(IO& io, T& t) {
 // A wall's motion and resultants (its shape comes from the configuration).
 template <class IO, class W>
 void wall_fields(IO& io, W& wall) {
-  io.value(wall.surface);
+  // The surface in the layout of version 1 (which wrote the struct's bytes), its
+  // padding now zeros: friction f64, rolling u8, 7 zero bytes, k f64, infinite u8,
+  // 7 zero bytes.
+  io.value(wall.surface.friction_angle);
+  io.value(wall.surface.rolling);
+  io.padding(7);
+  io.value(wall.surface.radius_ratio);
+  io.value(wall.surface.infinite_radius);
+  io.padding(7);
   io.value(wall.translation);
   io.value(wall.velocity);
   io.value(wall.force);
@@ -184,7 +265,12 @@ void World::state_fields(IO& io) {
   particle_arrays(io, particles);
   pair_arrays(io, pairs);
   wall_contact_arrays(io, wall_contacts);
-  io.value(domain);
+  // The domain in the layout of version 1: lower, upper, three periodic flags (u8),
+  // 5 zero bytes.
+  io.value(domain.lower);
+  io.value(domain.upper);
+  for (bool& periodic : domain.periodic) io.value(periodic);
+  io.padding(5);
   io.value(time_);
   io.value(steps_);
   io.value(dt_);
@@ -197,7 +283,7 @@ void World::state_fields(IO& io) {
   io.array(wall_translation_at_rebuild_);
 }
 
-void World::save_state(const std::string& path) const {
+void World::save_state(const std::string& path, const std::string& note) const {
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
@@ -205,11 +291,13 @@ void World::save_state(const std::string& path) const {
     Writer w(out);
     out.write(kMagic, sizeof kMagic);
     w.value(kVersion);
+    w.text(note);
     w.value<std::uint64_t>(materials.size());
     for (Material m : materials) material_fields(w, m);
     w.value<std::uint64_t>(walls.size());
     for (const Wall& wall : walls) wall_fields(w, const_cast<Wall&>(wall));  // the writer only reads
     const_cast<World*>(this)->state_fields(w);                               // the writer only reads
+    w.checksum();
     out.flush();
     if (!out) {
       std::remove(tmp.c_str());
@@ -220,20 +308,26 @@ void World::save_state(const std::string& path) const {
     throw InputError(path + ": cannot rename the written state file into place");
 }
 
-void World::load_state(const std::string& path) {
+std::string World::load_state(const std::string& path) {
+  std::error_code ec;
+  const std::uint64_t size = std::filesystem::file_size(path, ec);
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the state file for reading");
-  Reader r(in, path);
+  if (!in || ec) throw InputError(path + ": cannot open the state file for reading");
+  Reader r(in, path, size);
   char magic[16] = {};
   in.read(magic, sizeof magic);
   if (!in || std::memcmp(magic, kMagic, sizeof kMagic) != 0) throw InputError(path + ": not a sandwall state file");
   std::uint32_t version = 0;
   r.value(version);
-  if (version != kVersion)
+  if (version < kOldestVersion || version > kVersion)
     throw InputError(path + ": state file version " + std::to_string(version) + ", this build reads " +
-                     std::to_string(kVersion));
+                     std::to_string(kOldestVersion) + " to " + std::to_string(kVersion));
+  std::string note;
+  if (version >= 2) r.text(note, kNoteLimit);
   std::uint64_t count = 0;
   r.value(count);
+  if (count > std::numeric_limits<std::uint16_t>::max())  // material indices are 16-bit
+    throw InputError(path + ": corrupt state file (" + std::to_string(count) + " materials)");
   materials.assign(count, Material{});
   for (Material& m : materials) material_fields(r, m);
   r.value(count);
@@ -242,6 +336,7 @@ void World::load_state(const std::string& path) {
                      std::to_string(walls.size()) + "; load it into the configuration that wrote it");
   for (Wall& wall : walls) wall_fields(r, wall);
   state_fields(r);
+  if (version >= 2) r.verify_checksum();
   pairs.set_domain(domain);
   validate();
   build_laws();
@@ -250,6 +345,7 @@ void World::load_state(const std::string& path) {
   if (settings.threads > 0) omp_set_num_threads(settings.threads);
 #endif
   prepared_ = true;
+  return note;
 }
 
 }  // namespace sandwall
