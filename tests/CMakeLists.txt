@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One executable per layer (STYLE.md "Tests in three layers").
+# One executable per layer (unit; physics against closed forms; scenario; command line).
 foreach(layer unit physics scenario cli)
   file(GLOB layer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp)
   if(layer_sources)

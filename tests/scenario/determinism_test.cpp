@@ -1,4 +1,4 @@
-// Determinism (DESIGN.md): the same input gives the same bits for any thread count,
+// Determinism (docs/engine.md "Determinism and threads"): the same input gives the same bits for any thread count,
 // and whether contacts and spheres are computed in SIMD lanes or one by one.
 // A dense packing with walls, rolling resistance, damping, gravity and a mesh floor
 // is advanced with 1 and with 2 threads and the state hashes must agree.

@@ -2,14 +2,15 @@
 # The measurements of docs/performance.md "one team per step", in order, on a quiet
 # machine, from the repository root; PREVIOUS_BINARY is the build of the stop before.
 set -u
+PEERS=${PEERS:?the directory of the reference codes (YADE, LIGGGHTS, LAMMPS) and their run.sh}
 NEW=build/release/sandwall
 OLD=PREVIOUS_BINARY
-P=../shared/peers/packing_5000.txt
+P=bench/packing_5000.txt
 b() { "$@" 2>&1 | tail -1; }
 echo "== 5000 around peers $(date)"
 for r in 1 2 3; do for t in 1 2; do b $NEW bench --packing $P --threads $t; done; done
-bash ../shared/peers/run.sh $P 2000 1
-bash ../shared/peers/run.sh $P 2000 2
+bash "$PEERS/run.sh" $P 2000 1
+bash "$PEERS/run.sh" $P 2000 2
 for r in 4 5 6; do for t in 1 2; do b $NEW bench --packing $P --threads $t; done; done
 echo "== 5000 interleaved previous stop / this one $(date)"
 for r in 1 2 3 4 5; do for t in 1 2; do echo "old $(b $OLD bench --packing $P --threads $t)"; echo "new $(b $NEW bench --packing $P --threads $t)"; done; done
@@ -22,7 +23,7 @@ for t in 1 2; do rm -rf runs/this_stop/slice_t$t; $NEW run examples/quick/wall_s
 echo "== 1e5 peers $(date)"
 P5=runs/bench/packing_100000_seed1_v2.txt
 for r in 1 2 3; do b $NEW bench --packing $P5 --steps 200 --threads 1; done
-bash ../shared/peers/run.sh $P5 200 1
+bash "$PEERS/run.sh" $P5 200 1
 
 echo "== profile $(date)"
 for t in 1 2; do perf record -e cpu-clock -F 4000 -o runs/this_stop/perf_t$t.data $NEW bench --packing $P --threads $t --steps 6000 2>&1 | tail -1; perf report -i runs/this_stop/perf_t$t.data --no-children --sort pid,dso,sym --stdio 2>&1 | grep "%" | head -14; done

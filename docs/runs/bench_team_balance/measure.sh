@@ -3,17 +3,18 @@
 # machine, from the repository root. NEW is this stop's build, PREV the stop before's,
 # OUT a directory for the scaling CSV, the slices and the profiles.
 set -u
+PEERS=${PEERS:?the directory of the reference codes (YADE, LIGGGHTS, LAMMPS) and their run.sh}
 NEW=${NEW:-build/release/sandwall}
 PREV=${PREV:?the build of the stop before}
 OUT=${OUT:-runs/this_stop}
 RUNS=${RUNS:-runs}  # holds bench/ (the generated packings) and quick_rn_snap/ (the quick specimens)
-P=../shared/peers/packing_5000.txt
+P=bench/packing_5000.txt
 b() { "$@" 2>&1 | tail -1; }
 mkdir -p $OUT
 echo "== 5000 around peers $(date)"
 for r in 1 2 3; do for t in 1 2; do b $NEW bench --packing $P --threads $t; done; done
-bash ../shared/peers/run.sh $P 2000 1
-bash ../shared/peers/run.sh $P 2000 2
+bash "$PEERS/run.sh" $P 2000 1
+bash "$PEERS/run.sh" $P 2000 2
 for r in 4 5 6; do for t in 1 2; do b $NEW bench --packing $P --threads $t; done; done
 echo "== 5000 interleaved previous stop / this one $(date)"
 for r in 1 2 3 4 5; do for t in 1 2; do echo "old $(b $PREV bench --packing $P --threads $t)"; echo "new $(b $NEW bench --packing $P --threads $t)"; done; done

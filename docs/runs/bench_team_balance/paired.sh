@@ -1,14 +1,15 @@
 #!/bin/bash
 # Pairs each sandwall benchmark with a LIGGGHTS run of the same packing right after
-# it (the same commands as ../shared/peers/run.sh), for 1 and 2 threads/ranks, ROUNDS
+# it (the same commands as the reference codes' run.sh in $PEERS), for 1 and 2 threads/ranks, ROUNDS
 # times: this VM changes speed within minutes (docs/performance.md), so a ratio is
 # only as good as the peer measured beside it. From the repository root.
 set -u
+PEERS=${PEERS:?the directory of the reference codes (YADE, LIGGGHTS, LAMMPS) and their run.sh}
 NEW=${NEW:-build/release/sandwall}
 PREV=${PREV:?the build of the stop before}
 ROUNDS=${ROUNDS:-8}
-P=$(realpath ../shared/peers/packing_5000.txt)
-here=$(realpath ../shared/peers)
+P=$(realpath bench/packing_5000.txt)
+here=$(realpath "$PEERS")
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
 /usr/bin/python3 "$here/to_lammps_data.py" "$P" "$work/p.data" > /dev/null
 read -r lx ly lz < <(head -1 "$P" | awk '{print $3, $4, $5}')

@@ -1,5 +1,5 @@
 // Measures of the wall shear zone from a profile across the specimen height and from
-// the contact network (SCENARIOS.md §4, paper §6–8).
+// the contact network (docs/validation.md §4, paper §6–8).
 //   shear zone thickness t_s: the extent of the contiguous run of profile cells
 //     around the largest |ω| in which |ω| ≥ `fraction` (5 %) of that largest value,
 //     from the lower edge of its lowest cell to the upper edge of its highest;

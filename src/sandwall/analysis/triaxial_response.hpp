@@ -1,4 +1,4 @@
-// Derived quantities of a triaxial curve (SCENARIOS.md §2), all from the recorded
+// Derived quantities of a triaxial curve (docs/validation.md §2), all from the recorded
 // series, compression-positive strains:
 //   E, ν from least-squares slopes of q and εv against ε1 over the initial branch
 //     ε1 ∈ [0, elastic_strain]: E = dq/dε1, ν = (1 − dεv/dε1)/2;

@@ -1,4 +1,4 @@
-// Derived quantities of a wall shear curve (SCENARIOS.md §3), from the recorded
+// Derived quantities of a wall shear curve (docs/validation.md §3), from the recorded
 // series of shear displacement u_x, mobilized wall friction φw = atan(T/N) and
 // volumetric strain εv (dilation positive):
 //   φw,max and the u_x at which it occurs, from φw averaged over a window of u_x

@@ -1,7 +1,7 @@
 // Material: the grain parameters of seed paper Table 1, and the rules that turn two
 // materials (or a material and a wall surface) into the contact law of that pair.
 // Laws are composed here, once, when the World is built; an invalid combination is
-// an InputError before the first step (STYLE.md, "What YADE teaches").
+// an InputError before the first step.
 #pragma once
 
 #include <numbers>
@@ -15,7 +15,7 @@ constexpr double degrees(double deg) { return deg * std::numbers::pi / 180.0; }
 
 enum class NormalModel { linear, hertz_mindlin };
 
-// Which lever arm limits the rolling moment (PHYSICS.md): the paper's mean radius
+// Which lever arm limits the rolling moment (docs/model.md): the paper's mean radius
 // (R_A+R_B)/2 by default, or YADE's min(R_A, R_B).
 enum class RollingLimitRadius { mean, min };
 
@@ -35,7 +35,7 @@ struct Material {
   NormalModel normal_model = NormalModel::linear;
 };
 
-// How a rigid wall touches spheres (PHYSICS.md "Sphere–wall contact"): the wall
+// How a rigid wall touches spheres (docs/model.md "Sphere–wall contact"): the wall
 // stands in for a sphere of radius k·R; k = 2 is YADE's facet convention.
 struct WallSurface {
   double friction_angle = degrees(18.0);  // rad, μ_w (paper: μ_sw = μ)

@@ -3,7 +3,7 @@
 // i < j, sorted by (i, j); `shift` is the offset of x_j's periodic image (coded as
 // in domain.hpp: Domain::image_shift(image)). Two
 // implementations share the contract: the cell grid used by the engine, and an O(N²)
-// reference that the tests compare it against (STYLE.md, after Jolt's broad phase).
+// reference that the tests compare it against (after Jolt's broad phase).
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,5 @@
 // Leapfrog integration with Cundall's local non-viscous damping (seed paper eq. 7,
-// PHYSICS.md "Damping" and "Time integration"). Velocities live at half steps.
+// docs/model.md "Damping" and "Time integration"). Velocities live at half steps.
 #pragma once
 
 #include <vector>

@@ -1,4 +1,4 @@
-// The automatic time step (PHYSICS.md "Time integration"): the critical step of
+// The automatic time step (docs/model.md "Time integration"): the critical step of
 // every sphere as a mass on the springs of its contacts, √(m_i / Σ K_n) for
 // translation and √(I_i / Σ (K_s·l² + K_r)) for rotation, the smallest over all
 // spheres; before any contact exists, the P-wave estimate min R·√(ρ/E_c).

@@ -1,4 +1,4 @@
-// RunDirectory: everything a run produces, in one place (DESIGN.md): the effective
+// RunDirectory: everything a run produces, in one place (docs/configuration.md "The run directory"): the effective
 // configuration, the series, the summary, the log. Files are written to a temporary
 // name and renamed, so an interrupted run never leaves a half-written summary.
 #pragma once

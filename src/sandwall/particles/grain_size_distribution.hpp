@@ -1,4 +1,4 @@
-// Grain size distributions (SCENARIOS.md §1): the paper's "linear" one — diameter
+// Grain size distributions (docs/engine.md "Specimen preparation"): the paper's "linear" one — diameter
 // uniformly distributed by number between d_min and d_max — and a tabulated sieve
 // curve (diameter → mass fraction passing). Sampling is seeded and reproducible.
 #pragma once

@@ -1,5 +1,5 @@
 // The search for the compaction friction μ_c that gives a target void ratio
-// (SCENARIOS.md §1): the settled void ratio e0 rises with μ_c, so μ_c is searched in
+// (docs/engine.md "Specimen preparation"): the settled void ratio e0 rises with μ_c, so μ_c is searched in
 // [0°, 89°] by regula falsi with the Illinois correction on e0(μ_c) − target. Each
 // trial compacts a fresh specimen; the container (cube, shear box) is the caller's.
 #pragma once

@@ -1,6 +1,6 @@
 // CubeSpecimen: grains in a box of six rigid, frictionless plane walls — the
 // triaxial cell of the paper (§3) — and its preparation to a target void ratio
-// (SCENARIOS.md §1): placement without overlap (random at a reduced size, grown in
+// (docs/engine.md "Specimen preparation"): placement without overlap (random at a reduced size, grown in
 // place; or a grid), servo compaction of all six
 // walls to a stress with the compaction friction μ_c, settling, and a search over μ_c
 // until the settled void ratio e0 is within tolerance of the target.

@@ -1,5 +1,5 @@
 // ShearBox: the parallelly guided direct shear box of the wall friction test (paper
-// §4, Fig. 3; SCENARIOS.md §3). Frame: x the shear direction, y up, z periodic.
+// §4, Fig. 3; docs/validation.md §3). Frame: x the shear direction, y up, z periodic.
 //   bottom  the fixed saw-tooth wall (mesh), valley floor at y = 0, peaks at y = h_g,
 //           long enough for the box to travel the whole shear displacement;
 //   left, right  rigid walls at x = 0 and x = l (meshes), stopping a gap above the
@@ -69,7 +69,7 @@ class ShearBox {
   double left_edge() const;                                         // m, x of the left wall
   double area() const { return geometry.length * geometry.width; }  // m², top wall
   // m³, bounded by the actual wall surfaces: side walls, top wall and the saw-tooth
-  // profile between the side walls (SCENARIOS.md §1).
+  // profile between the side walls (docs/engine.md "Specimen preparation").
   double enclosed_volume() const;
   double void_ratio() const { return enclosed_volume() / solid_volume - 1.0; }
   // Specimen height above the valley floor (h for εv).

@@ -84,7 +84,7 @@ TriaxialParams read_params(Config& c) {
   if (has_rate) {
     p.strain_rate = c.real("triaxial.axial_strain_rate", 0.1, Bounds::positive(), "1/s");
   } else {
-    // I = ε̇·d50·√(ρ/p) at p = σc (PHYSICS.md "Quasi-static control").
+    // I = ε̇·d50·√(ρ/p) at p = σc (docs/model.md "Quasi-static control").
     const double inertial = c.real("triaxial.inertial_number", 1e-4, Bounds::positive(), "-");
     p.strain_rate = inertial / (d50 * std::sqrt(p.material.material.density / p.confining_stress));
   }

@@ -1,4 +1,4 @@
-// The triaxial compression test (paper §3, Fig. 2; SCENARIOS.md §2), the calibration
+// The triaxial compression test (paper §3, Fig. 2; docs/validation.md §2), the calibration
 // of the grain parameters. Stages, each a method of the driver:
 //   prepare    grid placement and servo compaction to σc with μ_c (searched for a
 //              target e0), or a saved specimen loaded;

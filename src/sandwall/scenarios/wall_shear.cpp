@@ -147,7 +147,7 @@ WallShearParams read_params(Config& c) {
     p.velocity = c.real("shear.velocity", 0.01, Bounds::positive(), "m/s");
   } else {
     // I = γ̇·d50·√(ρ/σn) with γ̇ = v/h, the box velocity over the specimen height
-    // (PHYSICS.md "Quasi-static control"; h from box.height_d50).
+    // (docs/model.md "Quasi-static control"; h from box.height_d50).
     const double inertial = c.real("shear.inertial_number", 1e-4, Bounds::positive(), "-, γ̇ = v/h");
     p.velocity = inertial * g.height / (d50 * std::sqrt(p.material.material.density / p.normal_stress));
   }

@@ -1,4 +1,4 @@
-// The direct wall shear test (paper §4–5, Figs. 3–9, 26–27; SCENARIOS.md §3): sand
+// The direct wall shear test (paper §4–5, Figs. 3–9, 26–27; docs/validation.md §3): sand
 // sheared along a saw-tooth rough wall in a parallelly guided shear box under
 // constant normal stress. Stages, each a part of the driver:
 //   prepare  grid placement in the box, the top wall servo-compacts to σn with μ_c

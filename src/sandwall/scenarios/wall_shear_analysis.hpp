@@ -1,5 +1,5 @@
 // `sandwall analyze RUN_DIR`: the micro-scale analysis of a wall shear run (paper
-// §6–9, SCENARIOS.md §4) from its snapshots, so it can be rerun without rerunning the
+// §6–9, docs/validation.md §4) from its snapshots, so it can be rerun without rerunning the
 // simulation. For each snapshot (all of snapshots/index.json, or the labels given):
 //   analysis/profile_<label>.csv  cells 5d50 (x) × 1d50 (y) × 5d50 (z, or the width
 //       when narrower) at mid-length, moved by d50 up the height: h/d50, u_x, ω_z,

@@ -36,7 +36,7 @@ struct PairForces {
   V force_on_second, torque_on_first, torque_on_second;
 };
 
-// A touching sphere–sphere contact (PHYSICS.md "Sphere–sphere contact"): kinematics,
+// A touching sphere–sphere contact (docs/model.md "Sphere–sphere contact"): kinematics,
 // law, and the torques on both spheres. `d` = x_B(image) − x_A, |d|² = dist2. Generic
 // over one contact (double, Vec3) or kLanes contacts (LaneReal, Vec3Lanes).
 template <class Law, class R, class V>
@@ -77,7 +77,7 @@ inline void pair_contact(const Law& law, std::size_t p, PairTable& t, const Part
   const double dist2 = norm2(d);
   const double reach = ra + rb;
   if (dist2 >= reach * reach) {
-    // Separated: no force, and the history is deleted (PHYSICS.md).
+    // Separated: no force, and the history is deleted (docs/model.md).
     if (t.touching[p]) {
       t.touching[p] = 0;
       t.history.set(p, ContactHistory{});
@@ -145,7 +145,7 @@ inline void pair_contacts_lanes(const Law& law, std::size_t p, PairTable& t, con
   store_rows(select(touching, f.torque_on_second, zero), t.torque_on_second.data() + p);
 }
 
-// The wall stands in as a sphere of radius k·R (PHYSICS.md "Sphere–wall contact").
+// The wall stands in as a sphere of radius k·R (docs/model.md "Sphere–wall contact").
 struct WallRadii {
   double effective_radius, radius_product, rolling_lever;
 };

@@ -1,5 +1,5 @@
 // World: spheres, walls and their contacts, advanced by a fixed sequence of stages
-// (DESIGN.md "The data flow"):
+// (docs/engine.md "One step"):
 //   1. neighbours   rebuild the pair and wall tables when something moved more than
 //                   half the skin (history carried over);
 //   2. contacts     one pass over the pair table and one over the wall table write
@@ -115,7 +115,7 @@ class World {
   std::uint64_t rebuild_count() const { return rebuilds_; }
   double skin() const { return skin_; }  // m, in use
 
-  // Re-estimates the critical time step from the current contacts (PHYSICS.md
+  // Re-estimates the critical time step from the current contacts (docs/model.md
   // "Time integration") and returns it.
   double estimate_critical_time_step();
 

@@ -1,5 +1,5 @@
 // ContactLaw: one normal, tangential, rolling and twisting slot composed into the
-// law of one material pair (STYLE.md, after LAMMPS GRANULAR's sub-models). The
+// law of one material pair (after LAMMPS GRANULAR's sub-models). The
 // composition is a type, so the force loop is compiled once per composition with no
 // dispatch inside it; AnyContactLaw lists the compositions a configuration may pick.
 #pragma once
