@@ -7,27 +7,16 @@
 #include <cstdio>
 #include <string>
 
+#include "cli/sandwall_process.hpp"
 #include "test_support.hpp"
 
+using sandwall::testing::Outcome;
 using sandwall::testing::temp_path;
 using sandwall::testing::write_text;
 
 namespace {
 
-struct Outcome {
-  int status;
-  std::string output;
-};
-
-Outcome run(const std::string& args) {
-  const std::string cmd = std::string(SANDWALL_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 512> buf{};
-  while (pipe && fgets(buf.data(), buf.size(), pipe)) out += buf.data();
-  const int raw = pipe ? pclose(pipe) : -1;
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, out};
-}
+Outcome run(const std::string& args) { return sandwall::testing::run_sandwall(args); }
 
 }  // namespace
 

@@ -14,10 +14,12 @@
 #include <thread>
 #include <vector>
 
+#include "cli/sandwall_process.hpp"
 #include "test_support.hpp"
 
 using sandwall::testing::read_all;
 using sandwall::testing::temp_path;
+using sandwall::testing::wait_exit;
 
 namespace {
 
@@ -46,24 +48,10 @@ std::vector<std::string> wall_shear_from(const std::string& specimen) {
 
 // Starts `sandwall run` in the background (default: the quick triaxial test).
 pid_t start_run(const std::string& dir, const std::vector<std::string>& run = kQuickTriaxial) {
-  std::vector<std::string> args{SANDWALL_BINARY, "run"};
+  std::vector<std::string> args{"run"};
   args.insert(args.end(), run.begin(), run.end());
   args.insert(args.end(), {"--output", dir, "--quiet", "--threads", "2", "--set", "checkpoint.every_steps=2000"});
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const pid_t pid = fork();
-  if (pid == 0) {
-    execv(SANDWALL_BINARY, argv.data());
-    _exit(127);
-  }
-  return pid;
-}
-
-int wait_exit(pid_t pid) {
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+  return sandwall::testing::start_sandwall(args);
 }
 
 int run_to_end(const std::string& args) {

@@ -16,28 +16,18 @@
 #include <thread>
 #include <vector>
 
+#include "cli/sandwall_process.hpp"
 #include "test_support.hpp"
 
+using sandwall::testing::Outcome;
 using sandwall::testing::read_all;
 using sandwall::testing::temp_path;
+using sandwall::testing::wait_exit;
 using sandwall::testing::write_text;
 
 namespace {
 
-struct Outcome {
-  int status;
-  std::string output;
-};
-
-Outcome run(const std::string& args) {
-  const std::string cmd = std::string(SANDWALL_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 512> buf{};
-  while (pipe && fgets(buf.data(), buf.size(), pipe)) out += buf.data();
-  const int raw = pipe ? pclose(pipe) : -1;
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, out};
-}
+Outcome run(const std::string& args) { return sandwall::testing::run_sandwall(args); }
 
 // A 200-grain triaxial to 0.2 % axial strain: a few seconds.
 const std::string kTriaxial = std::string(SANDWALL_SOURCE_DIR) +
@@ -63,25 +53,7 @@ const std::string& prepared() {
   return dir;
 }
 
-pid_t start(const std::vector<std::string>& args) {
-  std::vector<std::string> all{SANDWALL_BINARY};
-  all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : all) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const pid_t pid = fork();
-  if (pid == 0) {
-    execv(SANDWALL_BINARY, argv.data());
-    _exit(127);
-  }
-  return pid;
-}
-
-int wait_exit(pid_t pid) {
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
-}
+pid_t start(const std::vector<std::string>& args) { return sandwall::testing::start_sandwall(args); }
 
 bool wait_for(const std::string& path, int seconds = 120) {
   for (int i = 0; i < 10 * seconds; ++i) {

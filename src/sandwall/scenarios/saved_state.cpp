@@ -138,4 +138,14 @@ void apply_configured_materials(World& loaded, const World& fresh) {
   loaded.update_materials();
 }
 
+void load_specimen(World& world, const World& fresh, const std::string& path, bool loaded_by_key,
+                   const KeySelection& specimen_keys, const std::string& run_dir, const std::string& state_note) {
+  const std::string note = world.load_state(path);
+  if (loaded_by_key)
+    check_loaded_specimen(path, note, state_note, specimen_keys);
+  else
+    check_resumed_state(run_dir, "the prepared specimen", note, state_note);
+  apply_configured_materials(world, fresh);
+}
+
 }  // namespace sandwall

@@ -65,4 +65,12 @@ void check_effective_file(const std::string& run_dir, const std::string& file_te
 // changed density.
 void apply_configured_materials(World& loaded, const World& fresh);
 
+// A specimen to start the test from: `world` (built by the configuration, `fresh` a
+// second such World) loads `path`, which is checked as the configuration's
+// specimen.load (`loaded_by_key`: the `specimen_keys` must match) or else as the run
+// directory's own prepared specimen being resumed (everything must match), and then
+// takes the configuration's materials.
+void load_specimen(World& world, const World& fresh, const std::string& path, bool loaded_by_key,
+                   const KeySelection& specimen_keys, const std::string& run_dir, const std::string& state_note);
+
 }  // namespace sandwall

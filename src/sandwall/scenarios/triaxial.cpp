@@ -174,14 +174,11 @@ std::string execute(const TriaxialParams& p, const RunDirectory& dir, const Tria
                                     ? dir.file("specimen.state")
                                     : std::string();
       if (!saved.empty()) {
-        specimen = make();  // same walls as the run that saved it
-        const std::string note = specimen.world.load_state(saved);
-        if (saved == p.specimen_file)
-          check_loaded_specimen(saved, note, p.state_note, kSpecimenKeys);
-        else
-          check_resumed_state(dir.path(), "the prepared specimen", note, p.state_note);
-        // The material is this run's configuration's (saved_state.hpp).
-        apply_configured_materials(specimen.world, make().world);
+        // Built with the same walls as the run that saved it; the material is this
+        // run's configuration's (saved_state.hpp).
+        specimen = make();
+        load_specimen(specimen.world, make().world, saved, saved == p.specimen_file, kSpecimenKeys, dir.path(),
+                      p.state_note);
         st.from_saved_specimen = true;
         dir.log("loaded specimen " + saved);
       } else {

@@ -252,16 +252,13 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
                                     ? dir.file("specimen.state")
                                     : std::string();
       if (!saved.empty()) {
-        box = make();  // same walls as the run that saved it
-        const std::string note = box.world.load_state(saved);
-        if (saved == p.specimen_file)
-          check_loaded_specimen(saved, note, p.state_note, kSpecimenKeys);
-        else
-          check_resumed_state(dir.path(), "the prepared specimen", note, p.state_note);
-        // The state holds the material and the walls' surfaces as they were; this
-        // run's configuration decides them (e.g. a specimen reused with another
-        // friction). The solid volume is the specimen's own (its JSON).
-        apply_configured_materials(box.world, make().world);
+        // Built with the same walls as the run that saved it. The state holds the
+        // material and the walls' surfaces as they were; this run's configuration
+        // decides them (e.g. a specimen reused with another friction). The solid
+        // volume is the specimen's own (its JSON).
+        box = make();
+        load_specimen(box.world, make().world, saved, saved == p.specimen_file, kSpecimenKeys, dir.path(),
+                      p.state_note);
         std::ifstream in(saved + ".json");
         if (!in) throw InputError(saved + ".json: missing (the specimen's solid volume, leak count and compaction)");
         try {

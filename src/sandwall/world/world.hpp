@@ -163,6 +163,9 @@ class World {
   TeamBalance balance_;             // the team's split of a step (advance_spheres)
 
   void validate() const;
+  // A state read from a file is consistent before anything indexes with it
+  // (world_state.cpp); an InputError naming `path` if not.
+  void check_loaded_state(const std::string& path) const;
   void build_laws();
   void build_wall_grids();
   // Visits every array and scalar of the dynamic state (save_state / load_state).

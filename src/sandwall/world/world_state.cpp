@@ -8,12 +8,14 @@
 // refused instead of resumed. Only padding-free types are written as raw bytes, so
 // identical states give identical files. Version 1 files (no note, no checksum) are
 // still read.
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <type_traits>
+#include <variant>
 
 #include "sandwall/core/error.hpp"
 #include "sandwall/world/world.hpp"
@@ -308,6 +310,90 @@ void World::save_state(const std::string& path, const std::string& note) const {
     throw InputError(path + ": cannot rename the written state file into place");
 }
 
+namespace {
+
+// A compressed-row index: `start` has rows + 1 entries, rises from 0 to `total`.
+bool is_row_index(const std::vector<std::uint32_t>& start, std::size_t rows, std::size_t total) {
+  if (start.size() != rows + 1 || start.front() != 0 || start.back() != total) return false;
+  for (std::size_t k = 0; k < rows; ++k)
+    if (start[k] > start[k + 1]) return false;
+  return true;
+}
+
+}  // namespace
+
+// Every array of a table as long as the table, every index in range and every
+// derived index the one its rows imply: a file that passed its checksum but was
+// written wrong (or made up) must not be indexed out of bounds by the first step.
+void World::check_loaded_state(const std::string& path) const {
+  const auto fail = [&](const std::string& what) { throw InputError(path + ": corrupt state file (" + what + ")"); };
+  const ParticleStore& p = particles;
+  const std::size_t n = p.size();
+  for (std::size_t size :
+       {p.velocity.size(), p.angular_velocity.size(), p.force.size(), p.torque.size(), p.radius.size(), p.mass.size(),
+        p.inverse_mass.size(), p.inverse_inertia.size(), p.material.size(), p.id.size(), p.rotation.size(),
+        p.displacement.size(), p.orientation.size()})
+    if (size != n) fail("sphere arrays of different lengths");
+  // The places at the last rebuild are read unless the next step rebuilds anyway.
+  if (!rebuild_needed_ && (position_at_rebuild_.size() != n || wall_translation_at_rebuild_.size() != walls.size()))
+    fail("neighbour bookkeeping of another length");
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(p.radius[i] > 0.0 && std::isfinite(p.radius[i]) && p.mass[i] > 0.0 && std::isfinite(p.mass[i]) &&
+          std::isfinite(p.inverse_mass[i]) && std::isfinite(p.inverse_inertia[i])))
+      fail("sphere " + std::to_string(i) + " has no positive finite radius or mass");
+    if (!is_finite(p.position[i]) || !is_finite(p.velocity[i]) || !is_finite(p.angular_velocity[i]))
+      fail("sphere " + std::to_string(i) + " is not finite");
+    if (p.material[i] >= materials.size()) fail("sphere " + std::to_string(i) + " has no material");
+  }
+
+  const std::size_t np = pairs.size();
+  if (pairs.second.size() != np || pairs.image.size() != np || pairs.history.size() != np ||
+      pairs.touching.size() != np)
+    fail("pair arrays of different lengths");
+  for (std::size_t size : {pairs.force_on_second.size(), pairs.torque_on_first.size(), pairs.torque_on_second.size()})
+    if (size != np && !(size == 0 && rebuild_needed_)) fail("pair force rows of another length");
+  for (std::size_t q = 0; q < np; ++q)
+    if (pairs.first[q] >= n || pairs.second[q] >= n || pairs.image[q] >= kImageCount)
+      fail("pair " + std::to_string(q) + " names a sphere or image that does not exist");
+  // The gather indices are read unless the next step rebuilds them.
+  if (!rebuild_needed_ || !pairs.first_start.empty()) {
+    if (!is_row_index(pairs.first_start, n, np) || !is_row_index(pairs.second_start, n, np) ||
+        pairs.second_pairs.size() != np)
+      fail("pair index of another size");
+    for (std::size_t s = 0; s < n; ++s) {
+      for (std::uint32_t q = pairs.first_start[s]; q < pairs.first_start[s + 1]; ++q)
+        if (pairs.first[q] != s) fail("pair index out of order");
+      for (std::uint32_t k = pairs.second_start[s]; k < pairs.second_start[s + 1]; ++k)
+        if (pairs.second_pairs[k] >= np || pairs.second[pairs.second_pairs[k]] != s) fail("pair index out of order");
+    }
+  }
+
+  const WallContactTable& t = wall_contacts;
+  const std::size_t nc = t.candidate_count(), ns = t.slot_count();
+  if (t.wall.size() != nc) fail("wall contact arrays of different lengths");
+  for (std::size_t size : {t.history.size(), t.force_on_wall.size(), t.torque_on_sphere.size(), t.moment_on_wall.size(),
+                           t.contact_point.size(), t.normal_stiffness.size()})
+    if (size != ns) fail("wall contact slots of different lengths");
+  if (!rebuild_needed_ || !t.sphere_start.empty()) {
+    if (!is_row_index(t.slot_start, nc, ns) || !is_row_index(t.triangle_start, nc, t.triangles.size()) ||
+        !is_row_index(t.sphere_start, n, nc))
+      fail("wall contact index of another size");
+    for (std::size_t c = 0; c < nc; ++c) {
+      if (t.sphere[c] >= n || t.wall[c] >= walls.size())
+        fail("a wall contact names a sphere or wall that does not exist");
+      const auto* mesh = std::get_if<MeshShape>(&walls[t.wall[c]].shape);
+      if (t.slot_start[c + 1] - t.slot_start[c] != (mesh ? kMeshSlots : 1))
+        fail("a wall contact of the wrong slot count");
+      for (std::uint32_t k = t.triangle_start[c]; k < t.triangle_start[c + 1]; ++k)
+        if (!mesh || t.triangles[k] >= mesh->mesh.triangles.size())
+          fail("a wall contact names a triangle that does not exist");
+    }
+    for (std::size_t s = 0; s < n; ++s)
+      for (std::uint32_t c = t.sphere_start[s]; c < t.sphere_start[s + 1]; ++c)
+        if (t.sphere[c] != s) fail("wall contact index out of order");
+  }
+}
+
 std::string World::load_state(const std::string& path) {
   std::error_code ec;
   const std::uint64_t size = std::filesystem::file_size(path, ec);
@@ -337,6 +423,7 @@ std::string World::load_state(const std::string& path) {
   for (Wall& wall : walls) wall_fields(r, wall);
   state_fields(r);
   if (version >= 2) r.verify_checksum();
+  check_loaded_state(path);
   pairs.set_domain(domain);
   validate();
   build_laws();

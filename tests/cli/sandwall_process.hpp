@@ -1,0 +1,52 @@
+// The sandwall executable run from the command-line tests: to the end with its output
+// collected, or started in the background to be signalled and waited for.
+#pragma once
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace sandwall::testing {
+
+struct Outcome {
+  int status;          // exit status, or −1 if it did not exit normally
+  std::string output;  // stdout and stderr together
+};
+
+// `sandwall ARGS` through the shell (ARGS may quote), to the end.
+inline Outcome run_sandwall(const std::string& args) {
+  const std::string cmd = std::string(SANDWALL_BINARY) + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 512> buf{};
+  while (pipe && fgets(buf.data(), buf.size(), pipe)) out += buf.data();
+  const int raw = pipe ? pclose(pipe) : -1;
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, out};
+}
+
+// `sandwall ARGS…` started without a shell; returns its pid.
+inline pid_t start_sandwall(std::vector<std::string> args) {
+  args.insert(args.begin(), SANDWALL_BINARY);
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execv(SANDWALL_BINARY, argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+// The exit status of a started process, or −signal if a signal ended it.
+inline int wait_exit(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+}
+
+}  // namespace sandwall::testing
