@@ -52,6 +52,10 @@ Grid make_grid(const std::vector<Vec3>& position, const std::vector<double>& rad
       hi[k] = std::max(hi[k], p[k]);
     }
   }
+  for (int k = 0; k < 3; ++k)
+    if (!std::isfinite(hi[k] - lo[k]))
+      throw InputError(
+          fmt::format("the spheres (or the periodic box) span an extent along {} that is not finite", axis_name(k)));
   // Keep the number of cells proportional to the number of spheres, whatever the extent.
   const double max_cells = 8.0 * static_cast<double>(position.size()) + 27.0;
   double cell = min_cell;
@@ -65,8 +69,7 @@ Grid make_grid(const std::vector<Vec3>& position, const std::vector<double>& rad
     const double extent = hi[k] - lo[k];
     g.origin[k] = lo[k];
     if (domain.periodic[k]) {
-      const int n = static_cast<int>(std::floor(extent / min_cell));
-      if (n < 3)
+      if (extent / min_cell < 3.0)
         throw InputError(
             fmt::format("periodic length along {} ({:.4g} m) must be at least 3 × (2·R_max + skin) = "
                         "{:.4g} m",

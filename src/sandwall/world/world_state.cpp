@@ -107,7 +107,15 @@ class Reader {
   template <class T>
   void value(T& v) {
     static_assert(kPlainBytes<T>);
-    bytes(reinterpret_cast<char*>(&v), sizeof(T));
+    if constexpr (std::is_same_v<T, bool>) {
+      // A byte, and only 0 or 1 is a bool.
+      std::uint8_t b = 0;
+      bytes(reinterpret_cast<char*>(&b), 1);
+      if (b > 1) throw InputError(path_ + ": corrupt state file (a flag of value " + std::to_string(b) + ")");
+      v = b != 0;
+    } else {
+      bytes(reinterpret_cast<char*>(&v), sizeof(T));
+    }
   }
   template <class T>
   void array(std::vector<T>& v) {
@@ -327,6 +335,10 @@ bool is_row_index(const std::vector<std::uint32_t>& start, std::size_t rows, std
 // written wrong (or made up) must not be indexed out of bounds by the first step.
 void World::check_loaded_state(const std::string& path) const {
   const auto fail = [&](const std::string& what) { throw InputError(path + ": corrupt state file (" + what + ")"); };
+  for (const Material& m : materials)
+    if (m.normal_model != NormalModel::linear && m.normal_model != NormalModel::hertz_mindlin)
+      fail("a material of an unknown contact model");
+  if (!is_finite(domain.lower) || !is_finite(domain.upper)) fail("a domain that is not finite");
   const ParticleStore& p = particles;
   const std::size_t n = p.size();
   for (std::size_t size :
