@@ -9,6 +9,8 @@ seconds=${1:-30}
 bash scripts/setup.sh
 bash scripts/build.sh fuzz
 mkdir -p build/fuzz/findings
+# An UndefinedBehaviorSanitizer report stops the target like a crash does.
+export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 for target in config stl packing state; do
   work=$(mktemp -d)
   cp -r "fuzz/corpus/$target/." "$work/"
