@@ -11,7 +11,10 @@ foreach(layer unit physics scenario cli)
     target_compile_definitions(test_${layer} PRIVATE SANDWALL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                                      SANDWALL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                                      SANDWALL_BINARY="$<TARGET_FILE:sandwall>")
-    add_dependencies(test_${layer} sandwall)
+    # Only the command-line tests run the executable (the sanitizer build skips it).
+    if(layer STREQUAL "cli")
+      add_dependencies(test_${layer} sandwall)
+    endif()
     gtest_discover_tests(test_${layer} PROPERTIES LABELS ${layer} DISCOVERY_TIMEOUT 60)
   endif()
 endforeach()
