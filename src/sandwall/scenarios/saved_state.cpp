@@ -113,7 +113,7 @@ void check_resumed_state(const std::string& run_dir, const std::string& what, co
   if (d.empty()) return;
   throw InputError(run_dir + "/config.effective.toml differs from the configuration " + what +
                    " was written with: " + listed(d, "now", "then") +
-                   ". A resume continues that run exactly: restore the values, or start a new run "
+                   ". A resume (or an analysis) works on that run exactly: restore the values, or start a new run "
                    "(sandwall run … --overwrite)");
 }
 

@@ -13,6 +13,7 @@
 #include "sandwall/core/error.hpp"
 #include "sandwall/io/config.hpp"
 #include "sandwall/io/run_directory.hpp"
+#include "sandwall/scenarios/saved_state.hpp"
 #include "sandwall/scenarios/wall_shear.hpp"
 
 namespace sandwall {
@@ -72,7 +73,10 @@ std::vector<std::string> analyze_wall_shear(const std::string& run_dir, const st
   nlohmann::json results = nlohmann::json::object();
   for (const std::string& label : labels) {
     ShearBox box = wall_shear_box(config);
-    box.world.load_state(dir.file("snapshots/" + index[label].at("file").get<std::string>()));
+    const std::string snapshot = dir.file("snapshots/" + index[label].at("file").get<std::string>());
+    // A snapshot is read with the geometry of the run's configuration: it must be its own.
+    check_resumed_state(run_dir, "snapshot '" + label + "'", box.world.load_state(snapshot),
+                        state_note(config.effective()));
     const World& world = box.world;
     const ShearBoxGeometry& g = box.geometry;
     const double d50 = g.d50;
