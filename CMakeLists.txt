@@ -36,9 +36,19 @@ if(SANDWALL_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The version and commit of the build (src/sandwall/core/version.hpp), regenerated at
+# every build.
+set(SANDWALL_VERSION_CPP ${CMAKE_BINARY_DIR}/generated/version.cpp)
+add_custom_target(sandwall_version_file
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
+          -DOUTPUT=${SANDWALL_VERSION_CPP} -P ${CMAKE_SOURCE_DIR}/cmake/version.cmake
+  BYPRODUCTS ${SANDWALL_VERSION_CPP}
+  COMMENT "Version of this build")
+
 file(GLOB_RECURSE SANDWALL_SOURCES CONFIGURE_DEPENDS src/sandwall/*.cpp)
 list(FILTER SANDWALL_SOURCES EXCLUDE REGEX "src/sandwall/cli/.*")
-add_library(sandwall_core STATIC ${SANDWALL_SOURCES})
+add_library(sandwall_core STATIC ${SANDWALL_SOURCES} ${SANDWALL_VERSION_CPP})
+add_dependencies(sandwall_core sandwall_version_file)
 target_include_directories(sandwall_core PUBLIC src)
 target_compile_options(sandwall_core PUBLIC ${SANDWALL_FLAGS})
 target_compile_definitions(sandwall_core PRIVATE SANDWALL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

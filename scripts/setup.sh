@@ -5,8 +5,8 @@
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build
-  libomp-dev libfmt-dev nlohmann-json3-dev libcli11-dev libtomlplusplus-dev libeigen3-dev
-  libgtest-dev libbenchmark-dev
+  libomp-dev libfmt-dev nlohmann-json3-dev libcli11-dev libtomlplusplus-dev
+  libgtest-dev
   python3-matplotlib python3-numpy python3-vtk9
   clang-format clang-tidy
   clang-14 libclang-rt-14-dev libfuzzer-14-dev

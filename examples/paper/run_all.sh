@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Every wall shear experiment of the seed paper at its size (100 × 20 × 5 mm, ~80,000
+# Every wall shear experiment of the paper at its size (100 × 20 × 5 mm, ~80,000
 # grains, I = 1e-4): Table 2 / Fig. 8 (R_n series), the loose specimen (Fig. 7B), the
 # pressure series (Fig. 9) and the groove types (Figs. 26–27). Each run takes many
 # hours on a small machine (docs/validation.md §3 gives the measured cost); a sweep

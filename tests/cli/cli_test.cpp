@@ -1,5 +1,6 @@
 // The command line: clear errors for bad input (named file and line, exit status 2),
-// and the benchmark prints its figure.
+// the benchmark prints its figure, `--version` names the build, and the tools the docs
+// name run as the docs say.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -8,6 +9,7 @@
 #include <string>
 
 #include "cli/sandwall_process.hpp"
+#include "sandwall/core/version.hpp"
 #include "test_support.hpp"
 
 using sandwall::testing::Outcome;
@@ -44,4 +46,34 @@ TEST(Cli, BenchPrintsParticleStepsPerSecond) {
   const Outcome o = run("bench --steps 20 --warmup 5 --threads 1");
   EXPECT_EQ(o.status, 0) << o.output;
   EXPECT_NE(o.output.find("particle_steps_per_s="), std::string::npos) << o.output;
+}
+
+TEST(Cli, VersionNamesTheVersionAndTheCommit) {
+  const Outcome o = run("--version");
+  EXPECT_EQ(o.status, 0) << o.output;
+  EXPECT_EQ(o.output.rfind(std::string("sandwall ") + sandwall::kVersion + " (commit ", 0), 0u) << o.output;
+  // A build from a clone names its commit: 12 hexadecimal digits (a copy without its
+  // history says "unknown").
+  const auto open = o.output.find("(commit ") + 8;
+  const std::string commit = o.output.substr(open, o.output.find_first_of("-)", open) - open);
+  EXPECT_TRUE(commit == "unknown" ||
+              (commit.size() == 12 && commit.find_first_not_of("0123456789abcdef") == std::string::npos))
+      << o.output;
+}
+
+// Every tool the documentation runs directly is executable and prints its usage.
+TEST(Cli, ToolsRunAsTheDocsSay) {
+  for (const char* tool : {"tools/plot/wall_shear.py", "tools/plot/triaxial.py", "tools/plot/sweep.py",
+                           "tools/plot/analysis.py", "tools/plot/specimen_fabric.py", "tools/bench/scaling.py"}) {
+    const std::string path = std::string(SANDWALL_SOURCE_DIR) + "/" + tool;
+    const std::string cmd = "'" + path + "' --help 2>&1";
+    FILE* pipe = popen(cmd.c_str(), "r");
+    ASSERT_NE(pipe, nullptr);
+    std::string out;
+    std::array<char, 512> buf{};
+    while (fgets(buf.data(), buf.size(), pipe)) out += buf.data();
+    const int raw = pclose(pipe);
+    EXPECT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 0) << tool << ":\n" << out;
+    EXPECT_NE(out.find("usage:"), std::string::npos) << tool << ":\n" << out;
+  }
 }

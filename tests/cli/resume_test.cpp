@@ -119,6 +119,26 @@ TEST(Resume, InterruptWritesACheckpointStopsCleanlyAndResumesBitForBit) {
 
 TEST(Resume, FinishedOrForeignDirectoryIsAClearError) { EXPECT_EQ(run_to_end("resume /nonexistent/run"), 2); }
 
+// A run started by a version that wrote other series columns (here: the names of
+// before the signs were named) is refused, not continued under the wrong header.
+TEST(Resume, SeriesWithOtherColumnsIsRefused) {
+  const std::string dir = temp_path("resume_other_columns");
+  std::filesystem::remove_all(dir);
+  const pid_t pid = start_run(dir);
+  ASSERT_TRUE(wait_for_checkpoint(dir));
+  kill(pid, SIGKILL);
+  wait_exit(pid);
+  std::string series = read_all(dir + "/series.csv");
+  const auto at = series.find("eps_v_dilation");
+  ASSERT_NE(at, std::string::npos) << series.substr(0, 200);
+  series.replace(at, std::string("eps_v_dilation").size(), "volumetric_strain");
+  std::ofstream(dir + "/series.csv", std::ios::binary) << series;
+  const sandwall::testing::Outcome o = sandwall::testing::run_sandwall("resume " + dir + " --quiet");
+  EXPECT_EQ(o.status, 2) << o.output;
+  EXPECT_NE(o.output.find("another version of sandwall"), std::string::npos) << o.output;
+  EXPECT_EQ(read_all(dir + "/series.csv"), series) << "the refused series was changed";
+}
+
 // The wall shear test resumes bit for bit too (its checkpoint also holds the solid
 // volume, the leak counts and the box's start time).
 TEST(Resume, KilledWallShearRunResumesBitForBit) {

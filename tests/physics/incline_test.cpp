@@ -59,7 +59,7 @@ TEST(Incline, SticksBelowTheFrictionAngle) {
   const double t2 = inc.world.time(), x2 = inc.x();
   // Elastic amplitudes, doubled for the undamped overshoot: the shear spring F_t/K_s and
   // the rolling spring, which lets the centre roll by R·(F_t·R)/K_r with
-  // K_r = β·K_s·R·2R (seed paper eq. 5, wall radius 2R).
+  // K_r = β·K_s·R·2R (paper eq. 5, wall radius 2R).
   const double shear = inc.mass * kG * std::sin(degrees(15.0));
   const double ks = 0.3 * wall_stiffness(kRadius);
   const double kr = 0.7 * ks * kRadius * 2.0 * kRadius;

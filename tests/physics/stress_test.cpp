@@ -1,4 +1,4 @@
-// Average stress of a loaded regular packing (seed paper eq. 8): a simple cubic
+// Average stress of a loaded regular packing (paper eq. 8): a simple cubic
 // lattice of equal frictionless spheres squeezed between six walls gives a
 // symmetric, diagonal, isotropic stress equal to the closed form
 //   σ = F·[(n−1)·a + 2R − U_w]·n² / V,

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "sandwall/core/error.hpp"
+#include "sandwall/core/version.hpp"
 #include "sandwall/io/config.hpp"
 #include "sandwall/scenarios/cube_specimen.hpp"
 #include "sandwall/scenarios/scenario.hpp"
@@ -65,11 +66,18 @@ TEST(Triaxial, DenseSpecimenPeaksSoftensAndDilatesWithLateralStressHeld) {
   const double phi_end = std::asin((last.s1 - last.s3) / (last.s1 + last.s3)) * 180.0 / M_PI;
   EXPECT_LT(phi_end, phi_max - 1.0);
   EXPECT_LT(summary["axial_strain_at_phi_max"].get<double>(), 0.09);
-  // Dense sand dilates: εv (compression positive) ends negative, ψ > 0.
-  EXPECT_LT(last.ev, 0.0);
+  // Dense sand dilates: εv (dilation positive, as its column says) ends positive, ψ > 0.
+  EXPECT_EQ(read_all(dir + "/series.csv")
+                .rfind("step,time_s,eps_1_compression,sigma1_Pa,sigma3_Pa,q_Pa,p_Pa,"
+                       "eps_v_dilation,",
+                       0),
+            0u);
+  EXPECT_GT(last.ev, 0.0);
   EXPECT_GT(summary["psi_deg"].get<double>(), 0.0);
   EXPECT_GT(summary["E_MPa"].get<double>(), 0.0);
   EXPECT_TRUE(std::filesystem::exists(dir + "/config.effective.toml"));
+  EXPECT_EQ(summary["sandwall_version"].get<std::string>().rfind(std::string(kVersion) + " (commit ", 0), 0u)
+      << summary["sandwall_version"];
 }
 
 TEST(Triaxial, RestartFromTheSavedSpecimenReproducesTheCurveBitForBit) {

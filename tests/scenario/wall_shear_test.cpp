@@ -82,7 +82,7 @@ TEST(WallShear, RoughAndFlatWalls) {
   // contracts (measured 0.01 %).
   EXPECT_NEAR(flat.summary["phi_w_res_deg"].get<double>(), 18.0, 2.0);
   EXPECT_LT(flat.summary["phi_w_max_deg"].get<double>(), 22.0);
-  EXPECT_NEAR(flat.summary["eps_v_final_pct"].get<double>(), 0.0, 0.5);
+  EXPECT_NEAR(flat.summary["eps_v_dilation_final_pct"].get<double>(), 0.0, 0.5);
 
   // A rough wall (R_n = 1) shears the sand itself: a clearly higher peak (measured
   // 49.8°), softening to a residual at least 5° lower (measured 30–40°), and the dense
@@ -92,7 +92,7 @@ TEST(WallShear, RoughAndFlatWalls) {
   EXPECT_GT(s["phi_w_max_deg"].get<double>(), flat.summary["phi_w_max_deg"].get<double>() + 15.0);
   EXPECT_LT(s["u_x_at_peak_mm"].get<double>(), 1.0);
   EXPECT_GT(s["phi_w_max_deg"].get<double>() - s["phi_w_res_deg"].get<double>(), 5.0);
-  EXPECT_GT(s["eps_v_final_pct"].get<double>(), 1.0);
+  EXPECT_GT(s["eps_v_dilation_final_pct"].get<double>(), 1.0);
 
   // Leaked grains are counted and gone: the sphere count falls by exactly the count.
   for (const ShearRun* r : {&rough, &flat}) {

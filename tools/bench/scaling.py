@@ -1,4 +1,4 @@
-#!/ usr / bin / python3
+#!/usr/bin/python3
 """Size scaling of the throughput benchmark: `sandwall bench --generate N` for each
 size and thread count, repeated, medians of particle-steps per second and the peak
 resident bytes per sphere, as a CSV and a picture.

@@ -15,6 +15,7 @@ and coordination.png, the coordination number against u_x (from series.csv).
 Rotations are right-handed about +z (anticlockwise positive, the paper counts
 clockwise positive). Needs matplotlib (Debian's python3-matplotlib).
 """
+import argparse
 import csv
 import glob
 import json
@@ -158,9 +159,9 @@ def rotations(path, out, label):
 
 
 def main():
-    if len(sys.argv) != 2:
-        sys.exit(__doc__)
-    run = sys.argv[1]
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("run_dir")
+    run = ap.parse_args().run_dir
     src = os.path.join(run, "analysis")
     out = os.path.join(run, "plots")
     os.makedirs(out, exist_ok=True)

@@ -9,7 +9,7 @@ and series.csv; writes SWEEP_DIR/plots/curves.png, SWEEP_DIR/plots/trend.png and
 the runs were analysed, SWEEP_DIR/plots/analysis_trend.png (Figs. 13, 16, 23, 25).
 Needs matplotlib (Debian's python3-matplotlib, run with /usr/bin/python3).
 """
-import csv
+import argparse
 import json
 import os
 import sys
@@ -21,11 +21,19 @@ try:
 except ImportError:
     sys.exit("sweep.py: matplotlib is not installed (apt-get install python3-matplotlib); no plots written")
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import wall_shear  # noqa: E402  (the curves of each run are drawn as wall_shear.py draws them)
+
+
+def label_of(run):
+    """`key=value, ...` of a variant, keys without their section."""
+    return ", ".join(a.split("=", 1)[0].split(".")[-1] + "=" + a.split("=", 1)[1] for a in run["assignments"])
+
 
 def main():
-    if len(sys.argv) != 2:
-        sys.exit(__doc__)
-    root = sys.argv[1]
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("sweep_dir")
+    root = ap.parse_args().sweep_dir
     with open(os.path.join(root, "sweep.json")) as f:
         sweep = json.load(f)
     runs = [r for r in sweep["runs"] if r["ok"]]
@@ -34,33 +42,17 @@ def main():
     out = os.path.join(root, "plots")
     os.makedirs(out, exist_ok=True)
 
-    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.2))
+    wall_shear.plot_curves([r["directory"] for r in runs], [label_of(r) for r in runs],
+                           os.path.join(out, "curves.png"))
     points = []
     for r in runs:
-        with open(os.path.join(r["directory"], "series.csv")) as f:
-            rows = list(csv.DictReader(f))
         with open(os.path.join(r["directory"], "summary.json")) as f:
             s = json.load(f)
-        label = ", ".join(a.split("=", 1)[0].split(".")[-1] + "=" + a.split("=", 1)[1] for a in r["assignments"])
-        u = [1e3 * float(x["u_x_m"]) for x in rows]
-        ax1.plot(u, [float(x["phi_w_deg"]) for x in rows], lw=1, label=label)
-        ax2.plot(u, [100 * float(x["eps_v"]) for x in rows], lw=1, label=label)
-        first = r["assignments"][0].split("=", 1)[1]
         try:
-            points.append((float(first), s["phi_w_max_deg"], s["phi_w_res_deg"], s["eps_v_final_pct"]))
+            first = float(r["assignments"][0].split("=", 1)[1])
         except ValueError:
-            pass
-    ax1.set_xlabel("shear displacement u_x [mm]")
-    ax1.set_ylabel("mobilized wall friction angle φw [°]")
-    ax1.set_ylim(bottom=0)
-    ax1.grid(alpha=0.3)
-    ax1.legend(fontsize=7)
-    ax2.set_xlabel("shear displacement u_x [mm]")
-    ax2.set_ylabel("volumetric strain εv [%] (dilation positive)")
-    ax2.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "curves.png"), dpi=120)
-    print(os.path.join(out, "curves.png"))
+            continue
+        points.append((first, s["phi_w_max_deg"], s["phi_w_res_deg"], wall_shear.final_dilation_pct(s)))
 
     if points:
         points.sort()

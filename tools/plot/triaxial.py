@@ -31,9 +31,14 @@ def load(run):
         with open(path) as f:
             summary = json.load(f)
     col = lambda k: [float(r[k]) for r in rows]
-    return {"eps1": [100 * v for v in col("axial_strain")], "s1": [v / 1e3 for v in col("sigma1_Pa")],
+    if rows and "eps_v_dilation" not in rows[0]:
+        # Runs of earlier versions: `axial_strain`, and `volumetric_strain` compression positive.
+        eps1, ev = col("axial_strain"), [-v for v in col("volumetric_strain")]
+    else:
+        eps1, ev = col("eps_1_compression"), col("eps_v_dilation")
+    return {"eps1": [100 * v for v in eps1], "s1": [v / 1e3 for v in col("sigma1_Pa")],
             "s3": [v / 1e3 for v in col("sigma3_Pa")], "q": [v / 1e3 for v in col("q_Pa")],
-            "ev": [100 * v for v in col("volumetric_strain")], "summary": summary}
+            "ev": [100 * v for v in ev], "summary": summary}
 
 
 def main():
@@ -51,14 +56,14 @@ def main():
         d = load(run)
         s = d["summary"]
         extra = f" (e0={s['e0']:.3f}, φmax={s['phi_max_deg']:.1f}°)" if "e0" in s else ""
-        ax1.plot(d["eps1"], d["s1"], label=label + extra)
-        ax2.plot(d["eps1"], [-v for v in d["ev"]], label=label)
-    ax1.set_xlabel("axial strain ε1 [%]")
-    ax1.set_ylabel("axial stress σ1 [kPa]")
+        ax1.plot(d["eps1"], d["q"], label=label + extra)
+        ax2.plot(d["eps1"], d["ev"], label=label)
+    ax1.set_xlabel("axial strain ε1 [%] (compression positive)")
+    ax1.set_ylabel("deviator stress q = σ1 − σ3 [kPa]")
     ax1.grid(alpha=0.3)
     ax1.legend(fontsize=8)
-    ax2.set_xlabel("axial strain ε1 [%]")
-    ax2.set_ylabel("volumetric strain −εv [%] (dilation positive)")
+    ax2.set_xlabel("axial strain ε1 [%] (compression positive)")
+    ax2.set_ylabel("volumetric strain εv [%] (dilation positive)")
     ax2.grid(alpha=0.3)
     fig.tight_layout()
     path = os.path.join(out, a.name + ".png")

@@ -23,6 +23,8 @@ except ImportError:
 
 
 def load(run):
+    """A run's curves (u_x in mm, φw in °, εv in % dilation positive, σn in kPa) and
+    its summary ({} while it runs)."""
     with open(os.path.join(run, "series.csv")) as f:
         rows = list(csv.DictReader(f))
     summary = {}
@@ -31,22 +33,21 @@ def load(run):
         with open(path) as f:
             summary = json.load(f)
     col = lambda k: [float(r[k]) for r in rows]
-    return {"u": [1e3 * v for v in col("u_x_m")], "phi": col("phi_w_deg"), "ev": [100 * v for v in col("eps_v")],
+    # Runs of earlier versions named the dilation-positive strain `eps_v`.
+    dilation = "eps_v_dilation" if rows and "eps_v_dilation" in rows[0] else "eps_v"
+    return {"u": [1e3 * v for v in col("u_x_m")], "phi": col("phi_w_deg"), "ev": [100 * v for v in col(dilation)],
             "sn": [v / 1e3 for v in col("sigma_n_Pa")], "summary": summary}
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("runs", nargs="+")
-    ap.add_argument("--out", default=None)
-    ap.add_argument("--labels", default=None)
-    ap.add_argument("--name", default="wall_shear")
-    a = ap.parse_args()
-    labels = a.labels.split(",") if a.labels else [os.path.basename(os.path.normpath(r)) for r in a.runs]
-    out = a.out or (os.path.join(a.runs[0], "plots") if len(a.runs) == 1 else ".")
-    os.makedirs(out, exist_ok=True)
+def final_dilation_pct(summary):
+    """εv at the end [%], dilation positive (`eps_v_final_pct` in older summaries)."""
+    return summary.get("eps_v_dilation_final_pct", summary.get("eps_v_final_pct"))
+
+
+def plot_curves(runs, labels, path):
+    """φw and εv against u_x, one line per run, into the picture `path`."""
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.2))
-    for run, label in zip(a.runs, labels):
+    for run, label in zip(runs, labels):
         d = load(run)
         s = d["summary"]
         extra = f" (φw,max={s['phi_w_max_deg']:.1f}°, φw,res={s['phi_w_res_deg']:.1f}°)" if "phi_w_max_deg" in s else ""
@@ -61,9 +62,22 @@ def main():
     ax2.set_ylabel("volumetric strain εv [%] (dilation positive)")
     ax2.grid(alpha=0.3)
     fig.tight_layout()
-    path = os.path.join(out, a.name + ".png")
     fig.savefig(path, dpi=120)
+    plt.close(fig)
     print(path)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("runs", nargs="+")
+    ap.add_argument("--out", default=None)
+    ap.add_argument("--labels", default=None)
+    ap.add_argument("--name", default="wall_shear")
+    a = ap.parse_args()
+    labels = a.labels.split(",") if a.labels else [os.path.basename(os.path.normpath(r)) for r in a.runs]
+    out = a.out or (os.path.join(a.runs[0], "plots") if len(a.runs) == 1 else ".")
+    os.makedirs(out, exist_ok=True)
+    plot_curves(a.runs, labels, os.path.join(out, a.name + ".png"))
 
 
 if __name__ == "__main__":

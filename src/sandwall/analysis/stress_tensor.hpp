@@ -1,4 +1,4 @@
-// Average stress of the granular assembly from its contact forces (seed paper eq. 8,
+// Average stress of the granular assembly from its contact forces (paper eq. 8,
 // docs/model.md "Micro-to-macro"), compression positive:
 //   σ_ij = −(1/V)·Σ_p Σ_c (x_c − x_p)_i·f^c_j,
 // summed here over every sphere and its sphere and wall contacts. For a sphere pair the

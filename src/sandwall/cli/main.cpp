@@ -11,6 +11,7 @@
 
 #include "sandwall/core/error.hpp"
 #include "sandwall/core/interrupt.hpp"
+#include "sandwall/core/version.hpp"
 #include "sandwall/io/config.hpp"
 #include "sandwall/io/plotting.hpp"
 #include "sandwall/scenarios/bench_packing.hpp"
@@ -59,6 +60,8 @@ int run_settle(const sandwall::SettleOptions& options) {
 int main(int argc, char** argv) try {
   CLI::App app{"sandwall: discrete element simulation of sand against structures"};
   app.require_subcommand(0, 1);
+  app.set_version_flag("--version", fmt::format("sandwall {} (commit {})", sandwall::kVersion, sandwall::kCommit),
+                       "print the version and the commit it was built from");
 
   int default_threads = -1;
   app.add_option("--threads", default_threads, "OpenMP threads of the default quick test (0: all cores)")

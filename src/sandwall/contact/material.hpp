@@ -1,4 +1,4 @@
-// Material: the grain parameters of seed paper Table 1, and the rules that turn two
+// Material: the grain parameters of the paper's Table 1, and the rules that turn two
 // materials (or a material and a wall surface) into the contact law of that pair.
 // Laws are composed here, once, when the World is built; an invalid combination is
 // an InputError before the first step.
@@ -19,7 +19,7 @@ enum class NormalModel { linear, hertz_mindlin };
 // (R_A+R_B)/2 by default, or YADE's min(R_A, R_B).
 enum class RollingLimitRadius { mean, min };
 
-// Defaults are seed paper Table 1.
+// Defaults are the paper's Table 1.
 struct Material {
   std::string name = "sand";
   double density = 2600.0;                // kg/m³, ρ

@@ -1,5 +1,5 @@
 // Carrying history vectors from the previous tangent plane into the current one.
-// The tangential force and the rolling moment are incremental (seed paper eqs. 2, 5):
+// The tangential force and the rolling moment are incremental (paper eqs. 2, 5):
 // their stored values were tangent to the contact plane of the previous step. When
 // the pair moves rigidly the plane rotates, and the stored vectors must rotate with
 // it, or a rigid rotation would create or destroy force (objectivity).

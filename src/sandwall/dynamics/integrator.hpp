@@ -1,4 +1,4 @@
-// Leapfrog integration with Cundall's local non-viscous damping (seed paper eq. 7,
+// Leapfrog integration with Cundall's local non-viscous damping (paper eq. 7,
 // docs/model.md "Damping" and "Time integration"). Velocities live at half steps.
 #pragma once
 

@@ -114,10 +114,15 @@ CsvSeries::CsvSeries(const std::string& path, const std::string& header) : path_
   row(header);
 }
 
-CsvSeries CsvSeries::resume(const std::string& path, long bytes) {
+CsvSeries CsvSeries::resume(const std::string& path, long bytes, const std::string& header) {
   std::error_code ec;
   if (!std::filesystem::exists(path) || static_cast<long>(std::filesystem::file_size(path)) < bytes)
     throw InputError(path + ": the series is shorter than the checkpoint says; cannot resume");
+  std::string first;
+  std::getline(std::ifstream(path), first);
+  if (first != header)
+    throw InputError(path + ": its columns (" + first + ") are not this version's (" + header +
+                     "); the run was started by another version of sandwall and cannot be resumed by this one");
   std::filesystem::resize_file(path, static_cast<std::uintmax_t>(bytes), ec);
   if (ec) throw InputError(path + ": cannot cut the series back to the checkpoint (" + ec.message() + ")");
   CsvSeries s;

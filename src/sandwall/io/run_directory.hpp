@@ -58,8 +58,10 @@ class CsvSeries {
  public:
   CsvSeries(const std::string& path, const std::string& header);
   // Continues a series after a restart: the file is cut back to `bytes` (what had
-  // been written when the checkpoint was taken) and appended to.
-  static CsvSeries resume(const std::string& path, long bytes);
+  // been written when the checkpoint was taken) and appended to. A file whose first
+  // line is not `header` (a run started by a version with other columns) is refused:
+  // appending would put rows under the wrong names.
+  static CsvSeries resume(const std::string& path, long bytes, const std::string& header);
   ~CsvSeries();
   CsvSeries(CsvSeries&& o) noexcept : file_(o.file_), path_(std::move(o.path_)) { o.file_ = nullptr; }
   CsvSeries(const CsvSeries&) = delete;

@@ -1,5 +1,5 @@
 // The configuration sections every scenario shares, read once here with their
-// defaults (seed paper Table 1) and allowed ranges:
+// defaults (the paper's Table 1) and allowed ranges:
 //   [material]  grain contact parameters and damping
 //   [grains]    grain size distribution and number of grains
 //   [specimen]  preparation: the compaction stress, μ_c or a target void ratio, settling

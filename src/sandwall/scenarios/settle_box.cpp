@@ -15,6 +15,7 @@
 #include "sandwall/analysis/balance.hpp"
 #include "sandwall/core/error.hpp"
 #include "sandwall/core/random.hpp"
+#include "sandwall/core/version.hpp"
 #include "sandwall/io/packing_file.hpp"
 #include "sandwall/world/world.hpp"
 
@@ -120,6 +121,7 @@ SettleResult run_settle_box(const SettleOptions& o) {
 
   nlohmann::json summary = {
       {"scenario", "settle_box"},
+      {"sandwall_version", fmt::format("{} (commit {})", kVersion, kCommit)},
       {"spheres", world.particles.size()},
       {"settled", result.settled},
       {"time_s", result.time},

@@ -1,5 +1,5 @@
-// The built-in default scenario until the wall shear test exists: a small packing of
-// sand grains (seed paper shear-test sizes, d = 0.25–0.75 mm, Table 1 material)
+// `sandwall settle`, a small demo of the engine on its own: a packing of sand grains
+// (the wall shear test's sizes, d = 0.25–0.75 mm, the Table 1 material)
 // placed on a grid in a walled box and settled under gravity until it is at rest.
 // Writes a run directory with the series, the settled packing and a summary.
 #pragma once

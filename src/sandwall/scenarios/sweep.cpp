@@ -42,7 +42,7 @@ struct Variant {
 // The summary keys of each scenario that go into the table, in order.
 const std::map<std::string, std::vector<std::string>> kTableColumns{
     {"wall_shear",
-     {"e0", "phi_w_max_deg", "u_x_at_peak_mm", "phi_w_res_deg", "eps_v_final_pct", "leaked", "inertial_number",
+     {"e0", "phi_w_max_deg", "u_x_at_peak_mm", "phi_w_res_deg", "eps_v_dilation_final_pct", "leaked", "inertial_number",
       "spheres", "shear_zone_thickness_d50", "wall_slip_fraction", "rotation_slip_ratio", "wall_force_moment_ratio",
       "contact_force_orientation_deg"}},
     {"triaxial", {"e0", "E_MPa", "nu", "phi_max_deg", "psi_deg", "inertial_number", "spheres"}},
@@ -115,9 +115,14 @@ pid_t spawn_run(const std::string& exe, const SweepOptions& o, const Variant& v,
   return pid;
 }
 
+// Summary keys renamed since, read from the summaries of older finished variants.
+const std::map<std::string, std::string> kFormerKeys{{"eps_v_dilation_final_pct", "eps_v_final_pct"}};
+
 std::string cell(const nlohmann::json& summary, const std::string& key) {
-  if (!summary.contains(key)) return "";
-  const auto& v = summary[key];
+  const auto former = kFormerKeys.find(key);
+  const std::string& name = summary.contains(key) || former == kFormerKeys.end() ? key : former->second;
+  if (!summary.contains(name)) return "";
+  const auto& v = summary[name];
   if (v.is_number_float()) return fmt::format("{:.4g}", v.get<double>());
   return v.dump();
 }

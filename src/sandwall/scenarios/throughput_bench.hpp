@@ -1,5 +1,5 @@
 // The throughput benchmark: exactly the work of the reference codes' timing scripts
-// (six plane walls on the faces of the packing's box, seed paper Table 1 grains with
+// (six plane walls on the faces of the packing's box, the paper's Table 1 grains with
 // μ = 18° and rolling resistance, frictionless walls, α_d = 0.08, dt = 2.3e-7 s, no
 // gravity, 200 warm-up steps, then N timed steps).
 #pragma once

@@ -14,6 +14,7 @@
 #include "sandwall/analysis/triaxial_response.hpp"
 #include "sandwall/core/error.hpp"
 #include "sandwall/core/interrupt.hpp"
+#include "sandwall/core/version.hpp"
 #include "sandwall/io/checkpoint.hpp"
 #include "sandwall/io/plotting.hpp"
 #include "sandwall/io/progress.hpp"
@@ -129,16 +130,20 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(ShearState, h0, v0, e0, solid_vo
                                                 inertial_sum, inertial_count, step0, time0, compaction,
                                                 from_saved_specimen, order, preparation_wall_s, shear_wall_s)
 
+// The series names the sign of each strain: ε1 compression (shortening) positive, εv
+// dilation positive, as in the wall shear test (docs/configuration.md "Signs").
+const char* kSeriesHeader =
+    "step,time_s,eps_1_compression,sigma1_Pa,sigma3_Pa,q_Pa,p_Pa,eps_v_dilation,void_ratio,"
+    "coordination_number,unbalanced_force_ratio,inertial_number,sigma_x_Pa,sigma_z_Pa";
+
+// The recorded curve, back in the analysis' convention (TriaxialPoint: both strains
+// compression-positive).
 std::vector<TriaxialPoint> read_series_points(const std::string& path) {
   std::vector<TriaxialPoint> points;
   for (const auto& v : read_csv_rows(path))
-    if (v.size() >= 8) points.push_back({v[2], v[3], v[4], v[7]});
+    if (v.size() >= 8) points.push_back({v[2], v[3], v[4], -v[7]});
   return points;
 }
-
-const char* kSeriesHeader =
-    "step,time_s,axial_strain,sigma1_Pa,sigma3_Pa,q_Pa,p_Pa,volumetric_strain,void_ratio,"
-    "coordination_number,unbalanced_force_ratio,inertial_number,sigma_x_Pa,sigma_z_Pa";
 
 // Everything after the configuration is read: prepare (or load), shear, summarise.
 // `resume_from` is a checkpoint driver file to continue from, or empty.
@@ -165,7 +170,7 @@ std::string execute(const TriaxialParams& p, const RunDirectory& dir, const Tria
       specimen = make();
       check_resumed_state(dir.path(), "the checkpoint", load_checkpoint_state(dir, j, specimen.world), p.state_note);
       if (st.solid_volume > 0.0) specimen.solid_volume = st.solid_volume;  // 0: a checkpoint of before 2026-12
-      series.emplace(CsvSeries::resume(dir.file("series.csv"), j.at("series_bytes").get<long>()));
+      series.emplace(CsvSeries::resume(dir.file("series.csv"), j.at("series_bytes").get<long>(), kSeriesHeader));
       dir.log(fmt::format("resumed from checkpoint at step {}", specimen.world.step_count()));
     } else {
       // --- prepare -----------------------------------------------------------------
@@ -254,7 +259,7 @@ std::string execute(const TriaxialParams& p, const RunDirectory& dir, const Tria
         const double sz = 0.5 * (specimen.wall_stress(z_minus) + specimen.wall_stress(z_plus));
         const double s3 = 0.5 * (sx + sz);
         const double mean = (s1 + 2.0 * s3) / 3.0;
-        const double ev = 1.0 - specimen.volume() / st.v0;
+        const double dilation = specimen.volume() / st.v0 - 1.0;  // εv, dilation positive
         const double inertial = p.strain_rate * d50 * std::sqrt(p.material.material.density / std::max(mean, 1e-30));
         if (world.step_count() > st.step0) {
           const double error = std::abs(s3 / p.confining_stress - 1.0);
@@ -267,10 +272,10 @@ std::string execute(const TriaxialParams& p, const RunDirectory& dir, const Tria
           st.inertial_sum += inertial;
           ++st.inertial_count;
         }
-        series->row(
-            fmt::format("{},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.6f},{:.6e},{:.6e},{:.9e},{:.9e}",
-                        world.step_count(), world.time(), strain, s1, s3, s1 - s3, mean, ev, specimen.void_ratio(),
-                        coordination_number(world), unbalanced_force_ratio(world), inertial, sx, sz));
+        series->row(fmt::format(
+            "{},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.6f},{:.6e},{:.6e},{:.9e},{:.9e}",
+            world.step_count(), world.time(), strain, s1, s3, s1 - s3, mean, dilation, specimen.void_ratio(),
+            coordination_number(world), unbalanced_force_ratio(world), inertial, sx, sz));
         st.next_record += strain < p.fine_until ? p.fine_record_strain : p.record_strain;
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         const double steps_per_s = static_cast<double>(world.step_count() - resumed_at) / std::max(elapsed, 1e-9);
@@ -278,7 +283,7 @@ std::string execute(const TriaxialParams& p, const RunDirectory& dir, const Tria
         progress(
             "shear",
             fmt::format("ε1={:.4f}  σ1={:.1f} kPa  σ3={:.1f} kPa  εv={:+.4f}  {:.0f} steps/s  ETA {:.0f} s", strain,
-                        s1 / 1e3, s3 / 1e3, ev, steps_per_s, steps_per_s > 0 ? remaining / steps_per_s : 0.0));
+                        s1 / 1e3, s3 / 1e3, dilation, steps_per_s, steps_per_s > 0 ? remaining / steps_per_s : 0.0));
         if (strain >= p.final_strain) break;
       }
       // A sort rebuilds the contact table and its force rows: before a step, so that
@@ -316,6 +321,7 @@ std::string execute(const TriaxialParams& p, const RunDirectory& dir, const Tria
     std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(world.state_hash()));
     nlohmann::json summary = {
         {"scenario", "triaxial"},
+        {"sandwall_version", fmt::format("{} (commit {})", kVersion, kCommit)},
         {"spheres", world.particles.size()},
         {"grains",
          {{"d50_m", grains.d50},

@@ -14,6 +14,7 @@
 #include "sandwall/analysis/wall_shear_response.hpp"
 #include "sandwall/core/error.hpp"
 #include "sandwall/core/interrupt.hpp"
+#include "sandwall/core/version.hpp"
 #include "sandwall/io/checkpoint.hpp"
 #include "sandwall/io/plotting.hpp"
 #include "sandwall/io/progress.hpp"
@@ -213,7 +214,7 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(ShearState, h0, e0, next_record,
                                                 preparation_wall_s, shear_wall_s)
 
 const char* kSeriesHeader =
-    "step,time_s,u_x_m,N_N,T_N,phi_w_deg,sigma_n_Pa,tau_Pa,eps_v,h_m,void_ratio,coordination_number,leaked,"
+    "step,time_s,u_x_m,N_N,T_N,phi_w_deg,sigma_n_Pa,tau_Pa,eps_v_dilation,h_m,void_ratio,coordination_number,leaked,"
     "inertial_number,unbalanced_force_ratio,T_bottom_N,N_bottom_N,spheres";
 
 std::vector<WallShearPoint> read_series_points(const std::string& path) {
@@ -244,7 +245,8 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
       check_resumed_state(dir.path(), "the checkpoint", load_checkpoint_state(dir, *checkpoint, box.world),
                           p.state_note);
       box.solid_volume = checkpoint->at("solid_volume");
-      series.emplace(CsvSeries::resume(dir.file("series.csv"), checkpoint->at("series_bytes").get<long>()));
+      series.emplace(
+          CsvSeries::resume(dir.file("series.csv"), checkpoint->at("series_bytes").get<long>(), kSeriesHeader));
       dir.log(fmt::format("resumed from checkpoint at step {}", box.world.step_count()));
     } else {
       const std::string saved = !p.specimen_file.empty() ? p.specimen_file
@@ -426,6 +428,7 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
     const auto records = static_cast<double>(std::max<std::int64_t>(st.record_count, 1));
     nlohmann::json summary = {
         {"scenario", "wall_shear"},
+        {"sandwall_version", fmt::format("{} (commit {})", kVersion, kCommit)},
         {"spheres", world.particles.size()},
         {"box_m", {p.geometry.length, st.h0, p.geometry.width}},
         {"d50_m", d50},
@@ -450,7 +453,7 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
         {"phi_w_res_deg", r.residual_friction * kRadToDeg},
         {"phi_w_res_range_deg", {r.residual_min * kRadToDeg, r.residual_max * kRadToDeg}},
         {"residual_from_mm", 1e3 * r.residual_from},
-        {"eps_v_final_pct", 100.0 * r.final_volumetric_strain},
+        {"eps_v_dilation_final_pct", 100.0 * r.final_volumetric_strain},
         {"leaked", st.leaked_shear},
         {"leaked_preparation", st.leaked_preparation},
         {"shear_velocity_m_per_s", p.velocity},

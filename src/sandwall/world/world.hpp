@@ -33,7 +33,7 @@ namespace sandwall {
 
 struct WorldSettings {
   Vec3 gravity{};                 // m/s²
-  double local_damping = 0.08;    // -, α_d of seed paper eq. (7)
+  double local_damping = 0.08;    // -, α_d of paper eq. (7)
   double time_step = 0.0;         // s; 0 selects the automatic estimate
   double time_step_safety = 0.5;  // -, dt = safety × critical step (automatic mode)
   int time_step_interval = 100;   // steps between automatic re-estimates
