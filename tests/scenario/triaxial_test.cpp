@@ -141,3 +141,19 @@ TEST(Compaction, UnreachableTargetNamesTheRangeReached) {
     EXPECT_NE(std::string(e.what()).find("e0 = "), std::string::npos) << e.what();
   }
 }
+
+// The shear box's growth keys say where they apply instead of being ignored.
+TEST(Triaxial, ShearBoxGrowthKeysAreRefused) {
+  for (const std::string key : {"specimen.growth_top_wall=\"fixed\"", "specimen.growth_void_ratio=0.6"}) {
+    Config c = Config::from_file(std::string(SANDWALL_SOURCE_DIR) + "/examples/triaxial/quick.toml");
+    c.set(key);
+    c.set("run.output=\"" + temp_path("triaxial_check") + "\"");
+    try {
+      run_scenario(c, true, false, false);
+      ADD_FAILURE() << "accepted: " << key;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(key.substr(0, key.find('='))), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("wall shear box only"), std::string::npos) << e.what();
+    }
+  }
+}

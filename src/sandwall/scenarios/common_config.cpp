@@ -99,6 +99,10 @@ PlacementSettings read_placement(Config& c) {
                             "-, of the grains at their reduced size when placed");
   s.growth_steps = static_cast<std::uint64_t>(
       c.integer("specimen.growth_steps", static_cast<std::int64_t>(s.growth_steps), 1, 100'000'000));
+  s.growth_top_wall_fixed = c.choice("specimen.growth_top_wall", "servo", {"servo", "fixed"}) == "fixed";
+  if (c.has("specimen.growth_void_ratio"))
+    s.growth_void_ratio = c.real("specimen.growth_void_ratio", 0.6, Bounds::positive(),
+                                 "-, of the volume the grains grow in (shear box, top wall fixed)");
   return s;
 }
 

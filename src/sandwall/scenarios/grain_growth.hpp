@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "sandwall/world/world.hpp"
@@ -27,6 +28,11 @@ struct PlacementSettings {
   // placement fills it in a few tries per grain up to ≈ 0.35.
   double solid_fraction = 0.30;
   std::uint64_t growth_steps = 10'000;  // steps over which the grains reach their size
+  // The shear box's top wall while the grains grow: held by the servo at the
+  // compaction stress, or fixed at the height of `growth_void_ratio` (every wall
+  // fixed, as in a growth between fixed walls), the servo taking over after.
+  bool growth_top_wall_fixed = false;
+  std::optional<double> growth_void_ratio;  // -, absent: the estimated void ratio
 };
 
 // f: the size at which grains of total volume V_s placed in V_s·(1 + e_est) fill

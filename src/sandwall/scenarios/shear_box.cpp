@@ -60,6 +60,10 @@ void place_on_grid(World& w, const std::vector<double>& radii, const ShearBoxGeo
   y_top = y_first + (static_cast<double>(layers) - 0.5) * spacing;
 }
 
+// The void ratio added to the estimate for a growth under a fixed top wall
+// (measured, quick box at μ_c = 0°: 0.55 overfills the box, 0.58 settles from above).
+constexpr double kFixedGrowthMargin = 0.03;
+
 }  // namespace
 
 ShearBox ShearBox::place(const ShearBoxGeometry& geometry, const GrainSettings& grains,
@@ -120,8 +124,12 @@ ShearBox ShearBox::place(const ShearBoxGeometry& geometry, const GrainSettings& 
   if (placement.method == PlacementMethod::growth) {
     // Random places at the reduced size f in the volume the specimen is estimated
     // to fill, above the groove profile; the top wall on it.
-    const double f = placement_radius_factor(placement, g.estimated_void_ratio);
-    y_top = (solid * (1.0 + g.estimated_void_ratio) / g.width + profile.area_below(0.0, g.length)) / g.length;
+    // A fixed top wall stands a little above the densest packing: on it, the grains
+    // would overfill the volume and push the wall up once the servo takes over.
+    const double e_growth = placement.growth_void_ratio.value_or(
+        g.estimated_void_ratio + (placement.growth_top_wall_fixed ? kFixedGrowthMargin : 0.0));
+    const double f = placement_radius_factor(placement, e_growth);
+    y_top = (solid * (1.0 + e_growth) / g.width + profile.area_below(0.0, g.length)) / g.length;
     y_top = std::max(y_top, profile.height + 2.0 * d_max);
     std::vector<double> reduced(radii.size());
     for (std::size_t i = 0; i < radii.size(); ++i) reduced[i] = f * radii[i];
@@ -132,6 +140,7 @@ ShearBox ShearBox::place(const ShearBoxGeometry& geometry, const GrainSettings& 
     for (std::size_t i = 0; i < radii.size(); ++i) w.add_sphere(centre[i], reduced[i]);
     s.growth = {radii, f, f >= 1.0};
     s.growth_steps = placement.growth_steps;
+    s.growth_top_wall_fixed = placement.growth_top_wall_fixed;
     // The Verlet skin of the grains' own size (the default's 0.1·R_mean), not of
     // the reduced ones the World is prepared with.
     if (!(w.settings.skin > 0.0)) w.settings.skin = 0.1 * mean_radius(radii);
@@ -253,7 +262,8 @@ std::uint64_t ShearBox::compact(const CompactionParams& p, double friction, cons
   const std::string stage = fmt::format("compaction (μ_c = {:.2f}°)", friction * 180.0 / std::numbers::pi);
   std::uint64_t steps = 0;
   if (!growth.done) {
-    world.controllers.assign(1, top_servo(p.stress, p.servo_gain, p.wall_max_speed));
+    world.controllers.clear();
+    if (!growth_top_wall_fixed) world.controllers.push_back(top_servo(p.stress, p.servo_gain, p.wall_max_speed));
     steps = grow_grains(world, growth, growth_steps, 100, [&](std::uint64_t done) {
       remove_leaked();
       if (progress && done % 5000 == 0)

@@ -63,6 +63,7 @@ class ShearBox {
   std::size_t leaked = 0;     // grains removed since the last reset_leaked()
   GrainGrowth growth;         // the grains' growth still to come in compact()
   std::uint64_t growth_steps = PlacementSettings{}.growth_steps;
+  bool growth_top_wall_fixed = false;  // PlacementSettings::growth_top_wall_fixed
 
   double shear_displacement() const;                                // m, u_x of the box
   double top() const;                                               // m, y of the top wall

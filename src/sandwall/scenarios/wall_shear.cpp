@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "sandwall/analysis/balance.hpp"
+#include "sandwall/analysis/stress_tensor.hpp"
 #include "sandwall/analysis/wall_shear_response.hpp"
 #include "sandwall/core/error.hpp"
 #include "sandwall/core/interrupt.hpp"
@@ -204,6 +205,10 @@ struct ShearState {
   SphereOrder order;                // the spheres' spatial order while shearing
   double preparation_wall_s = 0.0;  // s of wall time the preparation took (0 for a loaded specimen)
   double shear_wall_s = 0.0;        // s of wall time of the shear up to the last checkpoint
+  // -, σxx/σyy and σzz/σyy of the specimen when shearing began (eq. 8 over the box):
+  // the lateral stress its preparation left.
+  double lateral_stress_ratio = 0.0;
+  double out_of_plane_stress_ratio = 0.0;
 };
 
 // Checkpoints carry it as JSON, one field list for both directions (fields missing
@@ -211,7 +216,8 @@ struct ShearState {
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(ShearState, h0, e0, next_record, max_sigma_n_error, sigma_n_error_sum,
                                                 inertial_sum, record_count, step0, time0, leaked_preparation,
                                                 leaked_shear, compaction, from_saved_specimen, order,
-                                                preparation_wall_s, shear_wall_s)
+                                                preparation_wall_s, shear_wall_s, lateral_stress_ratio,
+                                                out_of_plane_stress_ratio)
 
 const char* kSeriesHeader =
     "step,time_s,u_x_m,N_N,T_N,phi_w_deg,sigma_n_Pa,tau_Pa,eps_v_dilation,h_m,void_ratio,coordination_number,leaked,"
@@ -316,15 +322,19 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
       st.e0 = box.void_ratio();
       st.step0 = box.world.step_count();
       st.time0 = box.world.time();
+      const Tensor3 stress = average_stress(box.world, box.enclosed_volume());
+      st.lateral_stress_ratio = stress[0][0] / stress[1][1];
+      st.out_of_plane_stress_ratio = stress[2][2] / stress[1][1];
       series.emplace(dir.file("series.csv"), kSeriesHeader);
     }
     World& world = box.world;
     const double d50 = p.grains.distribution.nominal_d50();
-    dir.log(
-        fmt::format("specimen: {} grains, e0 = {:.4f}, h0 = {:.3f} mm, R_n = {:.2f} (h_g = {:.3g} m, s_g = {:.3g} m, "
-                    "α_g = {:.1f}°), {} grains left the box during preparation",
-                    world.particles.size(), st.e0, 1e3 * st.h0, p.roughness, p.geometry.bottom.height,
-                    p.geometry.bottom.spacing, p.geometry.bottom.inclination * kRadToDeg, st.leaked_preparation));
+    dir.log(fmt::format(
+        "specimen: {} grains, e0 = {:.4f}, h0 = {:.3f} mm, σxx/σyy = {:.2f}, σzz/σyy = {:.2f}, R_n = {:.2f} "
+        "(h_g = {:.3g} m, s_g = {:.3g} m, α_g = {:.1f}°), {} grains left the box during preparation",
+        world.particles.size(), st.e0, 1e3 * st.h0, st.lateral_stress_ratio, st.out_of_plane_stress_ratio, p.roughness,
+        p.geometry.bottom.height, p.geometry.bottom.spacing, p.geometry.bottom.inclination * kRadToDeg,
+        st.leaked_preparation));
 
     // --- shear -----------------------------------------------------------------------
     world.controllers.clear();
@@ -441,6 +451,8 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
         {"normal_stress_kPa", p.normal_stress / 1e3},
         {"e0", st.e0},
         {"h0_m", st.h0},
+        {"lateral_stress_ratio_start", st.lateral_stress_ratio},
+        {"out_of_plane_stress_ratio_start", st.out_of_plane_stress_ratio},
         {"compaction",
          {{"mu_c_deg", st.compaction.friction_deg},
           {"iterations", st.compaction.iterations},
