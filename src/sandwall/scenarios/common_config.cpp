@@ -91,7 +91,7 @@ CompactionParams read_compaction(Config& c, double stress, double test_friction,
   return k;
 }
 
-PlacementSettings read_placement(Config& c) {
+PlacementSettings read_placement(Config& c, bool shear_box) {
   PlacementSettings s;
   const std::string method = c.choice("specimen.placement", "growth", {"growth", "grid"});
   s.method = method == "growth" ? PlacementMethod::growth : PlacementMethod::grid;
@@ -99,6 +99,11 @@ PlacementSettings read_placement(Config& c) {
                             "-, of the grains at their reduced size when placed");
   s.growth_steps = static_cast<std::uint64_t>(
       c.integer("specimen.growth_steps", static_cast<std::int64_t>(s.growth_steps), 1, 100'000'000));
+  if (!shear_box) {
+    for (const char* key : {"specimen.growth_top_wall", "specimen.growth_void_ratio"})
+      if (c.has(key)) c.fail(key, "applies to the wall shear box only (the cube grows under its six servo walls)");
+    return s;
+  }
   s.growth_top_wall_fixed = c.choice("specimen.growth_top_wall", "servo", {"servo", "fixed"}) == "fixed";
   if (c.has("specimen.growth_void_ratio"))
     s.growth_void_ratio = c.real("specimen.growth_void_ratio", 0.6, Bounds::positive(),

@@ -44,7 +44,9 @@ GrainSettings read_grains(Config& c, double default_d_min, double default_d_max,
 // compaction target, `test_friction` (rad) the default μ_c without a target.
 CompactionParams read_compaction(Config& c, double stress, double test_friction, const CompactionParams& defaults);
 // specimen.placement, specimen.placement_solid_fraction, specimen.growth_steps.
-PlacementSettings read_placement(Config& c);
+// `shear_box`: the growth keys of the shear box's top wall (`specimen.growth_top_wall`,
+// `specimen.growth_void_ratio`) are read; elsewhere they are refused.
+PlacementSettings read_placement(Config& c, bool shear_box);
 void read_time(Config& c, WorldSettings& s);
 RunSettings read_run(Config& c, const std::string& default_output);
 

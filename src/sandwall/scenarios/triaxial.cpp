@@ -73,9 +73,7 @@ TriaxialParams read_params(Config& c) {
 
   p.confining_stress = c.real("triaxial.confining_stress", 200e3, Bounds::positive(), "Pa");
   p.compaction = read_compaction(c, p.confining_stress, p.material.material.friction_angle, CompactionParams{});
-  p.placement = read_placement(c);
-  for (const char* key : {"specimen.growth_top_wall", "specimen.growth_void_ratio"})
-    if (c.has(key)) c.fail(key, "applies to the wall shear box only (the cube grows under its six servo walls)");
+  p.placement = read_placement(c, false);
   p.specimen_file = c.text("specimen.load", "");
   if (!p.specimen_file.empty() && !std::filesystem::exists(p.specimen_file))
     c.fail("specimen.load", "'" + p.specimen_file + "' does not exist (a specimen.state of an earlier triaxial run)");

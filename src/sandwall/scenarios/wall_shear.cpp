@@ -134,7 +134,7 @@ WallShearParams read_params(Config& c) {
   box_defaults.wall_max_speed = 1.0;
   box_defaults.max_steps = 5'000'000;
   p.compaction = read_compaction(c, p.normal_stress, p.material.material.friction_angle, box_defaults);
-  p.placement = read_placement(c);
+  p.placement = read_placement(c, true);
   p.specimen_file = c.text("specimen.load", "");
   if (!p.specimen_file.empty() &&
       (!std::filesystem::exists(p.specimen_file) || !std::filesystem::exists(p.specimen_file + ".json")))
