@@ -8,7 +8,6 @@ With one run the pictures go to RUN_DIR/plots/; with several, one picture compar
 them (written to --out, default the current directory). Needs matplotlib (Debian's
 python3-matplotlib, run with /usr/bin/python3).
 """
-import argparse
 import csv
 import json
 import os
@@ -20,6 +19,9 @@ try:
     import matplotlib.pyplot as plt
 except ImportError:
     sys.exit("triaxial.py: matplotlib is not installed (apt-get install python3-matplotlib); no plots written")
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import run_arguments  # noqa: E402  (the command line shared with the other per-run tools)
 
 
 def load(run):
@@ -42,17 +44,9 @@ def load(run):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("runs", nargs="+")
-    ap.add_argument("--out", default=None)
-    ap.add_argument("--labels", default=None)
-    ap.add_argument("--name", default="triaxial")
-    a = ap.parse_args()
-    labels = a.labels.split(",") if a.labels else [os.path.basename(os.path.normpath(r)) for r in a.runs]
-    out = a.out or (os.path.join(a.runs[0], "plots") if len(a.runs) == 1 else ".")
-    os.makedirs(out, exist_ok=True)
+    runs, labels, path = run_arguments.parse(__doc__, "triaxial")
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.2))
-    for run, label in zip(a.runs, labels):
+    for run, label in zip(runs, labels):
         d = load(run)
         s = d["summary"]
         extra = f" (e0={s['e0']:.3f}, φmax={s['phi_max_deg']:.1f}°)" if "e0" in s else ""
@@ -66,7 +60,6 @@ def main():
     ax2.set_ylabel("volumetric strain εv [%] (dilation positive)")
     ax2.grid(alpha=0.3)
     fig.tight_layout()
-    path = os.path.join(out, a.name + ".png")
     fig.savefig(path, dpi=120)
     print(path)
 

@@ -8,7 +8,6 @@ With one run the picture goes to RUN_DIR/plots/; with several, one picture compa
 them (written to --out, default the current directory). Needs matplotlib (Debian's
 python3-matplotlib, run with /usr/bin/python3).
 """
-import argparse
 import csv
 import json
 import os
@@ -20,6 +19,9 @@ try:
     import matplotlib.pyplot as plt
 except ImportError:
     sys.exit("wall_shear.py: matplotlib is not installed (apt-get install python3-matplotlib); no plots written")
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import run_arguments  # noqa: E402  (the command line shared with the other per-run tools)
 
 
 def load(run):
@@ -68,16 +70,8 @@ def plot_curves(runs, labels, path):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("runs", nargs="+")
-    ap.add_argument("--out", default=None)
-    ap.add_argument("--labels", default=None)
-    ap.add_argument("--name", default="wall_shear")
-    a = ap.parse_args()
-    labels = a.labels.split(",") if a.labels else [os.path.basename(os.path.normpath(r)) for r in a.runs]
-    out = a.out or (os.path.join(a.runs[0], "plots") if len(a.runs) == 1 else ".")
-    os.makedirs(out, exist_ok=True)
-    plot_curves(a.runs, labels, os.path.join(out, a.name + ".png"))
+    runs, labels, path = run_arguments.parse(__doc__, "wall_shear")
+    plot_curves(runs, labels, path)
 
 
 if __name__ == "__main__":
