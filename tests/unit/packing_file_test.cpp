@@ -26,18 +26,86 @@ std::string error_of(const std::string& text, const std::string& name) {
 
 }  // namespace
 
-TEST(PackingFile, RoundTripKeepsNineDigits) {
+TEST(PackingFile, RoundTripIsExact) {
   Packing p;
   p.box = {1e-2, 2e-2, 3e-2};
-  p.centres = {{1.234567891e-3, 2e-3, 3e-3}, {4e-3, 5e-3, 6e-3}};
-  p.radii = {4.351091203e-04, 2.5e-4};
+  p.centres = {{1.2345678912345678e-3, 2e-3, 3e-3}, {4e-3, 5e-3, 6.0000000000000001e-3}};
+  p.radii = {4.3510912034567891e-04, 2.5e-4};
+  p.d50 = 5.0000000000000001e-4;
   const std::string path = temp_path("roundtrip.txt");
   write_packing(path, p);
   const Packing q = read_packing(path);
   ASSERT_EQ(q.centres.size(), 2u);
-  EXPECT_DOUBLE_EQ(q.box.y, 2e-2);
-  EXPECT_DOUBLE_EQ(q.centres[0].x, 1.234567891e-3);
-  EXPECT_DOUBLE_EQ(q.radii[0], 4.351091203e-04);
+  EXPECT_EQ(q.box.y, p.box.y);  // the same bits: 17 significant digits
+  EXPECT_EQ(q.centres[0].x, p.centres[0].x);
+  EXPECT_EQ(q.centres[1].z, p.centres[1].z);
+  EXPECT_EQ(q.radii[0], p.radii[0]);
+  EXPECT_EQ(q.d50, p.d50);
+  EXPECT_EQ(q.lines, (std::vector<long>{3, 4}));  // after '# box' and '# d50'
+}
+
+// YADE's export.text: '#format x_y_z_r', a comment, tab-separated %g columns; no box,
+// so the box is the spheres' bounding box.
+TEST(PackingFile, ReadsYadeTextWithItsBoundingBox) {
+  const std::string path = temp_path("yade.txt");
+  write_text(path, "#format x_y_z_r\n# exported\n0.001\t0.002\t0.003\t0.0005\n0.003\t0.002\t0.001\t0.001\n");
+  const Packing p = read_packing(path);
+  ASSERT_EQ(p.centres.size(), 2u);
+  EXPECT_DOUBLE_EQ(p.lower.x, 0.0005);
+  EXPECT_DOUBLE_EQ(p.lower.z, 0.0);
+  EXPECT_DOUBLE_EQ(p.upper().x, 0.004);
+  EXPECT_DOUBLE_EQ(p.upper().y, 0.003);
+  EXPECT_DOUBLE_EQ(p.upper().z, 0.0035);
+  EXPECT_EQ(p.where(1), path + ":4");
+}
+
+TEST(PackingFile, ReadsYadeFormatsWithMaterialIds) {
+  const std::string a = temp_path("yade_mat.txt"), b = temp_path("yade_id_mat.txt");
+  write_text(a, "#format x_y_z_r_matId\n0.001 0.001 0.001 0.0005 3\n0.003 0.001 0.001 0.0005 3\n");
+  write_text(b, "#format id_x_y_z_r_matId\n7 0.001 0.001 0.001 0.0005 0\n8 0.003 0.001 0.001 0.0006 0\n");
+  EXPECT_EQ(read_packing(a).centres.size(), 2u);
+  const Packing q = read_packing(b);
+  EXPECT_DOUBLE_EQ(q.radii[1], 0.0006);
+  EXPECT_DOUBLE_EQ(q.centres[1].x, 0.003);
+}
+
+TEST(PackingFile, YadeTextWrittenReadsBackTheSameSpheres) {
+  Packing p;
+  p.centres = {{1.2345678912345678e-3, -2e-3, 3e-3}, {4e-3, 5e-3, 6e-3}};
+  p.radii = {4.3510912034567891e-04, 2.5e-4};
+  const std::string path = temp_path("yade_out.txt");
+  write_yade_text(path, p, "a comment");
+  const Packing q = read_packing(path);
+  EXPECT_EQ(q.centres[0].x, p.centres[0].x);
+  EXPECT_EQ(q.centres[0].y, p.centres[0].y);
+  EXPECT_EQ(q.radii[0], p.radii[0]);
+}
+
+// atom_style sphere: 'id type diameter density x y z'; bounds enclose the spheres on a
+// non-periodic axis and are the box on a periodic one.
+TEST(PackingFile, LammpsDataHoldsEveryAtomAndBoundsAroundThem) {
+  Packing p;
+  p.box = {1e-2, 1e-2, 5e-3};
+  p.centres = {{1e-3, 2e-3, 3e-3}, {9.8e-3, 5e-3, 4.9e-3}};
+  p.radii = {5e-4, 4e-4};
+  const std::string path = temp_path("packing.data");
+  write_lammps_data(path, p, 2600.0, {false, false, true}, "title");
+  const std::string text = sandwall::testing::read_all(path);
+  EXPECT_EQ(text.rfind("title\n\n2 atoms\n1 atom types\n", 0), 0u) << text;
+  EXPECT_NE(text.find("0 0.010199999999999999 xlo xhi"), std::string::npos) << text;   // 9.8e-3 + 4e-4
+  EXPECT_NE(text.find("0 0.0050000000000000001 zlo zhi"), std::string::npos) << text;  // periodic: the box
+  EXPECT_NE(text.find("Atoms # sphere\n\n1 1 0.001 2600 0.001 0.002 0.0030000000000000001\n"), std::string::npos)
+      << text;
+}
+
+TEST(PackingFile, YadeFormatErrorsNameFileAndLine) {
+  EXPECT_NE(error_of("#format x_y_z_r_rgb\n0 0 0 1\n", "fmt.txt").find("fmt.txt:1:"), std::string::npos);
+  EXPECT_NE(error_of("0 0 0 1\n#format x_y_z_r\n", "late.txt").find("late.txt:2:"), std::string::npos);
+  const auto mats = error_of("#format x_y_z_r_matId\n0 0 0 1 0\n3 0 0 1 1\n", "mats.txt");
+  EXPECT_NE(mats.find("mats.txt:3:"), std::string::npos) << mats;
+  EXPECT_NE(mats.find("one grain material"), std::string::npos) << mats;
+  EXPECT_NE(error_of("#format x_y_z_r\n0 0 0 1 7\n", "extra.txt").find("extra.txt:2:"), std::string::npos);
+  EXPECT_NE(error_of("# box 1 1 1\n# d50 -1\n", "d50.txt").find("d50.txt:2:"), std::string::npos);
 }
 
 TEST(PackingFile, ReadsTheBenchmarkPacking) {

@@ -80,7 +80,8 @@ Packing generate_bench_packing(std::size_t n, std::uint64_t seed, const Progress
                      [&](std::size_t a, std::size_t b) { return packing.centres[a].z > packing.centres[b].z; });
     std::vector<std::uint8_t> drop(packing.centres.size(), 0);
     for (std::size_t i = 0; i < surplus; ++i) drop[order[i]] = 1;
-    Packing kept{packing.box, {}, {}};
+    Packing kept;
+    kept.box = packing.box;
     for (std::size_t i = 0; i < packing.centres.size(); ++i)
       if (!drop[i]) {
         kept.centres.push_back(packing.centres[i]);
