@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "test_support.hpp"
 
@@ -100,6 +101,24 @@ TEST(Twisting, MomentGrowsWithRelativeSpinThenCaps) {
   EXPECT_NEAR(norm(early.rolling_moment), 0.0, 1e-30);  // spin about n is not rolling
   const ContactHistory late = pair.spin({spin, 0, 0}, 20000);
   EXPECT_NEAR(late.twisting_moment, -0.05 * r * pair.normal_force(), 1e-12 * r * pair.normal_force());
+}
+
+// YADE's CohFrictMat default (material.twisting_unlimited): K_tw = 2·K_s·R_A·R_B and
+// no limit — the moment keeps growing linearly where η_tw = 0.05 capped it.
+TEST(Twisting, UnlimitedMomentGrowsWithoutCap) {
+  Material m = table1();
+  m.twisting = true;
+  m.twisting_stiffness = 2.0;
+  m.twisting_limit = std::numeric_limits<double>::infinity();
+  const double r = 1e-3;
+  HeldPair pair(m, r, r, RollingLimitRadius::mean);
+  const double spin = 2.0;
+  const int steps = 20000;
+  const ContactHistory late = pair.spin({spin, 0, 0}, steps);
+  const double k_tw = 2.0 * 0.3 * pair_stiffness(r, r) * r * r;
+  const double elastic = -k_tw * spin * steps * 1e-7;
+  EXPECT_NEAR(late.twisting_moment, elastic, 1e-9 * std::abs(elastic));
+  EXPECT_GT(std::abs(late.twisting_moment), 10.0 * 0.05 * r * pair.normal_force());  // far past a capped one
 }
 
 TEST(RollingLimit, MinRadiusOptionUsesTheSmallerSphere) {

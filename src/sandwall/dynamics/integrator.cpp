@@ -17,7 +17,7 @@ SANDWALL_LANE_INLINE LaneReal sign(const LaneReal& v) {
 SANDWALL_LANE_INLINE double magnitude(double v) { return std::abs(v); }
 SANDWALL_LANE_INLINE LaneReal magnitude(const LaneReal& v) { return stdx::abs(v); }
 
-// Seed paper eq. (7) on one component: F_k loses α_d·|F_k| against the direction of the
+// The paper's eq. (7) on one component: F_k loses α_d·|F_k| against the direction of the
 // mid-step velocity estimate.
 template <class R>
 SANDWALL_LANE_INLINE R damped(const R& f, const R& velocity, const R& half_dt_over_inertia, double alpha) {

@@ -17,7 +17,7 @@ struct BasicNormalResponse {
 };
 using NormalResponse = BasicNormalResponse<double>;
 
-// Seed paper eq. (1) with K_n = E_c·2R_AR_B/(R_A+R_B) = 2·E_c·R*, and K_s = ν_c·K_n.
+// The paper's eq. (1) with K_n = E_c·2R_AR_B/(R_A+R_B) = 2·E_c·R*, and K_s = ν_c·K_n.
 struct LinearNormal {
   struct Params {
     double contact_modulus = 300e6;  // Pa, E_c

@@ -6,7 +6,7 @@
 
 namespace sandwall {
 
-// Seed paper eqs. (5)–(6): Δθ_r = [(ω_B−ω_A) − ((ω_B−ω_A)·n)·n]·dt,
+// The paper's eqs. (5)–(6): Δθ_r = [(ω_B−ω_A) − ((ω_B−ω_A)·n)·n]·dt,
 // M_r ← M_r,prev − K_r·Δθ_r with K_r = β·K_s·R_A·R_B, |M_r| ≤ η·lever·|F_n| with
 // lever = (R_A+R_B)/2 (or min(R_A, R_B), precomputed in the kinematics).
 struct LinearRolling {

@@ -6,7 +6,7 @@
 
 namespace sandwall {
 
-// Seed paper eqs. (2)–(4): F_s ← F_s,prev − K_s·v_t·dt (the history already carried
+// The paper's eqs. (2)–(4): F_s ← F_s,prev − K_s·v_t·dt (the history already carried
 // into the current tangent plane), then |F_s| ≤ |F_n|·tan μ by scaling.
 struct IncrementalTangential {
   static constexpr bool has_history = true;

@@ -1,6 +1,7 @@
 // Twisting slot: an elastic-plastic moment about the normal resisting relative spin.
 // Off by default (docs/model.md); when on it is the rolling law applied to the normal
-// component of the relative spin, with its own coefficients β_tw, η_tw.
+// component of the relative spin, with its own coefficients β_tw, η_tw (η_tw = ∞:
+// elastic without limit, as YADE's CohFrictMat by default).
 #pragma once
 
 #include <cmath>
@@ -21,7 +22,9 @@ struct LinearTwisting {
                                           const BasicNormalResponse<R>& n, BasicContactHistory<R, V>& h, double dt) {
     const R twisting_stiffness = p.stiffness_coefficient * n.tangential_stiffness * k.radius_product;
     h.twisting_moment -= twisting_stiffness * dot(k.relative_spin, k.normal) * dt;
-    limit_magnitude(h.twisting_moment, p.limit_coefficient * k.rolling_lever * n.force);
+    // η_tw = ∞: elastic without limit (∞·0 would be NaN at a contact without force).
+    if (std::isfinite(p.limit_coefficient))
+      limit_magnitude(h.twisting_moment, p.limit_coefficient * k.rolling_lever * n.force);
   }
 };
 
