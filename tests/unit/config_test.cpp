@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "sandwall/core/error.hpp"
+#include "sandwall/scenarios/common_config.hpp"
+#include "sandwall/scenarios/saved_state.hpp"
 #include "sandwall/scenarios/scenario.hpp"
 
 using namespace sandwall;
@@ -103,4 +105,50 @@ TEST(Config, EffectiveConfigurationHoldsDefaultsAndOverrides) {
   EXPECT_NE(eff.find("count = 1234"), std::string::npos) << eff;
   EXPECT_NE(eff.find("contact_modulus"), std::string::npos) << eff;  // a default, filled in
   EXPECT_NE(eff.find("confining_stress = 100000"), std::string::npos) << eff;
+}
+
+TEST(Config, WallSurfaceKeysSetTheStiffnessRuleRollingAndFriction) {
+  const auto surface = [](const std::string& text) {
+    Config c = Config::from_string(text, "walls.toml");
+    return read_wall_surface(c, "wall.", 18.0, true, "the grooves");
+  };
+  const WallSurface facet = surface("");
+  EXPECT_EQ(facet.radius_ratio, 2.0);  // K_n = 4/3·E_c·R, every wall so far
+  EXPECT_FALSE(facet.infinite_radius);
+  EXPECT_TRUE(facet.rolling);
+  EXPECT_DOUBLE_EQ(facet.friction_angle, degrees(18.0));
+  const WallSurface box = surface("[wall]\nstiffness = \"box\"\nrolling = false\nfriction_deg = 30\n");
+  EXPECT_EQ(box.radius_ratio, 1.0);  // K_n = E_c·R, YADE's Box bodies
+  EXPECT_FALSE(box.rolling);
+  EXPECT_DOUBLE_EQ(box.friction_angle, degrees(30.0));
+  EXPECT_TRUE(surface("[wall]\nstiffness = \"half_space\"\n").infinite_radius);
+  try {
+    surface("[wall]\nstiffness = \"soft\"\n");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("half_space"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Config, UnlimitedTwistingRefusesALimitBesideIt) {
+  const std::string msg =
+      rejection(kValid + "[material]\ntwisting = true\ntwisting_unlimited = true\ntwisting_limit = 0.1\n");
+  EXPECT_NE(msg.find("material.twisting_limit"), std::string::npos) << msg;
+  EXPECT_EQ(rejection(kValid + "[material]\ntwisting = true\ntwisting_stiffness = 2\ntwisting_unlimited = true\n"),
+            "accepted");
+}
+
+// A state written before a key existed has no value for it: at the value that
+// reproduces the older program it is no difference; at any other value it is.
+TEST(Config, KeysAddedLaterAtTheirOldValueAreNoDifference) {
+  const KeySelection all{{""}, {}};
+  const std::string before = "[wall]\nroughness = 1.0\n";
+  EXPECT_TRUE(configuration_differences(before, "[wall]\nroughness = 1.0\nrolling = true\nstiffness = \"facet\"\n", all)
+                  .empty());
+  const auto d = configuration_differences(before, "[wall]\nroughness = 1.0\nstiffness = \"box\"\n", all);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].key, "wall.stiffness");
+  EXPECT_EQ(d[0].stored, "(missing)");
+  // A key that is not new is a difference when it is missing.
+  EXPECT_EQ(configuration_differences(before, "[wall]\nroughness = 1.0\nspacing_d50 = 2.0\n", all).size(), 1u);
 }

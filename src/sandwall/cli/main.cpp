@@ -17,6 +17,7 @@
 #include "sandwall/scenarios/bench_packing.hpp"
 #include "sandwall/scenarios/scenario.hpp"
 #include "sandwall/scenarios/settle_box.hpp"
+#include "sandwall/scenarios/specimen_export.hpp"
 #include "sandwall/scenarios/sweep.hpp"
 #include "sandwall/scenarios/throughput_bench.hpp"
 #include "sandwall/scenarios/wall_shear_analysis.hpp"
@@ -123,6 +124,20 @@ int main(int argc, char** argv) try {
   analyze_cmd->add_option("run_dir", analyze_dir, "run directory of a wall shear test")->required();
   analyze_cmd->add_option("--at", analyze_labels, "snapshot label (peak, end, u_<mm>mm; repeatable; default all)");
 
+  std::string export_dir, export_label = "specimen", export_format = "packing", export_output;
+  auto* export_cmd =
+      app.add_subcommand("export", "write a run's specimen or snapshot for the reference codes (positions, radii)");
+  export_cmd->add_option("run_dir", export_dir, "run directory")->required();
+  export_cmd->add_option("--at", export_label,
+                         "the state: specimen (default), failure, or a snapshot label (peak, end, u_<mm>mm)");
+  export_cmd
+      ->add_option("--format", export_format,
+                   "packing ('# box' + 'x y z r', read by specimen.packing and the benchmark), yade (ymport.text), "
+                   "lammps-data (read_data, atom_style sphere)")
+      ->check(CLI::IsMember(sandwall::kExportFormats));
+  export_cmd->add_option("--output", export_output,
+                         "file to write (default RUN_DIR/export/<state>_<format>.txt|.data)");
+
   std::string plot_dir;
   auto* plot_cmd = app.add_subcommand("plot", "draw the pictures of a run (and of its analysis, when there is one)");
   plot_cmd->add_option("run_dir", plot_dir, "run directory")->required();
@@ -179,6 +194,10 @@ int main(int argc, char** argv) try {
         fmt::print("analysis of snapshot '{}': {}/analysis/{}.json (profile, map, fabric CSVs beside it)\n", label,
                    analyze_dir, label);
       fmt::print("{}\n", sandwall::run_plot_script("analysis.py", "'" + analyze_dir + "'"));
+      return 0;
+    }
+    if (export_cmd->parsed()) {
+      fmt::print("{}\n", sandwall::export_specimen(export_dir, export_label, export_format, export_output));
       return 0;
     }
     if (plot_cmd->parsed()) {

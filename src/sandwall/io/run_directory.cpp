@@ -151,6 +151,15 @@ std::string read_text_file(const std::string& path) {
   return s.str();
 }
 
+nlohmann::json read_json(const std::string& path) {
+  const std::string text = read_text_file(path);
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path + ": unreadable JSON (" + std::string(e.what()) + ")");
+  }
+}
+
 std::vector<std::vector<double>> read_csv_rows(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot be read");

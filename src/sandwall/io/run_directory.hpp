@@ -78,6 +78,10 @@ class CsvSeries {
 // The whole of a text file; an InputError naming it when it cannot be read.
 std::string read_text_file(const std::string& path);
 
+// A JSON file of a run (an index, a summary); an InputError naming it when it cannot
+// be read or parsed.
+nlohmann::json read_json(const std::string& path);
+
 // The rows of a CSV series as numbers (the header line skipped): what the analysis
 // of a finished run reads back, so that a resumed run and an uninterrupted one
 // derive their results from the same digits.

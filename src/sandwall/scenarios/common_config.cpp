@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <limits>
 #include <numbers>
 
 #include "sandwall/core/error.hpp"
@@ -32,12 +33,27 @@ MaterialSettings read_material(Config& c) {
   m.rolling_limit = c.real("material.rolling_limit", 0.4, Bounds::non_negative(), "η");
   m.twisting = c.boolean("material.twisting", false);
   m.twisting_stiffness = c.real("material.twisting_stiffness", 0.0, Bounds::non_negative(), "β_tw");
-  m.twisting_limit = c.real("material.twisting_limit", 0.0, Bounds::non_negative(), "η_tw");
+  // YADE's CohFrictMat twists elastically without limit unless etaTwist ≥ 0 is set
+  // (docs/yade.md): η_tw = ∞ here.
+  if (c.boolean("material.twisting_unlimited", false)) {
+    if (c.has("material.twisting_limit"))
+      c.fail("material.twisting_limit", "give a limit η_tw or material.twisting_unlimited = true, not both");
+    m.twisting_limit = std::numeric_limits<double>::infinity();
+  } else {
+    m.twisting_limit = c.real("material.twisting_limit", 0.0, Bounds::non_negative(), "η_tw");
+  }
   if (m.twisting && !m.rolling) c.fail("material.twisting", "twisting resistance needs material.rolling = true");
   s.local_damping = c.real("material.local_damping", 0.08, Bounds::half_open(0.0, 1.0), "α_d");
   const std::string lever = c.choice("material.rolling_limit_radius", "mean", {"mean", "min"});
   s.rolling_limit_radius = lever == "mean" ? RollingLimitRadius::mean : RollingLimitRadius::min;
   return s;
+}
+
+void configure_world(World& w, const WorldSettings& settings, const MaterialSettings& material) {
+  w.settings = settings;
+  w.settings.local_damping = material.local_damping;
+  w.settings.rolling_limit_radius = material.rolling_limit_radius;
+  w.add_material(material.material);
 }
 
 GrainSettings read_grains(Config& c, double default_d_min, double default_d_max, std::int64_t default_count) {
@@ -64,9 +80,24 @@ GrainSettings read_grains(Config& c, double default_d_min, double default_d_max,
   return g;
 }
 
-CompactionParams read_compaction(Config& c, double stress, double test_friction, const CompactionParams& defaults) {
+CompactionParams read_compaction(Config& c, double stress, double test_friction, const CompactionParams& defaults,
+                                 bool compacts) {
   CompactionParams k = defaults;
   k.stress = stress;
+  const auto read_settling = [&] {
+    k.unbalanced_force =
+        c.real("specimen.unbalanced_force", defaults.unbalanced_force, Bounds::positive(), "-, settled below");
+    k.stress_tolerance =
+        c.real("specimen.stress_tolerance", defaults.stress_tolerance, Bounds::positive(), "-, relative");
+    k.wall_max_speed = c.real("specimen.wall_max_speed", defaults.wall_max_speed, Bounds::positive(), "m/s");
+    k.servo_gain = c.real("specimen.servo_gain", defaults.servo_gain, Bounds{0.0, 1.0, true, false}, "-");
+    k.max_steps = static_cast<std::uint64_t>(
+        c.integer("specimen.max_steps", static_cast<std::int64_t>(defaults.max_steps), 1, 1'000'000'000));
+  };
+  if (!compacts) {
+    read_settling();
+    return k;
+  }
   if (c.has("specimen.target_void_ratio"))
     k.target_void_ratio = c.real("specimen.target_void_ratio", 0.55, Bounds::positive(), "-");
   k.void_ratio_tolerance =
@@ -76,14 +107,7 @@ CompactionParams read_compaction(Config& c, double stress, double test_friction,
   if (k.target_void_ratio && c.has("specimen.compaction_friction_deg"))
     c.fail("specimen.compaction_friction_deg",
            "give either specimen.target_void_ratio (μ_c is then searched) or a fixed compaction friction, not both");
-  k.unbalanced_force =
-      c.real("specimen.unbalanced_force", defaults.unbalanced_force, Bounds::positive(), "-, settled below");
-  k.stress_tolerance =
-      c.real("specimen.stress_tolerance", defaults.stress_tolerance, Bounds::positive(), "-, relative");
-  k.wall_max_speed = c.real("specimen.wall_max_speed", defaults.wall_max_speed, Bounds::positive(), "m/s");
-  k.servo_gain = c.real("specimen.servo_gain", defaults.servo_gain, Bounds{0.0, 1.0, true, false}, "-");
-  k.max_steps = static_cast<std::uint64_t>(
-      c.integer("specimen.max_steps", static_cast<std::int64_t>(defaults.max_steps), 1, 1'000'000'000));
+  read_settling();
   if (c.has("specimen.local_damping") || defaults.local_damping)
     k.local_damping = c.real("specimen.local_damping", defaults.local_damping.value_or(0.08),
                              Bounds::half_open(0.0, 1.0), "α_d while compacting at μ_c");
@@ -109,6 +133,19 @@ PlacementSettings read_placement(Config& c, bool shear_box) {
     s.growth_void_ratio = c.real("specimen.growth_void_ratio", 0.6, Bounds::positive(),
                                  "-, of the volume the grains grow in (shear box, top wall fixed)");
   return s;
+}
+
+WallSurface read_wall_surface(Config& c, const std::string& prefix, double friction_deg, bool rolling,
+                              const std::string& what) {
+  WallSurface w;
+  w.friction_angle =
+      degrees(c.real(prefix + "friction_deg", friction_deg, Bounds::half_open(0.0, 90.0), "degrees, " + what));
+  w.rolling = c.boolean(prefix + "rolling", rolling);
+  // The wall stands in for a sphere of radius k·R (docs/model.md "Sphere–wall contact").
+  const std::string stiffness = c.choice(prefix + "stiffness", "facet", {"facet", "box", "half_space"});
+  w.infinite_radius = stiffness == "half_space";
+  w.radius_ratio = stiffness == "box" ? 1.0 : 2.0;
+  return w;
 }
 
 void read_time(Config& c, WorldSettings& s) {

@@ -38,15 +38,26 @@ struct RunSettings {
 };
 
 MaterialSettings read_material(Config& c);
+// A test's World before its walls and grains: the settings, with the material's
+// local damping and rolling lever, and the material.
+void configure_world(World& w, const WorldSettings& settings, const MaterialSettings& material);
 // default_count 0: grains.count is optional and 0 when absent.
 GrainSettings read_grains(Config& c, double default_d_min, double default_d_max, std::int64_t default_count);
 // The [specimen] preparation keys, with the scenario's defaults; `stress` is the
-// compaction target, `test_friction` (rad) the default μ_c without a target.
-CompactionParams read_compaction(Config& c, double stress, double test_friction, const CompactionParams& defaults);
+// compaction target, `test_friction` (rad) the default μ_c without a target. Without
+// `compacts` (a specimen from a packing) only the settling keys are read.
+CompactionParams read_compaction(Config& c, double stress, double test_friction, const CompactionParams& defaults,
+                                 bool compacts = true);
 // specimen.placement, specimen.placement_solid_fraction, specimen.growth_steps.
 // `shear_box`: the growth keys of the shear box's top wall (`specimen.growth_top_wall`,
 // `specimen.growth_void_ratio`) are read; elsewhere they are refused.
 PlacementSettings read_placement(Config& c, bool shear_box);
+// A wall's surface from `<prefix>friction_deg`, `<prefix>rolling` and
+// `<prefix>stiffness` ("facet", the default: the wall as a sphere of 2R, K_n =
+// 4/3·E_c·R, YADE's facets; "box": of R, K_n = E_c·R, YADE's Box bodies;
+// "half_space": K_n = 2·E_c·R); `what` names the wall in messages.
+WallSurface read_wall_surface(Config& c, const std::string& prefix, double friction_deg, bool rolling,
+                              const std::string& what);
 void read_time(Config& c, WorldSettings& s);
 RunSettings read_run(Config& c, const std::string& default_output);
 

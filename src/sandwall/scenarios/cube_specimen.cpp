@@ -11,16 +11,28 @@
 #include "sandwall/particles/random_placement.hpp"
 
 namespace sandwall {
+namespace {
+
+// Six rigid walls on the faces of the box [lower, upper], facing in.
+void close_cube(World& w, const Vec3& lower, const Vec3& upper, const WallSurface& smooth) {
+  w.add_wall(make_plane_wall("x-", lower, {1, 0, 0}, smooth));
+  w.add_wall(make_plane_wall("x+", upper, {-1, 0, 0}, smooth));
+  w.add_wall(make_plane_wall("y-", lower, {0, 1, 0}, smooth));
+  w.add_wall(make_plane_wall("y+", upper, {0, -1, 0}, smooth));
+  w.add_wall(make_plane_wall("z-", lower, {0, 0, 1}, smooth));
+  w.add_wall(make_plane_wall("z+", upper, {0, 0, -1}, smooth));
+  w.domain = {lower, upper, {false, false, false}};
+  w.sort_spatially();
+}
+
+}  // namespace
 
 CubeSpecimen CubeSpecimen::place(const GrainSettings& grains, const MaterialSettings& material,
                                  const WorldSettings& settings, const PlacementSettings& placement,
-                                 double estimated_void_ratio, std::uint64_t seed) {
+                                 double estimated_void_ratio, std::uint64_t seed, const WallSurface& walls) {
   CubeSpecimen s;
   World& w = s.world;
-  w.settings = settings;
-  w.settings.local_damping = material.local_damping;
-  w.settings.rolling_limit_radius = material.rolling_limit_radius;
-  w.add_material(material.material);
+  configure_world(w, settings, material);
   const std::size_t n = grains.count;
   Random random(seed);
   std::vector<double> radii(n);
@@ -63,15 +75,35 @@ CubeSpecimen CubeSpecimen::place(const GrainSettings& grains, const MaterialSett
     const double side = static_cast<double>(per_side) * spacing;
     size = {side, side, static_cast<double>(layers) * spacing};
   }
-  const WallSurface smooth{0.0, false, 2.0, false};  // rigid smooth walls (paper §3)
-  w.add_wall(make_plane_wall("x-", {0, 0, 0}, {1, 0, 0}, smooth));
-  w.add_wall(make_plane_wall("x+", {size.x, 0, 0}, {-1, 0, 0}, smooth));
-  w.add_wall(make_plane_wall("y-", {0, 0, 0}, {0, 1, 0}, smooth));
-  w.add_wall(make_plane_wall("y+", {0, size.y, 0}, {0, -1, 0}, smooth));
-  w.add_wall(make_plane_wall("z-", {0, 0, 0}, {0, 0, 1}, smooth));
-  w.add_wall(make_plane_wall("z+", {0, 0, size.z}, {0, 0, -1}, smooth));
-  w.domain = {{0, 0, 0}, size, {false, false, false}};
-  w.sort_spatially();
+  close_cube(w, {0, 0, 0}, size, walls);
+  return s;
+}
+
+CubeSpecimen CubeSpecimen::from_packing(const PackingSpecimen& packing, const MaterialSettings& material,
+                                        const WorldSettings& settings, const WallSurface& walls) {
+  const Packing& p = packing.packing;
+  const char* face[3][2] = {{"x-", "x+"}, {"y-", "y+"}, {"z-", "z+"}};
+  for (std::size_t i = 0; i < p.centres.size(); ++i) {
+    const double r = p.radii[i], allowed = packing.max_overlap * r;
+    for (int a = 0; a < 3; ++a) {
+      const double below = p.lower[a] - (p.centres[i][a] - r), above = p.centres[i][a] + r - p.upper()[a];
+      if (below > allowed || above > allowed)
+        throw InputError(fmt::format(
+            "{}: the grain reaches {:.3g} of its radius through the box's {} face (specimen.packing_max_overlap = "
+            "{:.3g}); the packing's box must hold its grains",
+            p.where(i), std::max(below, above) / r, face[a][below > allowed ? 0 : 1], packing.max_overlap));
+    }
+  }
+  check_grain_overlaps(p, packing.max_overlap, {false, false, false});
+  CubeSpecimen s;
+  World& w = s.world;
+  configure_world(w, settings, material);
+  for (std::size_t i = 0; i < p.centres.size(); ++i) {
+    w.add_sphere(p.centres[i], p.radii[i]);
+    s.solid_volume += 4.0 / 3.0 * std::numbers::pi * p.radii[i] * p.radii[i] * p.radii[i];
+  }
+  s.growth.done = true;
+  close_cube(w, p.lower, p.upper(), walls);
   return s;
 }
 
@@ -80,6 +112,10 @@ double wall_coordinate(const World& w, std::size_t wall, int axis) {
   return std::get<PlaneShape>(w.walls[wall].shape).point[axis] + w.walls[wall].translation[axis];
 }
 }  // namespace
+
+Vec3 CubeSpecimen::lower_corner() const {
+  return {wall_coordinate(world, x_minus, 0), wall_coordinate(world, y_minus, 1), wall_coordinate(world, z_minus, 2)};
+}
 
 Vec3 CubeSpecimen::size() const {
   return {wall_coordinate(world, x_plus, 0) - wall_coordinate(world, x_minus, 0),

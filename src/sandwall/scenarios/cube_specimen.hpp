@@ -15,12 +15,17 @@
 #include "sandwall/scenarios/common_config.hpp"
 #include "sandwall/scenarios/compaction_search.hpp"
 #include "sandwall/scenarios/grain_growth.hpp"
+#include "sandwall/scenarios/packing_specimen.hpp"
 #include "sandwall/world/world.hpp"
 
 namespace sandwall {
 
 // Wall indices of the cube, in the order they are added.
 enum CubeWall : std::size_t { x_minus = 0, x_plus, y_minus, y_plus, z_minus, z_plus };
+
+// The cell's rigid walls as the paper has them (§3): smooth, no rolling resistance,
+// the facet stiffness rule.
+inline constexpr WallSurface kSmoothCubeWalls{0.0, false, 2.0, false};
 
 class CubeSpecimen {
  public:
@@ -31,14 +36,21 @@ class CubeSpecimen {
   // 1.05·d_max).
   static CubeSpecimen place(const GrainSettings& grains, const MaterialSettings& material,
                             const WorldSettings& settings, const PlacementSettings& placement,
-                            double estimated_void_ratio, std::uint64_t seed);
+                            double estimated_void_ratio, std::uint64_t seed,
+                            const WallSurface& walls = kSmoothCubeWalls);
+  // The grains of a packing, its box closed by the six walls; an InputError naming
+  // the line of a grain that reaches through a wall or into another grain by more
+  // than the allowed overlap.
+  static CubeSpecimen from_packing(const PackingSpecimen& packing, const MaterialSettings& material,
+                                   const WorldSettings& settings, const WallSurface& walls = kSmoothCubeWalls);
 
   World world;
   double solid_volume = 0.0;  // m³
   GrainGrowth growth;         // the grains' growth still to come in compact()
   std::uint64_t growth_steps = PlacementSettings{}.growth_steps;
 
-  Vec3 size() const;  // m, current box lengths
+  Vec3 lower_corner() const;  // m, where the x-, y- and z- walls are
+  Vec3 size() const;          // m, current box lengths
   double volume() const {
     const Vec3 s = size();
     return s.x * s.y * s.z;

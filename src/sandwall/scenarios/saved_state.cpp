@@ -43,6 +43,28 @@ std::string listed(const std::vector<KeyDifference>& d, const std::string& here,
   return s;
 }
 
+// Keys added since states first carried their configuration, at the value that
+// reproduces what the program did before them. A state's configuration without one
+// of them was written before it existed: the key at this value is no difference (a
+// run stopped by an older version resumes; its specimens load).
+constexpr const char* kAddedKeyDefaults = R"(
+material.twisting_unlimited = false
+specimen.packing = ""
+wall.rolling = true
+wall.stiffness = "facet"
+box.wall_rolling = true
+box.wall_stiffness = "facet"
+triaxial.wall_friction_deg = 0.0
+triaxial.wall_rolling = false
+triaxial.wall_stiffness = "facet"
+)";
+
+bool added_at_its_old_value(const std::string& key, const std::string& value) {
+  static const std::map<std::string, std::string> added = leaves(kAddedKeyDefaults, "the added keys");
+  const auto it = added.find(key);
+  return it != added.end() && it->second == value;
+}
+
 }  // namespace
 
 bool KeySelection::selects(const std::string& key) const {
@@ -74,7 +96,8 @@ std::vector<KeyDifference> configuration_differences(const std::string& stored, 
       out.push_back({key, value, it->second});
   }
   for (const auto& [key, value] : b)
-    if (keys.selects(key) && !a.count(key)) out.push_back({key, "(missing)", value});
+    if (keys.selects(key) && !a.count(key) && !added_at_its_old_value(key, value))
+      out.push_back({key, "(missing)", value});
   return out;
 }
 

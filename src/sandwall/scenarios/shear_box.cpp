@@ -60,6 +60,38 @@ void place_on_grid(World& w, const std::vector<double>& radii, const ShearBoxGeo
   y_top = y_first + (static_cast<double>(layers) - 0.5) * spacing;
 }
 
+// The saw-tooth wall under the box: whole periods from before the box's start to
+// beyond its end at the final displacement, with margins for grains pushed past the
+// side walls.
+void add_bottom_wall(World& w, ShearBoxGeometry& g, double d_max) {
+  SawToothProfile& profile = g.bottom;
+  const double margin = 4.0 * d_max;
+  profile.x_start = -std::ceil(margin / profile.spacing) * profile.spacing;
+  profile.length = g.length + g.travel + margin - profile.x_start;
+  profile.width = g.width;
+  profile.overhang = 2.0 * d_max;
+  w.add_wall(make_mesh_wall("bottom", make_saw_tooth_mesh(profile, "wall"), g.bottom_surface));
+}
+
+// The side walls, from the gap's upper edge to `reach` above the top wall's first
+// place `y_top` (and more: see below), the top wall, and the domain; the spheres
+// sorted in space.
+void close_box(World& w, const ShearBoxGeometry& g, double y_top, double reach, double d_max) {
+  const SawToothProfile& profile = g.bottom;
+  const double y0 = profile.height + g.gap;
+  const double y1 = y_top + reach + 4.0 * d_max + (g.gap_open_during_preparation ? 0.0 : y0);
+  const double z0 = -profile.overhang, z1 = g.width + profile.overhang;
+  w.add_wall(make_mesh_wall("left", side_wall_mesh(0.0, y0, y1, z0, z1, +1.0, "left wall"), g.box_surface));
+  w.add_wall(make_mesh_wall("right", side_wall_mesh(g.length, y0, y1, z0, z1, -1.0, "right wall"), g.box_surface));
+  // A box closed for preparation: the side walls start lowered to the valley floor
+  // (they extend far enough up to stay above the top wall after open_gap()).
+  if (!g.gap_open_during_preparation)
+    for (std::size_t wall : {ShearBoxWall::left, ShearBoxWall::right}) w.walls[wall].translation.y = -y0;
+  w.add_wall(make_plane_wall("top", {0.5 * g.length, y_top, 0.5 * g.width}, {0, -1, 0}, g.box_surface));
+  w.domain = {{profile.x_start, 0.0, 0.0}, {profile.x_start + profile.length, y1, g.width}, {false, false, true}};
+  w.sort_spatially();
+}
+
 // The void ratio added to the estimate for a growth under a fixed top wall
 // (measured, quick box at μ_c = 0°: 0.55 overfills the box, 0.58 settles from above).
 constexpr double kFixedGrowthMargin = 0.03;
@@ -73,10 +105,7 @@ ShearBox ShearBox::place(const ShearBoxGeometry& geometry, const GrainSettings& 
   s.geometry = geometry;
   ShearBoxGeometry& g = s.geometry;
   World& w = s.world;
-  w.settings = settings;
-  w.settings.local_damping = material.local_damping;
-  w.settings.rolling_limit_radius = material.rolling_limit_radius;
-  w.add_material(material.material);
+  configure_world(w, settings, material);
 
   const double d_max = grains.distribution.d_max();
   const double spacing = 1.05 * d_max;
@@ -96,17 +125,8 @@ ShearBox ShearBox::place(const ShearBoxGeometry& geometry, const GrainSettings& 
     throw InputError(fmt::format(
         "box.height_d50: the specimen height {:.4g} m is less than two grains (d_max = {:.4g} m)", g.height, d_max));
 
-  // The bottom wall: whole periods from before the box's start to beyond its end at
-  // the final displacement, with margins for grains pushed past the side walls.
-  SawToothProfile& profile = g.bottom;
-  const double margin = 4.0 * d_max;
-  profile.x_start = -std::ceil(margin / profile.spacing) * profile.spacing;
-  profile.length = g.length + g.travel + margin - profile.x_start;
-  profile.width = g.width;
-  profile.overhang = 2.0 * d_max;
-  const WallSurface bottom_surface{g.bottom_friction, true, 2.0, false};
-  const WallSurface box_surface{g.box_friction, true, 2.0, false};
-  w.add_wall(make_mesh_wall("bottom", make_saw_tooth_mesh(profile, "wall"), bottom_surface));
+  add_bottom_wall(w, g, d_max);
+  const SawToothProfile& profile = g.bottom;
 
   // Grains: drawn until their volume fills the box at the estimated void ratio.
   Random random(seed);
@@ -148,22 +168,76 @@ ShearBox ShearBox::place(const ShearBoxGeometry& geometry, const GrainSettings& 
     place_on_grid(w, radii, g, nx, nz, spacing, random, y_top);
   }
 
-  // Side walls from the gap's upper edge to above the top wall's highest place: a
-  // specimen grown in place may settle looser than estimated, and its top rise.
-  const double y0 = profile.height + g.gap;
-  const double reach = placement.method == PlacementMethod::growth ? 0.5 * y_top : 0.0;
-  const double y1 = y_top + reach + 4.0 * d_max + (g.gap_open_during_preparation ? 0.0 : y0);
-  const double z0 = -profile.overhang, z1 = g.width + profile.overhang;
-  w.add_wall(make_mesh_wall("left", side_wall_mesh(0.0, y0, y1, z0, z1, +1.0, "left wall"), box_surface));
-  w.add_wall(make_mesh_wall("right", side_wall_mesh(g.length, y0, y1, z0, z1, -1.0, "right wall"), box_surface));
-  // A box closed for preparation: the side walls start lowered to the valley floor
-  // (they extend far enough up to stay above the top wall after open_gap()).
-  if (!g.gap_open_during_preparation)
-    for (std::size_t wall : {left, right}) w.walls[wall].translation.y = -y0;
-  w.add_wall(make_plane_wall("top", {0.5 * g.length, y_top, 0.5 * g.width}, {0, -1, 0}, box_surface));
+  // A specimen grown in place may settle looser than estimated, and its top rise.
+  close_box(w, g, y_top, placement.method == PlacementMethod::growth ? 0.5 * y_top : 0.0, d_max);
+  return s;
+}
 
-  w.domain = {{profile.x_start, 0.0, 0.0}, {profile.x_start + profile.length, y1, g.width}, {false, false, true}};
-  w.sort_spatially();
+ShearBox ShearBox::from_packing(const ShearBoxGeometry& geometry, const PackingSpecimen& packing,
+                                const MaterialSettings& material, const WorldSettings& settings) {
+  ShearBox s;
+  s.geometry = geometry;
+  ShearBoxGeometry& g = s.geometry;
+  World& w = s.world;
+  configure_world(w, settings, material);
+  add_bottom_wall(w, g, packing.d_max);
+  const SawToothProfile& profile = g.bottom;
+
+  // The packing in the box's frame: x from the left wall, y up from the valley
+  // floor, z across the periodic width (wrapped into it).
+  Packing p = packing.packing;
+  for (Vec3& x : p.centres) {
+    x = x - p.lower;
+    x.z -= g.width * std::floor(x.z / g.width);
+    if (!(x.z < g.width)) x.z = 0.0;  // a centre a rounding below the width
+  }
+  p.lower = {};
+  const auto depth_in_profile = [&](std::size_t i, double lift) {
+    return p.radii[i] - profile.clearance(p.centres[i].x, p.centres[i].y + lift);
+  };
+  double lift = 0.0;
+  if (packing.lift) {
+    // The least lift at which each grain clears the profile (the clearance grows
+    // with the height above a saw-tooth), by bisection to a nanometre.
+    for (std::size_t i = 0; i < p.centres.size(); ++i) {
+      if (depth_in_profile(i, lift) <= 0.0) continue;
+      double lo = lift, hi = lift + p.radii[i] + profile.height + std::max(0.0, -p.centres[i].y);
+      while (hi - lo > 1e-9) {
+        const double mid = 0.5 * (lo + hi);
+        (depth_in_profile(i, mid) > 0.0 ? lo : hi) = mid;
+      }
+      lift = hi;
+    }
+    for (Vec3& x : p.centres) x.y += lift;
+  }
+  // The top wall on the top of the packing's box (raised with it).
+  const double y_top = p.box.y + lift;
+  for (std::size_t i = 0; i < p.centres.size(); ++i) {
+    const double r = p.radii[i], allowed = packing.max_overlap * r;
+    if (depth_in_profile(i, 0.0) > allowed)
+      throw InputError(fmt::format(
+          "{}: the grain reaches {:.3g} of its radius into the groove profile (specimen.packing_max_overlap = "
+          "{:.3g}); raise the packing, or set specimen.packing_lift = true",
+          p.where(i), depth_in_profile(i, 0.0) / r, packing.max_overlap));
+    const double out = std::max(-(p.centres[i].x - r), p.centres[i].x + r - g.length);
+    if (out > allowed)
+      throw InputError(
+          fmt::format("{}: the grain reaches {:.3g} of its radius through a side wall (the box is "
+                      "the packing's, {:.4g} m long)",
+                      p.where(i), out / r, g.length));
+    if (p.centres[i].y + r - y_top > allowed)
+      throw InputError(fmt::format("{}: the grain reaches {:.3g} of its radius through the top of the packing's box",
+                                   p.where(i), (p.centres[i].y + r - y_top) / r));
+  }
+  p.box.y = y_top;
+  check_grain_overlaps(p, packing.max_overlap, {false, false, true});
+  for (std::size_t i = 0; i < p.centres.size(); ++i) {
+    w.add_sphere(p.centres[i], p.radii[i]);
+    s.solid_volume += sphere_volume(p.radii[i]);
+  }
+  if (!(w.settings.skin > 0.0)) w.settings.skin = 0.1 * mean_radius(p.radii);
+  // A consolidated packing may rise as far as a grown specimen.
+  close_box(w, g, y_top, 0.5 * y_top, packing.d_max);
   return s;
 }
 

@@ -19,6 +19,7 @@
 #include "sandwall/scenarios/common_config.hpp"
 #include "sandwall/scenarios/compaction_search.hpp"
 #include "sandwall/scenarios/grain_growth.hpp"
+#include "sandwall/scenarios/packing_specimen.hpp"
 #include "sandwall/walls/saw_tooth.hpp"
 #include "sandwall/world/world.hpp"
 
@@ -28,16 +29,18 @@ namespace sandwall {
 enum ShearBoxWall : std::size_t { bottom = 0, left, right, top };
 
 struct ShearBoxGeometry {
-  double d50 = 0.5e-3;                     // m, the size unit of the box and of its analysis
-  double length = 0.1;                     // m, l (x)
-  double height = 0.02;                    // m, h (y): the specimen height the grain count is drawn for
-  double width = 0.005;                    // m, D (z, periodic)
-  double gap = 0.75e-3;                    // m, side walls' lower edge above the groove peaks
-  double travel = 7e-3;                    // m, shear displacement the bottom wall must cover
-  SawToothProfile bottom;                  // height, spacing, inclination (length and placement are set here)
-  double bottom_friction = degrees(18.0);  // rad, μ_w of the saw-tooth wall
-  double box_friction = 0.0;               // rad, of the side and top walls (smooth)
-  double estimated_void_ratio = 0.55;      // -, for the number of grains that fill l × h × D
+  double d50 = 0.5e-3;     // m, the size unit of the box and of its analysis
+  double length = 0.1;     // m, l (x)
+  double height = 0.02;    // m, h (y): the specimen height the grain count is drawn for
+  double width = 0.005;    // m, D (z, periodic)
+  double gap = 0.75e-3;    // m, side walls' lower edge above the groove peaks
+  double travel = 7e-3;    // m, shear displacement the bottom wall must cover
+  SawToothProfile bottom;  // height, spacing, inclination (length and placement are set here)
+  // The saw-tooth wall: μ_w = 18°, rolling resistance, the facet stiffness rule.
+  WallSurface bottom_surface{degrees(18.0), true, 2.0, false};
+  // The side and top walls: smooth, rolling resistance, the facet stiffness rule.
+  WallSurface box_surface{0.0, true, 2.0, false};
+  double estimated_void_ratio = 0.55;  // -, for the number of grains that fill l × h × D
   // Whether the side walls stop the gap above the peaks already while the specimen
   // is prepared (the paper's geometry throughout), or reach down to the valley floor
   // until open_gap() — a box closed for preparation, as in the laboratory. Over the
@@ -56,6 +59,13 @@ class ShearBox {
   // with PlacementMethod::grid they start on the old grid above the gap.
   static ShearBox place(const ShearBoxGeometry& geometry, const GrainSettings& grains, const MaterialSettings& material,
                         const WorldSettings& settings, const PlacementSettings& placement, std::uint64_t seed);
+  // The grains of a packing in the box: the geometry's length and width are the
+  // packing's box (set by the caller), its grains above the groove profile — as
+  // they are, or raised to clear it (`packing.lift`) — and the top wall on the
+  // top of its box. An InputError names the line of a grain that reaches through the
+  // profile, a side wall or another grain by more than the allowed overlap.
+  static ShearBox from_packing(const ShearBoxGeometry& geometry, const PackingSpecimen& packing,
+                               const MaterialSettings& material, const WorldSettings& settings);
 
   World world;
   ShearBoxGeometry geometry;

@@ -40,6 +40,8 @@ struct TriaxialParams {
   WorldSettings world;
   CompactionParams compaction;
   PlacementSettings placement;
+  WallSurface wall_surface = kSmoothCubeWalls;
+  std::optional<PackingSpecimen> packing;  // a packing to start from (skips preparation)
   std::string specimen_file;               // a saved specimen to start from (skips preparation)
   double confining_stress = 200e3;         // Pa, σc
   double strain_rate = 0.0;                // 1/s, axial
@@ -66,19 +68,30 @@ TriaxialParams read_params(Config& c) {
   const std::string stem = std::filesystem::path(c.name()).stem().string();
   p.run = read_run(c, "runs/" + (stem.empty() ? std::string("triaxial") : stem));
   p.material = read_material(c);
-  p.grains = read_grains(c, 2.5e-3, 7.5e-3, 8000);
-  check_memory(c, "grains.count", static_cast<double>(p.grains.count), 0.0);
+  p.packing = read_packing_specimen(c, false);
+  if (p.packing) {
+    check_memory(c, "specimen.packing", static_cast<double>(p.packing->packing.centres.size()), 0.0);
+  } else {
+    p.grains = read_grains(c, 2.5e-3, 7.5e-3, 8000);
+    check_memory(c, "grains.count", static_cast<double>(p.grains.count), 0.0);
+  }
   read_time(c, p.world);
   p.world.threads = p.run.threads;
 
   p.confining_stress = c.real("triaxial.confining_stress", 200e3, Bounds::positive(), "Pa");
-  p.compaction = read_compaction(c, p.confining_stress, p.material.material.friction_angle, CompactionParams{});
-  p.placement = read_placement(c, false);
-  p.specimen_file = c.text("specimen.load", "");
+  // The cell's walls: smooth and without rolling resistance by default (paper §3).
+  p.wall_surface = read_wall_surface(c, "triaxial.wall_", 0.0, false, "the cell's six walls");
+  p.compaction =
+      read_compaction(c, p.confining_stress, p.material.material.friction_angle, CompactionParams{}, !p.packing);
+  if (!p.packing) {
+    p.placement = read_placement(c, false);
+    p.specimen_file = c.text("specimen.load", "");
+  }
   if (!p.specimen_file.empty() && !std::filesystem::exists(p.specimen_file))
     c.fail("specimen.load", "'" + p.specimen_file + "' does not exist (a specimen.state of an earlier triaxial run)");
 
-  const double d50 = p.grains.distribution.nominal_d50();
+  // A packing's grains are the size unit of its test (packing_specimen.hpp).
+  const double d50 = p.packing ? p.packing->d50 : p.grains.distribution.nominal_d50();
   const bool has_rate = c.has("triaxial.axial_strain_rate"), has_i = c.has("triaxial.inertial_number");
   if (has_rate && has_i)
     c.fail("triaxial.inertial_number", "give triaxial.axial_strain_rate or triaxial.inertial_number, not both");
@@ -145,6 +158,13 @@ std::vector<TriaxialPoint> read_series_points(const std::string& path) {
   return points;
 }
 
+// The cell before preparation: the grains placed for their preparation, or the packing's.
+CubeSpecimen make_cube(const TriaxialParams& p) {
+  if (p.packing) return CubeSpecimen::from_packing(*p.packing, p.material, p.world, p.wall_surface);
+  return CubeSpecimen::place(p.grains, p.material, p.world, p.placement, p.compaction.target_void_ratio.value_or(0.55),
+                             p.run.seed, p.wall_surface);
+}
+
 // Everything after the configuration is read: prepare (or load), shear, summarise.
 // `resume_from` is a checkpoint driver file to continue from, or empty.
 std::string execute(const TriaxialParams& p, const RunDirectory& dir, const TriaxialOptions& options,
@@ -155,10 +175,7 @@ std::string execute(const TriaxialParams& p, const RunDirectory& dir, const Tria
     if (interrupt_signal() != 0) throw Interrupted("interrupted during " + stage);
     progress(stage, text);
   };
-  const auto make = [&] {
-    return CubeSpecimen::place(p.grains, p.material, p.world, p.placement,
-                               p.compaction.target_void_ratio.value_or(0.55), p.run.seed);
-  };
+  const auto make = [&] { return make_cube(p); };
   CubeSpecimen specimen;
   ShearState st;
   std::optional<CsvSeries> series;
@@ -186,6 +203,23 @@ std::string execute(const TriaxialParams& p, const RunDirectory& dir, const Tria
                       p.state_note);
         st.from_saved_specimen = true;
         dir.log("loaded specimen " + saved);
+      } else if (p.packing) {
+        // --- a packing, consolidated at σc with the test friction or as it is ------
+        const auto prepare_start = std::chrono::steady_clock::now();
+        specimen = make();
+        dir.log(fmt::format("packing {}: {} grains, box {:.4g} × {:.4g} × {:.4g} m, e = {:.4f}",
+                            p.packing->packing.path, specimen.world.particles.size(), specimen.size().x,
+                            specimen.size().y, specimen.size().z, specimen.void_ratio()));
+        st.order.sort(specimen.world);
+        if (p.packing->consolidate) {
+          const std::uint64_t steps = specimen.settle(p.compaction, "consolidation", report);
+          progress.end_line();
+          dir.log(fmt::format("consolidated at σc in {} steps, {:.1f} s: e = {:.4f}", steps,
+                              seconds_since(prepare_start), specimen.void_ratio()));
+        }
+        st.preparation_wall_s = seconds_since(prepare_start);
+        st.compaction.void_ratio = specimen.void_ratio();
+        specimen.world.save_state(dir.file("specimen.state"), p.state_note);
       } else {
         dir.log(fmt::format("preparing {} grains ({}, d = {:.3g}–{:.3g} m) at σc = {:.0f} kPa", p.grains.count,
                             p.grains.distribution.describe(), p.grains.distribution.d_min(),
@@ -245,7 +279,7 @@ std::string execute(const TriaxialParams& p, const RunDirectory& dir, const Tria
       w.walls[y_minus].velocity = {0, ramp * axial_speed, 0};
       w.walls[y_plus].velocity = {0, -ramp * axial_speed, 0};
     });
-    const double d50 = p.grains.distribution.nominal_d50();
+    const double d50 = p.packing ? p.packing->d50 : p.grains.distribution.nominal_d50();
 
     const auto start = std::chrono::steady_clock::now();
     const double shear_wall_before = st.shear_wall_s;  // s, by the processes before a resume
@@ -333,11 +367,7 @@ std::string execute(const TriaxialParams& p, const RunDirectory& dir, const Tria
           {"d_max_m", grains.d_max}}},
         {"confining_stress_kPa", p.confining_stress / 1e3},
         {"e0", st.e0},
-        {"compaction",
-         {{"mu_c_deg", st.compaction.friction_deg},
-          {"iterations", st.compaction.iterations},
-          {"void_ratio_after_compaction", st.compaction.void_ratio},
-          {"from_saved_specimen", st.from_saved_specimen}}},
+        {"compaction", compaction_summary(st.compaction, st.from_saved_specimen, p.packing)},
         {"E_MPa", r.young_modulus / 1e6},
         {"nu", r.poisson_ratio},
         {"E_nu_axial_strain_range", {0.0, r.elastic_strain}},
@@ -381,9 +411,13 @@ std::string execute(const TriaxialParams& p, const RunDirectory& dir, const Tria
 
 }  // namespace
 
+CubeSpecimen triaxial_cube(Config& config) { return make_cube(read_params(config)); }
+
 std::string run_triaxial(Config& config, bool check_only, const TriaxialOptions& options) {
   TriaxialParams p = read_params(config);
   p.state_note = state_note(config.effective());
+  // A packing's fit in the box (and its overlaps) is refused by `check` too.
+  if (p.packing) make_cube(p);
   if (check_only) return p.run.output;
   RunDirectory dir(p.run.output);
   dir.lock("run");

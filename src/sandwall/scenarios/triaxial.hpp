@@ -12,6 +12,7 @@
 #include <string>
 
 #include "sandwall/io/config.hpp"
+#include "sandwall/scenarios/cube_specimen.hpp"
 
 namespace sandwall {
 
@@ -31,5 +32,9 @@ std::string run_triaxial(Config& config, bool check_only, const TriaxialOptions&
 // specimen, and without that, starts over. SIGINT/SIGTERM write a checkpoint and stop.
 // `config` is the run's config.effective.toml with run.output set to `run_dir`.
 std::string resume_triaxial(Config& config, const std::string& run_dir, const TriaxialOptions& options = {});
+
+// The cell a configuration describes, as it is before preparation (the walls and
+// grains a saved state of that run is loaded into).
+CubeSpecimen triaxial_cube(Config& config);
 
 }  // namespace sandwall

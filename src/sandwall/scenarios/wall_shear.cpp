@@ -45,18 +45,19 @@ struct WallShearParams {
   CompactionParams compaction;
   PlacementSettings placement;
   ShearBoxGeometry geometry;
-  std::string specimen_file;          // a saved specimen to start from (skips preparation)
-  double roughness = 1.0;             // -, R_n (when no groove type is given)
-  int groove_type = 0;                // 1–5 (Fig. 26), 0: the roughness series
-  double normal_stress = 100e3;       // Pa, σn
-  double velocity = 0.0;              // m/s, of the box along +x
-  double displacement = 7e-3;         // m, final u_x
-  double record_displacement = 1e-5;  // m, between records
-  double ramp_displacement = 5e-5;    // m, u_x over which the box reaches its velocity
-  double residual_from = 3e-3;        // m, φw,res averaged over u_x ≥ this
-  double peak_window = 2.5e-4;        // m, φw,max from window means of this width
-  double servo_max_speed = 0.2;       // m/s, of the top wall while shearing
-  double servo_gain = 0.5;            // -, of the top wall while shearing
+  std::optional<PackingSpecimen> packing;  // a packing to start from (skips preparation)
+  std::string specimen_file;               // a saved specimen to start from (skips preparation)
+  double roughness = 1.0;                  // -, R_n (when no groove type is given)
+  int groove_type = 0;                     // 1–5 (Fig. 26), 0: the roughness series
+  double normal_stress = 100e3;            // Pa, σn
+  double velocity = 0.0;                   // m/s, of the box along +x
+  double displacement = 7e-3;              // m, final u_x
+  double record_displacement = 1e-5;       // m, between records
+  double ramp_displacement = 5e-5;         // m, u_x over which the box reaches its velocity
+  double residual_from = 3e-3;             // m, φw,res averaged over u_x ≥ this
+  double peak_window = 2.5e-4;             // m, φw,max from window means of this width
+  double servo_max_speed = 0.2;            // m/s, of the top wall while shearing
+  double servo_gain = 0.5;                 // -, of the top wall while shearing
   RunOutputSettings outputs;
   std::uint64_t checkpoint_steps = 200000;
   double checkpoint_minutes = 10.0;
@@ -66,7 +67,8 @@ struct WallShearParams {
 // What a loaded specimen must share with the configuration that loads it: the
 // grains, the box and the groove profile (the wall's friction is the test's).
 const KeySelection kSpecimenKeys{{"scenario", "grains.", "box.", "wall."},
-                                 {"box.wall_friction_deg", "wall.friction_deg"}};
+                                 {"box.wall_friction_deg", "box.wall_rolling", "box.wall_stiffness",
+                                  "wall.friction_deg", "wall.rolling", "wall.stiffness"}};
 
 WallShearParams read_params(Config& c) {
   WallShearParams p;
@@ -74,29 +76,40 @@ WallShearParams read_params(Config& c) {
   const std::string stem = std::filesystem::path(c.name()).stem().string();
   p.run = read_run(c, "runs/" + (stem.empty() ? std::string("wall_shear") : stem));
   p.material = read_material(c);
-  p.grains = read_grains(c, 0.25e-3, 0.75e-3, 0);
+  p.packing = read_packing_specimen(c, true);
+  if (!p.packing) p.grains = read_grains(c, 0.25e-3, 0.75e-3, 0);
   read_time(c, p.world);
   p.world.threads = p.run.threads;
-  const double d50 = p.grains.distribution.nominal_d50();
-  const double d_max = p.grains.distribution.d_max();
+  // A packing's grains are the size unit of its test (packing_specimen.hpp).
+  const double d50 = p.packing ? p.packing->d50 : p.grains.distribution.nominal_d50();
+  const double d_max = p.packing ? p.packing->d_max : p.grains.distribution.d_max();
 
   ShearBoxGeometry& g = p.geometry;
   g.d50 = d50;
-  g.length = d50 * c.real("box.length_d50", 200.0, Bounds::positive(), "d50 (paper: 100 mm = 200·d50)");
-  g.height = d50 * c.real("box.height_d50", 40.0, Bounds::positive(), "d50 (paper: 20 mm = 40·d50)");
-  g.width = d50 * c.real("box.width_d50", 10.0, Bounds::positive(), "d50, periodic (paper: 5 mm = 10·d50)");
+  if (p.packing) {
+    // The box is the packing's: its length, its height (the h of γ̇ = v/h) and its
+    // periodic width.
+    g.length = p.packing->packing.box.x;
+    g.height = p.packing->packing.box.y;
+    g.width = p.packing->packing.box.z;
+  } else {
+    g.length = d50 * c.real("box.length_d50", 200.0, Bounds::positive(), "d50 (paper: 100 mm = 200·d50)");
+    g.height = d50 * c.real("box.height_d50", 40.0, Bounds::positive(), "d50 (paper: 20 mm = 40·d50)");
+    g.width = d50 * c.real("box.width_d50", 10.0, Bounds::positive(), "d50, periodic (paper: 5 mm = 10·d50)");
+  }
   // The neighbour grid needs three cells across a periodic width (cells of
   // 2·R_max + skin; the skin defaults to a tenth of the mean radius ≈ d50/20).
   const double min_width = 3.0 * (d_max + (p.world.skin > 0.0 ? p.world.skin : 0.05 * d50));
   if (g.width < min_width)
-    c.fail("box.width_d50", fmt::format("the periodic width {:.4g} m is below 3 × (d_max + skin) = {:.4g} m "
-                                        "({:.2f}·d50) that the periodic neighbour search needs",
-                                        g.width, min_width, min_width / d50));
+    c.fail(p.packing ? "specimen.packing" : "box.width_d50",
+           fmt::format("the periodic width {:.4g} m is below 3 × (d_max + skin) = {:.4g} m "
+                       "({:.2f}·d50) that the periodic neighbour search needs",
+                       g.width, min_width, min_width / d50));
   // What ShearBox::place would refuse, refused here already so that `check` does.
-  if (g.length < 2.0 * 1.05 * d_max)
+  if (!p.packing && g.length < 2.0 * 1.05 * d_max)
     c.fail("box.length_d50",
            fmt::format("the box length {:.4g} m holds fewer than two grains (d_max = {:.4g} m)", g.length, d_max));
-  if (g.height < 2.0 * d_max)
+  if (!p.packing && g.height < 2.0 * d_max)
     c.fail("box.height_d50",
            fmt::format("the specimen height {:.4g} m is less than two grains (d_max = {:.4g} m)", g.height, d_max));
   g.gap = d_max * c.real("box.gap_dmax", 1.0, Bounds::non_negative(), "d_max, side walls above the groove peaks");
@@ -104,8 +117,7 @@ WallShearParams read_params(Config& c) {
   // friction only between grains and grooves, and in a box this short a rough side
   // wall adds its own shear to T (docs/engine.md "Shear box").
   g.gap_open_during_preparation = c.boolean("box.gap_open_during_preparation", false);
-  g.box_friction =
-      degrees(c.real("box.wall_friction_deg", 0.0, Bounds::half_open(0.0, 90.0), "degrees, side and top walls"));
+  g.box_surface = read_wall_surface(c, "box.wall_", 0.0, true, "side and top walls");
 
   const bool has_type = c.has("wall.groove_type");
   if (has_type && c.has("wall.roughness"))
@@ -125,7 +137,7 @@ WallShearParams read_params(Config& c) {
   } catch (const InputError& e) {
     c.fail(has_type ? "wall.groove_type" : "wall.roughness", e.what());
   }
-  g.bottom_friction = degrees(c.real("wall.friction_deg", 18.0, Bounds::half_open(0.0, 90.0), "degrees, μ_w"));
+  g.bottom_surface = read_wall_surface(c, "wall.", 18.0, true, "μ_w of the grooves");
 
   p.normal_stress = c.real("shear.normal_stress", 100e3, Bounds::positive(), "Pa, σn");
   // In the shear box only the top wall moves, through ~4 times the final height:
@@ -133,9 +145,11 @@ WallShearParams read_params(Config& c) {
   CompactionParams box_defaults;
   box_defaults.wall_max_speed = 1.0;
   box_defaults.max_steps = 5'000'000;
-  p.compaction = read_compaction(c, p.normal_stress, p.material.material.friction_angle, box_defaults);
-  p.placement = read_placement(c, true);
-  p.specimen_file = c.text("specimen.load", "");
+  p.compaction = read_compaction(c, p.normal_stress, p.material.material.friction_angle, box_defaults, !p.packing);
+  if (!p.packing) {
+    p.placement = read_placement(c, true);
+    p.specimen_file = c.text("specimen.load", "");
+  }
   if (!p.specimen_file.empty() &&
       (!std::filesystem::exists(p.specimen_file) || !std::filesystem::exists(p.specimen_file + ".json")))
     c.fail("specimen.load", "'" + p.specimen_file +
@@ -157,10 +171,14 @@ WallShearParams read_params(Config& c) {
   g.travel = p.displacement;
   // The grains that fill the box, and the saw-tooth mesh (4 triangles a period)
   // over the box's length, its travel and the margins.
-  check_memory(
-      c, c.has("box.length_d50") ? "box.length_d50" : "grains.d_min",
-      g.length * g.height * g.width / (1.0 + g.estimated_void_ratio) / mean_grain_volume(p.grains.distribution),
-      4.0 * (g.length + g.travel + 8.0 * d_max) / g.bottom.spacing);
+  check_memory(c,
+               p.packing                 ? "specimen.packing"
+               : c.has("box.length_d50") ? "box.length_d50"
+                                         : "grains.d_min",
+               p.packing ? static_cast<double>(p.packing->packing.centres.size())
+                         : g.length * g.height * g.width / (1.0 + g.estimated_void_ratio) /
+                               mean_grain_volume(p.grains.distribution),
+               4.0 * (g.length + g.travel + 8.0 * d_max) / g.bottom.spacing);
   p.record_displacement = c.real("shear.record_displacement", 1e-5, Bounds::positive(), "m");
   p.ramp_displacement = c.real("shear.ramp_displacement", 0.1 * d50, Bounds::non_negative(),
                                "m, u_x over which the box speeds up to its velocity");
@@ -223,11 +241,20 @@ const char* kSeriesHeader =
     "step,time_s,u_x_m,N_N,T_N,phi_w_deg,sigma_n_Pa,tau_Pa,eps_v_dilation,h_m,void_ratio,coordination_number,leaked,"
     "inertial_number,unbalanced_force_ratio,T_bottom_N,N_bottom_N,spheres";
 
+// A stress ratio of the summary: null where there was no stress to divide (0).
+nlohmann::json ratio_or_null(double ratio) { return ratio != 0.0 ? nlohmann::json(ratio) : nlohmann::json(nullptr); }
+
 std::vector<WallShearPoint> read_series_points(const std::string& path) {
   std::vector<WallShearPoint> points;
   for (const auto& v : read_csv_rows(path))
     if (v.size() >= 9) points.push_back({v[2], v[5] / kRadToDeg, v[8]});
   return points;
+}
+
+// The box before preparation: the grains placed for their preparation, or the packing's.
+ShearBox make_box(const WallShearParams& p) {
+  return p.packing ? ShearBox::from_packing(p.geometry, *p.packing, p.material, p.world)
+                   : ShearBox::place(p.geometry, p.grains, p.material, p.world, p.placement, p.run.seed);
 }
 
 // Everything after the configuration is read: prepare (or load), shear, summarise.
@@ -239,7 +266,7 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
     if (interrupt_signal() != 0) throw Interrupted("interrupted during " + stage);
     progress(stage, text);
   };
-  const auto make = [&] { return ShearBox::place(p.geometry, p.grains, p.material, p.world, p.placement, p.run.seed); };
+  const auto make = [&] { return make_box(p); };
   ShearBox box;
   ShearState st;
   std::optional<CsvSeries> series;
@@ -279,6 +306,27 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
         }
         st.from_saved_specimen = true;
         dir.log("loaded specimen " + saved);
+      } else if (p.packing) {
+        // --- a packing, consolidated at σn with the test friction or as it is ------
+        const auto prepare_start = std::chrono::steady_clock::now();
+        box = make();
+        dir.log(fmt::format("packing {}: {} grains, d50 = {:.4g} m, box {:.4g} × {:.4g} × {:.4g} m, e = {:.4f}",
+                            p.packing->packing.path, box.world.particles.size(), p.geometry.d50, p.geometry.length,
+                            box.height(), p.geometry.width, box.void_ratio()));
+        st.order.sort(box.world);
+        if (p.packing->consolidate) {
+          const std::uint64_t steps = box.settle(p.compaction, "consolidation", report);
+          progress.end_line();
+          dir.log(fmt::format("consolidated at σn in {} steps, {:.1f} s: e = {:.4f}", steps,
+                              seconds_since(prepare_start), box.void_ratio()));
+        }
+        st.preparation_wall_s = seconds_since(prepare_start);
+        st.compaction.void_ratio = box.void_ratio();
+        st.leaked_preparation = static_cast<std::int64_t>(box.leaked);
+        box.world.save_state(dir.file("specimen.state"), p.state_note);
+        dir.write_json(
+            "specimen.state.json",
+            {{"solid_volume", box.solid_volume}, {"leaked", st.leaked_preparation}, {"compaction", st.compaction}});
       } else {
         dir.log(
             fmt::format("preparing the specimen ({}, d = {:.3g}–{:.3g} m) in a box {:.4g} × {:.4g} × {:.4g} m "
@@ -322,13 +370,16 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
       st.e0 = box.void_ratio();
       st.step0 = box.world.step_count();
       st.time0 = box.world.time();
+      // A packing tested as it is carries no contact forces before its first step:
+      // no ratio (0 here, null in the summary).
       const Tensor3 stress = average_stress(box.world, box.enclosed_volume());
-      st.lateral_stress_ratio = stress[0][0] / stress[1][1];
-      st.out_of_plane_stress_ratio = stress[2][2] / stress[1][1];
+      const bool stressed = stress[1][1] != 0.0;
+      st.lateral_stress_ratio = stressed ? stress[0][0] / stress[1][1] : 0.0;
+      st.out_of_plane_stress_ratio = stressed ? stress[2][2] / stress[1][1] : 0.0;
       series.emplace(dir.file("series.csv"), kSeriesHeader);
     }
     World& world = box.world;
-    const double d50 = p.grains.distribution.nominal_d50();
+    const double d50 = p.geometry.d50;
     dir.log(fmt::format(
         "specimen: {} grains, e0 = {:.4f}, h0 = {:.3f} mm, σxx/σyy = {:.2f}, σzz/σyy = {:.2f}, R_n = {:.2f} "
         "(h_g = {:.3g} m, s_g = {:.3g} m, α_g = {:.1f}°), {} grains left the box during preparation",
@@ -451,13 +502,9 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
         {"normal_stress_kPa", p.normal_stress / 1e3},
         {"e0", st.e0},
         {"h0_m", st.h0},
-        {"lateral_stress_ratio_start", st.lateral_stress_ratio},
-        {"out_of_plane_stress_ratio_start", st.out_of_plane_stress_ratio},
-        {"compaction",
-         {{"mu_c_deg", st.compaction.friction_deg},
-          {"iterations", st.compaction.iterations},
-          {"void_ratio_after_compaction", st.compaction.void_ratio},
-          {"from_saved_specimen", st.from_saved_specimen}}},
+        {"lateral_stress_ratio_start", ratio_or_null(st.lateral_stress_ratio)},
+        {"out_of_plane_stress_ratio_start", ratio_or_null(st.out_of_plane_stress_ratio)},
+        {"compaction", compaction_summary(st.compaction, st.from_saved_specimen, p.packing)},
         {"phi_w_max_deg", r.peak_friction * kRadToDeg},
         {"u_x_at_peak_mm", 1e3 * r.displacement_at_peak},
         {"phi_w_max_window_mm", 1e3 * r.peak_window},
@@ -508,15 +555,14 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
 
 }  // namespace
 
-ShearBox wall_shear_box(Config& config) {
-  const WallShearParams p = read_params(config);
-  return ShearBox::place(p.geometry, p.grains, p.material, p.world, p.placement, p.run.seed);
-}
+ShearBox wall_shear_box(Config& config) { return make_box(read_params(config)); }
 
 std::string run_wall_shear(Config& config, bool check_only, const WallShearOptions& options) {
   WallShearParams p = read_params(config);
   p.state_note = state_note(config.effective());
   p.outputs.state_note = p.state_note;
+  // A packing's fit in the box (and its overlaps) is refused by `check` too.
+  if (p.packing) make_box(p);
   if (check_only) return p.run.output;
   RunDirectory dir(p.run.output);
   dir.lock("run");

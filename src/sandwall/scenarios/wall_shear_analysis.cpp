@@ -19,12 +19,6 @@
 namespace sandwall {
 namespace {
 
-nlohmann::json read_json(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot be read");
-  return nlohmann::json::parse(in);
-}
-
 struct WallLoads {
   double normal = 0.0, tangential = 0.0, moment = 0.0;  // N, N, N·m
 };

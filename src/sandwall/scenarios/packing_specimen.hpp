@@ -1,0 +1,55 @@
+// A specimen from a packing file (`specimen.packing`, docs/configuration.md "Packings
+// in and out"): another code's packing — or one exported here — placed in the test's
+// box instead of a preparation. The packing holds the grains and its box sets the
+// test's: the triaxial cell's walls stand on its box faces, the shear box takes its
+// length and periodic width and has the grains above the groove profile. Every
+// derived figure (void ratio, d50, the shear rate from an inertial number) comes from
+// the packing's own grains, in the size unit d50 below.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+
+#include "sandwall/io/config.hpp"
+#include "sandwall/io/packing_file.hpp"
+#include "sandwall/scenarios/compaction_search.hpp"
+
+namespace sandwall {
+
+struct PackingSpecimen {
+  Packing packing;
+  // Settle the packing at the test's stress with the test friction before the test
+  // (the last stage of a preparation); false: test it as it is.
+  bool consolidate = true;
+  // -, of the smaller radius: a deeper overlap between two grains or a grain and a
+  // wall is refused. Grains at rest under σn = 100 kPa with Table 1's soft contacts
+  // overlap each other by up to 0.02 and a groove wall, wedged in a valley, by 0.07;
+  // at 500 kPa by up to 0.2 (docs/configuration.md, time.max_overlap_fraction).
+  double max_overlap = 0.25;
+  // Wall shear: raise the packing by the least height at which every grain clears the
+  // groove profile (a packing with a flat floor); false: its heights as they are.
+  bool lift = false;
+  // m, the size unit of the test (box and grooves in d50, the shear rate from I):
+  // specimen.packing_d50, else the file's `# d50` line, else the grains' median
+  // diameter by number (the nominal d50 of a linear distribution).
+  double d50 = 0.0;
+  double d_max = 0.0;  // m, the largest grain's diameter
+};
+
+// Reads `specimen.packing` and its keys (`packing_consolidate`, `packing_max_overlap`,
+// `packing_d50`, and in the shear box `packing_lift`) and the packing itself; none when the key is
+// absent or empty. With a packing, the keys that describe a preparation or the grains
+// and the box it would make are refused, naming the key.
+std::optional<PackingSpecimen> read_packing_specimen(Config& c, bool shear_box);
+
+// Refuses (InputError naming both lines) two grains that overlap by more than
+// `max_overlap` × the smaller radius; `periodic` axes wrap at the packing's box.
+void check_grain_overlaps(const Packing& packing, double max_overlap, const std::array<bool, 3>& periodic);
+
+// The summary's account of how the specimen was made: the μ_c search, or the
+// packing (μ_c null: there was no compaction).
+nlohmann::json compaction_summary(const CompactionResult& compaction, bool from_saved_specimen,
+                                  const std::optional<PackingSpecimen>& packing);
+
+}  // namespace sandwall
