@@ -119,9 +119,10 @@ TEST(Resume, AnEditedOrEmptiedConfigurationIsRefused) {
   o = run("resume " + dir + " --quiet");
   EXPECT_EQ(o.status, 2) << o.output;
   EXPECT_NE(o.output.find("not the effective configuration of a run"), std::string::npos) << o.output;
-  // Restored, it resumes; a thread count is free to change.
+  // Restored, it resumes; a thread count is free to change, on the command line too.
   write_text(file, original);
-  EXPECT_EQ(run("resume " + dir + " --quiet").status, 0);
+  EXPECT_EQ(run("resume " + dir + " --quiet --threads 2").status, 0);
+  EXPECT_EQ(read_all(file), original);  // the record keeps the run's own configuration
 }
 
 // Item 4: an existing run is not replaced unless asked, and never what it did not write.

@@ -112,6 +112,11 @@ int main(int argc, char** argv) try {
   auto* resume_cmd = app.add_subcommand("resume", "continue an interrupted run from its last checkpoint");
   resume_cmd->add_option("run_dir", resume_dir, "run directory of the interrupted run")->required();
   resume_cmd->add_flag("--quiet", quiet, "no progress lines");
+  int resume_threads = -1;
+  resume_cmd
+      ->add_option("--threads", resume_threads,
+                   "OpenMP threads for the rest of the run (0: all cores; default: the run's run.threads)")
+      ->check(CLI::Range(0, 1024));
   auto* check_cmd = app.add_subcommand("check", "validate a configuration file without running it");
   check_cmd->add_option("config", config_file, "configuration file (TOML)")->required();
   check_cmd->add_option("--set", overrides, "override a setting: section.key=value (repeatable)");
@@ -163,7 +168,7 @@ int main(int argc, char** argv) try {
   }
   try {
     if (resume_cmd->parsed()) {
-      sandwall::resume_scenario(resume_dir, !quiet);
+      sandwall::resume_scenario(resume_dir, !quiet, true, resume_threads);
       return 0;
     }
     if (run_cmd->parsed() || check_cmd->parsed()) {

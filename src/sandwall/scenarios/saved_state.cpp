@@ -141,7 +141,7 @@ void check_resumed_state(const std::string& run_dir, const std::string& what, co
 }
 
 void check_effective_file(const std::string& run_dir, const std::string& file_text, const std::string& reread) {
-  KeySelection all{{""}, {"run.output"}};
+  KeySelection all{{""}, kResumeFree.include};  // what a resume may set differently
   const auto d = configuration_differences(file_text, reread, all);
   if (d.empty()) return;
   throw InputError(run_dir + "/config.effective.toml is not the effective configuration of a run any more (" +

@@ -16,7 +16,8 @@ inline const std::vector<std::string> kScenarios{"wall_shear", "triaxial"};
 std::string run_scenario(Config& config, bool check_only, bool progress = true, bool plots = true,
                          bool overwrite = false);
 
-// Continues the interrupted run in `run_dir` (see resume_triaxial, resume_wall_shear).
-std::string resume_scenario(const std::string& run_dir, bool progress = true, bool plots = true);
+// Continues the interrupted run in `run_dir` (see resume_triaxial, resume_wall_shear);
+// `threads` ≥ 0 replaces run.threads for this process (no result depends on it).
+std::string resume_scenario(const std::string& run_dir, bool progress = true, bool plots = true, int threads = -1);
 
 }  // namespace sandwall
