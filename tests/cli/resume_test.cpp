@@ -164,3 +164,54 @@ TEST(Resume, KilledWallShearRunResumesBitForBit) {
   EXPECT_EQ(nlohmann::json::parse(read_all(dir + "/summary.json"))["state_hash"],
             nlohmann::json::parse(read_all(ref_dir + "/summary.json"))["state_hash"]);
 }
+
+namespace {
+
+// The phase of the preparation checkpoint in `dir`, or "" while there is none.
+std::string preparation_phase(const std::string& dir) {
+  const std::string path = dir + "/checkpoint/driver.json";
+  if (!std::filesystem::exists(path)) return "";
+  const auto j = nlohmann::json::parse(read_all(path), nullptr, false);
+  return j.is_object() && j.value("stage", "") == "preparation" ? j.value("phase", "") : "";
+}
+
+}  // namespace
+
+// A long preparation is not lost either (the paper's box prepares for hours): stopped
+// in each of its phases — the growth, the settling at μ_c, the settling at the test
+// friction — and resumed each time, the run ends with the bits of one never stopped.
+TEST(Resume, StoppedPreparationResumesBitForBit) {
+  std::vector<std::string> run = wall_shear_from("");
+  run.resize(run.size() - 2);  // no specimen.load: prepare one
+  // A tighter settling: phases long enough to be caught (the reference has it too).
+  run.insert(run.end(), {"--set", "shear.displacement=0.05e-3", "--set", "shear.residual_from=0", "--set",
+                         "specimen.unbalanced_force=0.002"});
+  const std::string ref_dir = temp_path("resume_preparation_reference");
+  std::filesystem::remove_all(ref_dir);
+  ASSERT_EQ(wait_exit(start_run(ref_dir, run)), 0);
+
+  const std::string dir = temp_path("resume_preparation");
+  std::filesystem::remove_all(dir);
+  std::vector<std::string> often = run;
+  often.insert(often.end(), {"--set", "checkpoint.every_minutes=0.0005"});  // every 100 steps
+  pid_t pid = start_run(dir, often);
+  for (const std::string phase : {"growth", "compaction", "normal"}) {
+    bool caught = false;
+    for (int i = 0; i < 6000 && !caught; ++i) {
+      caught = preparation_phase(dir) == phase;
+      if (!caught) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ASSERT_TRUE(caught) << "no checkpoint in the phase " << phase;
+    kill(pid, SIGINT);
+    ASSERT_EQ(wait_exit(pid), 130) << phase;
+    EXPECT_EQ(preparation_phase(dir), phase);
+    EXPECT_FALSE(std::filesystem::exists(dir + "/specimen.state"));
+    pid = sandwall::testing::start_sandwall({"resume", dir, "--quiet"});
+  }
+  ASSERT_EQ(wait_exit(pid), 0);
+  EXPECT_EQ(read_all(dir + "/series.csv"), read_all(ref_dir + "/series.csv"));
+  EXPECT_EQ(nlohmann::json::parse(read_all(dir + "/summary.json"))["state_hash"],
+            nlohmann::json::parse(read_all(ref_dir + "/summary.json"))["state_hash"]);
+  const std::string log = read_all(dir + "/log.txt");
+  EXPECT_NE(log.find("resumed the preparation (normal load)"), std::string::npos) << log;
+}

@@ -21,7 +21,9 @@ Packing compact_tile(std::size_t m, std::uint64_t seed, const ProgressReport& pr
   material.material.friction_angle = 0.0;
   WorldSettings settings;
   // The grid route: the benchmark packings (and their cached files) stay as they were.
-  CubeSpecimen tile = CubeSpecimen::place(grains, material, settings, {PlacementMethod::grid}, 0.55, seed);
+  PlacementSettings grid;
+  grid.method = PlacementMethod::grid;
+  CubeSpecimen tile = CubeSpecimen::place(grains, material, settings, grid, 0.55, seed);
   CompactionParams p;
   p.stress = 100e3;
   p.wall_max_speed = 1.0;

@@ -10,7 +10,7 @@ double placement_radius_factor(const PlacementSettings& placement, double estima
 }
 
 std::uint64_t grow_grains(World& world, GrainGrowth& growth, std::uint64_t steps, std::uint64_t check_every,
-                          const std::function<void(std::uint64_t)>& check) {
+                          const std::function<void(std::uint64_t)>& check, std::uint64_t first) {
   if (growth.done) return 0;
   // Radii are set every few steps: often enough that each change is a small part of
   // a contact's overlap, rarely enough that the mass updates cost nothing.
@@ -23,7 +23,7 @@ std::uint64_t grow_grains(World& world, GrainGrowth& growth, std::uint64_t steps
     world.set_radii(radius);
   };
   const std::uint64_t total = std::max<std::uint64_t>(steps, 1);
-  for (std::uint64_t done = 0; done < total; ++done) {
+  for (std::uint64_t done = first; done < total; ++done) {
     if (done % kSetEvery == 0) set_factor(growth.factor_at(done, total));
     world.step();
     if ((done + 1) % check_every == 0 && check) check(done + 1);
@@ -33,7 +33,7 @@ std::uint64_t grow_grains(World& world, GrainGrowth& growth, std::uint64_t steps
   world.set_radii(radius);
   world.invalidate_neighbors();
   growth.done = true;
-  return total;
+  return total - first;
 }
 
 }  // namespace sandwall

@@ -54,7 +54,9 @@ struct GrainGrowth {
 // radius over `steps` steps (radii set every few steps), stepping the world with its
 // controllers; every `check_every` steps `check(done)` runs (leak removal, progress).
 // Ends with the exact final radii and marks the growth done; returns the steps taken.
+// `first` > 0 continues a growth stopped after that many steps (a multiple of
+// `check_every`, the World as it was then): the same bits as one never stopped.
 std::uint64_t grow_grains(World& world, GrainGrowth& growth, std::uint64_t steps, std::uint64_t check_every,
-                          const std::function<void(std::uint64_t)>& check);
+                          const std::function<void(std::uint64_t)>& check, std::uint64_t first = 0);
 
 }  // namespace sandwall

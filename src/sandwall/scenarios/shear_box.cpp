@@ -299,11 +299,12 @@ StressServo ShearBox::top_servo(double stress, double gain, double max_speed) co
   return s;
 }
 
-std::uint64_t ShearBox::settle(const CompactionParams& p, const std::string& stage, const ProgressReport& progress) {
+std::uint64_t ShearBox::settle(const CompactionParams& p, const std::string& stage, const ProgressReport& progress,
+                               std::optional<std::uint64_t> phase_start) {
   world.controllers.clear();
   const StressServo servo = top_servo(p.stress, p.servo_gain, p.wall_max_speed);
   world.controllers.push_back(servo);
-  const std::uint64_t start = world.step_count();
+  const std::uint64_t start = phase_start.value_or(world.step_count());
   const std::uint64_t check_every = 100;
   for (;;) {
     world.step();
@@ -312,9 +313,6 @@ std::uint64_t ShearBox::settle(const CompactionParams& p, const std::string& sta
     remove_leaked();
     const double error = std::abs(servo.measured_stress(world) / p.stress - 1.0);
     const double ufr = unbalanced_force_ratio(world);
-    if (progress && done % (50 * check_every) == 0)
-      progress(stage, fmt::format("e={:.4f}  h={:.3f} mm  top stress error={:.3f}  unbalanced={:.4f}  steps={}",
-                                  void_ratio(), 1e3 * height(), error, ufr, done));
     if (error < p.stress_tolerance && ufr < p.unbalanced_force) break;
     if (done >= p.max_steps)
       throw InputError(
@@ -322,32 +320,45 @@ std::uint64_t ShearBox::settle(const CompactionParams& p, const std::string& sta
                       "{:.4f}); raise specimen.max_steps or relax specimen.unbalanced_force / "
                       "specimen.stress_tolerance",
                       stage, done, void_ratio(), error, ufr));
+    // A checkpoint only where the settling goes on: its resume steps on from here.
+    if (preparation_check) preparation_check(stage, start);
+    if (progress && done % (50 * check_every) == 0)
+      progress(stage, fmt::format("e={:.4f}  h={:.3f} mm  top stress error={:.3f}  unbalanced={:.4f}  steps={}",
+                                  void_ratio(), 1e3 * height(), error, ufr, done));
   }
   world.controllers.clear();
   for (Wall& w : world.walls) w.velocity = {};
   return world.step_count() - start;
 }
 
-std::uint64_t ShearBox::compact(const CompactionParams& p, double friction, const ProgressReport& progress) {
+std::uint64_t ShearBox::compact(const CompactionParams& p, double friction, const ProgressReport& progress,
+                                const PreparationResume* resume) {
   world.materials[0].friction_angle = friction;
   world.update_materials();
   const double test_damping = world.settings.local_damping;
   if (p.local_damping) world.settings.local_damping = *p.local_damping;
   const std::string stage = fmt::format("compaction (μ_c = {:.2f}°)", friction * 180.0 / std::numbers::pi);
-  std::uint64_t steps = 0;
+  // A compaction stopped after its growth: the grains have their size.
+  if (resume && resume->phase != "growth") growth.done = true;
   if (!growth.done) {
     world.controllers.clear();
     if (!growth_top_wall_fixed) world.controllers.push_back(top_servo(p.stress, p.servo_gain, p.wall_max_speed));
-    steps = grow_grains(world, growth, growth_steps, 100, [&](std::uint64_t done) {
-      remove_leaked();
-      if (progress && done % 5000 == 0)
-        progress(stage, fmt::format("growing: radii {:.3f}·R  h={:.3f} mm  steps={}",
-                                    growth.factor_at(done, growth_steps), 1e3 * height(), done));
-    });
+    const std::uint64_t growth_start = resume ? resume->phase_start : world.step_count();
+    grow_grains(
+        world, growth, growth_steps, 100,
+        [&](std::uint64_t done) {
+          remove_leaked();
+          if (preparation_check) preparation_check("growth", growth_start);
+          if (progress && done % 5000 == 0)
+            progress(stage, fmt::format("growing: radii {:.3f}·R  h={:.3f} mm  steps={}",
+                                        growth.factor_at(done, growth_steps), 1e3 * height(), done));
+        },
+        world.step_count() - growth_start);
   }
-  steps += settle(p, stage, progress);
+  settle(p, stage, progress,
+         resume && resume->phase != "growth" ? std::optional<std::uint64_t>(resume->phase_start) : std::nullopt);
   world.settings.local_damping = test_damping;
-  return steps;
+  return world.step_count();  // a compaction starts from the placed box, at step 0
 }
 
 }  // namespace sandwall

@@ -13,6 +13,8 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <optional>
 #include <string>
 
 #include "sandwall/control/stress_servo.hpp"
@@ -49,6 +51,13 @@ struct ShearBoxGeometry {
   bool gap_open_during_preparation = false;
 };
 
+// Where a stopped preparation continues: the phase ("growth", or the settling that
+// follows it) and the World step at which that phase began.
+struct PreparationResume {
+  std::string phase;
+  std::uint64_t phase_start = 0;
+};
+
 class ShearBox {
  public:
   // Draws grains (seeded) until their volume fills the box at the estimated void
@@ -74,6 +83,10 @@ class ShearBox {
   GrainGrowth growth;         // the grains' growth still to come in compact()
   std::uint64_t growth_steps = PlacementSettings{}.growth_steps;
   bool growth_top_wall_fixed = false;  // PlacementSettings::growth_top_wall_fixed
+  // Called every 100 steps of the growth (phase "growth") and of a settling (its
+  // stage name) with the World step at which that phase began: where a driver
+  // writes the checkpoints of a long preparation (it may throw to stop).
+  std::function<void(const std::string& phase, std::uint64_t phase_start)> preparation_check;
 
   double shear_displacement() const;                                // m, u_x of the box
   double top() const;                                               // m, y of the top wall
@@ -98,10 +111,15 @@ class ShearBox {
 
   StressServo top_servo(double stress, double gain, double max_speed) const;
 
-  // Compacts with friction `friction` (rad) until settled; returns the steps taken.
-  std::uint64_t compact(const CompactionParams& p, double friction, const ProgressReport& progress);
+  // Compacts with friction `friction` (rad) until settled; returns the steps taken
+  // since the box was placed. `resume`: the World is a checkpoint of this compaction,
+  // which continues where it stopped.
+  std::uint64_t compact(const CompactionParams& p, double friction, const ProgressReport& progress,
+                        const PreparationResume* resume = nullptr);
   // Top-wall servo settling at the current friction; returns the steps taken.
-  std::uint64_t settle(const CompactionParams& p, const std::string& stage, const ProgressReport& progress);
+  // `phase_start`: the step a stopped settling began at (default: now).
+  std::uint64_t settle(const CompactionParams& p, const std::string& stage, const ProgressReport& progress,
+                       std::optional<std::uint64_t> phase_start = std::nullopt);
 };
 
 }  // namespace sandwall

@@ -270,7 +270,11 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
   ShearBox box;
   ShearState st;
   std::optional<CsvSeries> series;
-  const std::optional<nlohmann::json> checkpoint = resume ? read_checkpoint(dir) : std::nullopt;
+  std::optional<nlohmann::json> checkpoint = resume ? read_checkpoint(dir) : std::nullopt;
+  // A checkpoint of the preparation (a long one: the paper's box takes hours) resumes
+  // the preparation; one of the shear, the shear.
+  std::optional<nlohmann::json> preparation;
+  if (checkpoint && checkpoint->value("stage", std::string("shear")) == "preparation") preparation.swap(checkpoint);
   try {
     if (checkpoint) {
       st = checkpoint->get<ShearState>();
@@ -282,10 +286,11 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
           CsvSeries::resume(dir.file("series.csv"), checkpoint->at("series_bytes").get<long>(), kSeriesHeader));
       dir.log(fmt::format("resumed from checkpoint at step {}", box.world.step_count()));
     } else {
-      const std::string saved = !p.specimen_file.empty() ? p.specimen_file
-                                : std::filesystem::exists(dir.file("specimen.state")) && options.reuse_specimen
-                                    ? dir.file("specimen.state")
-                                    : std::string();
+      const std::string saved =
+          !p.specimen_file.empty() ? p.specimen_file
+          : std::filesystem::exists(dir.file("specimen.state")) && options.reuse_specimen && !preparation
+              ? dir.file("specimen.state")
+              : std::string();
       if (!saved.empty()) {
         // Built with the same walls as the run that saved it. The state holds the
         // material and the walls' surfaces as they were; this run's configuration
@@ -333,36 +338,112 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
                         "at σn = {:.0f} kPa",
                         p.grains.distribution.describe(), p.grains.distribution.d_min(), p.grains.distribution.d_max(),
                         p.geometry.length, p.geometry.height, p.geometry.width, p.normal_stress / 1e3));
-        st.compaction = search_compaction_friction(
-            p.compaction,
-            [&](double friction_deg) {
-              box = make();
-              const std::uint64_t steps = box.compact(p.compaction, degrees(friction_deg), report);
-              return std::make_pair(box.void_ratio(), steps);
-            },
-            report);
+        // Checkpoints of the preparation: every checkpoint.every_minutes and on an
+        // interrupt, the World with the phase it is in, the search's finished trials
+        // and the wall time so far.
+        const double wall_before = preparation ? preparation->at("preparation_wall_s").get<double>() : 0.0;
+        std::vector<CompactionTrial> finished = preparation
+                                                    ? preparation->at("trials").get<std::vector<CompactionTrial>>()
+                                                    : std::vector<CompactionTrial>{};
+        const std::string resumed_phase = preparation ? preparation->at("phase").get<std::string>() : std::string();
+        bool searching = true;
+        double friction_now = 0.0;  // degrees, μ_c of the compaction under way
+        auto last_checkpoint = std::chrono::steady_clock::now();
+        const auto preparation_check = [&](const std::string& stage, std::uint64_t phase_start) {
+          const bool stop = interrupt_signal() != 0;
+          const auto now = std::chrono::steady_clock::now();
+          if (!stop && std::chrono::duration<double>(now - last_checkpoint).count() < 60.0 * p.checkpoint_minutes)
+            return;
+          nlohmann::json driver = {{"stage", "preparation"},
+                                   {"phase", stage == "growth" ? "growth"
+                                             : searching       ? "compaction"
+                                                               : "normal"},
+                                   {"phase_start", phase_start},
+                                   {"friction_deg", friction_now},
+                                   {"trials", finished},
+                                   {"compaction", st.compaction},
+                                   {"order", st.order},
+                                   {"leaked", box.leaked},
+                                   {"solid_volume", box.solid_volume},
+                                   {"preparation_wall_s", wall_before + seconds_since(process_start)}};
+          write_checkpoint(dir, box.world, driver, 0, p.state_note);
+          last_checkpoint = now;
+          if (stop)
+            throw Interrupted(
+                fmt::format("interrupted during the preparation ({}, step {}); checkpoint written — "
+                            "continue with `sandwall resume {}`",
+                            stage, box.world.step_count(), dir.path()));
+        };
+        // The box of a checkpoint, as it was.
+        const auto restore = [&] {
+          box = make();
+          check_resumed_state(dir.path(), "the checkpoint", load_checkpoint_state(dir, *preparation, box.world),
+                              p.state_note);
+          box.leaked = preparation->at("leaked").get<std::size_t>();
+          box.solid_volume = preparation->at("solid_volume");
+          box.preparation_check = preparation_check;
+        };
+        double compacted_s = 0.0;
+        std::optional<std::uint64_t> normal_start;
+        if (resumed_phase == "normal") {
+          restore();
+          st.compaction = preparation->at("compaction").get<CompactionResult>();
+          st.order = preparation->at("order").get<SphereOrder>();
+          normal_start = preparation->at("phase_start").get<std::uint64_t>();
+          dir.log(fmt::format("resumed the preparation (normal load) at step {}", box.world.step_count()));
+        } else {
+          bool resumed = false;
+          st.compaction = search_compaction_friction(
+              p.compaction,
+              [&](double friction_deg) {
+                // A trial the stopped run finished: its result, as the search had it.
+                for (const CompactionTrial& t : finished)
+                  if (t.friction_deg == friction_deg) return std::make_pair(t.void_ratio, t.steps);
+                friction_now = friction_deg;
+                std::uint64_t steps = 0;
+                if (preparation && !resumed && friction_deg == preparation->at("friction_deg").get<double>()) {
+                  restore();
+                  resumed = true;
+                  dir.log(fmt::format("resumed the preparation ({}, μ_c = {:.3f}°) at step {}", resumed_phase,
+                                      friction_deg, box.world.step_count()));
+                  const PreparationResume at{resumed_phase, preparation->at("phase_start").get<std::uint64_t>()};
+                  steps = box.compact(p.compaction, degrees(friction_deg), report, &at);
+                } else {
+                  box = make();
+                  box.preparation_check = preparation_check;
+                  steps = box.compact(p.compaction, degrees(friction_deg), report);
+                }
+                finished.push_back({friction_deg, box.void_ratio(), steps});
+                return std::make_pair(box.void_ratio(), steps);
+              },
+              report);
+          progress.end_line();
+          compacted_s = wall_before + seconds_since(process_start);
+          dir.log(fmt::format("compacted: μ_c = {:.3f}°, e = {:.4f} after {} compaction(s), {} steps, {:.1f} s",
+                              st.compaction.friction_deg, st.compaction.void_ratio, st.compaction.iterations,
+                              box.world.step_count(), compacted_s));
+          // --- normal: the test friction, settled again at σn ----------------------
+          // The spheres first put in the order of where they now are: the settling
+          // then leaves every force fresh for the first record.
+          st.order.sort(box.world);
+          box.world.materials[0].friction_angle = p.material.material.friction_angle;
+          box.world.update_materials();
+        }
+        searching = false;
+        const std::uint64_t normal_steps = box.settle(p.compaction, "normal load", report, normal_start);
         progress.end_line();
-        const double compacted_s = seconds_since(process_start);
-        dir.log(fmt::format("compacted: μ_c = {:.3f}°, e = {:.4f} after {} compaction(s), {} steps, {:.1f} s",
-                            st.compaction.friction_deg, st.compaction.void_ratio, st.compaction.iterations,
-                            box.world.step_count(), compacted_s));
-        // --- normal: the test friction, settled again at σn ------------------------
-        // The spheres first put in the order of where they now are: the settling
-        // then leaves every force fresh for the first record.
-        st.order.sort(box.world);
-        box.world.materials[0].friction_angle = p.material.material.friction_angle;
-        box.world.update_materials();
-        const std::uint64_t normal_steps = box.settle(p.compaction, "normal load", report);
-        progress.end_line();
-        st.preparation_wall_s = seconds_since(process_start);
+        st.preparation_wall_s = wall_before + seconds_since(process_start);
         dir.log(fmt::format("normal load: settled at σn in {} steps, {:.1f} s; preparation {} steps, {:.1f} s",
                             normal_steps, st.preparation_wall_s - compacted_s, box.world.step_count(),
                             st.preparation_wall_s));
+        box.preparation_check = nullptr;
         st.leaked_preparation = static_cast<std::int64_t>(box.leaked);
         box.world.save_state(dir.file("specimen.state"), p.state_note);
         dir.write_json(
             "specimen.state.json",
             {{"solid_volume", box.solid_volume}, {"leaked", st.leaked_preparation}, {"compaction", st.compaction}});
+        // The saved specimen supersedes the preparation's checkpoint.
+        std::filesystem::remove_all(dir.file("checkpoint"));
       }
       if (!p.geometry.gap_open_during_preparation) box.open_gap();
       box.world.particles.reset_displacement();
