@@ -20,6 +20,7 @@
 using sandwall::testing::read_all;
 using sandwall::testing::temp_path;
 using sandwall::testing::wait_exit;
+using sandwall::testing::write_text;
 
 namespace {
 
@@ -214,4 +215,51 @@ TEST(Resume, StoppedPreparationResumesBitForBit) {
             nlohmann::json::parse(read_all(ref_dir + "/summary.json"))["state_hash"]);
   const std::string log = read_all(dir + "/log.txt");
   EXPECT_NE(log.find("resumed the preparation (normal load)"), std::string::npos) << log;
+}
+
+// With a μ_c search the checkpoint carries the finished trials: stopped in its third
+// compaction, the search resumes there, accepts the same μ_c and the run ends with
+// the bits of one never stopped.
+TEST(Resume, StoppedSearchForMuCResumesBitForBit) {
+  std::vector<std::string> run{std::string(SANDWALL_SOURCE_DIR) + "/examples/quick/wall_shear_Rn1.toml"};
+  for (const char* s : {"box.length_d50=16", "box.height_d50=10", "box.width_d50=5", "shear.inertial_number=2e-3",
+                        "shear.displacement=0.05e-3", "shear.residual_from=0", "specimen.target_void_ratio=0.64",
+                        "specimen.void_ratio_tolerance=0.01"})
+    run.insert(run.end(), {"--set", s});
+  // The example fixes μ_c; a target replaces it.
+  const std::string config = temp_path("search.toml");
+  std::string text = read_all(run[0]);
+  const auto at = text.find("compaction_friction_deg");
+  ASSERT_NE(at, std::string::npos);
+  text.erase(at, text.find('\n', at) - at);
+  write_text(config, text);
+  run[0] = config;
+  const std::string ref_dir = temp_path("resume_search_reference");
+  std::filesystem::remove_all(ref_dir);
+  ASSERT_EQ(wait_exit(start_run(ref_dir, run)), 0);
+
+  const std::string dir = temp_path("resume_search");
+  std::filesystem::remove_all(dir);
+  std::vector<std::string> often = run;
+  often.insert(often.end(), {"--set", "checkpoint.every_minutes=0.0005"});
+  const pid_t pid = start_run(dir, often);
+  bool caught = false;
+  for (int i = 0; i < 12000 && !caught; ++i) {
+    const std::string path = dir + "/checkpoint/driver.json";
+    if (std::filesystem::exists(path)) {
+      const auto j = nlohmann::json::parse(read_all(path), nullptr, false);
+      caught = j.is_object() && j.value("phase", "") == "compaction" && j["trials"].size() >= 2;
+    }
+    if (!caught) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ASSERT_TRUE(caught) << "no checkpoint in the third compaction";
+  kill(pid, SIGINT);
+  ASSERT_EQ(wait_exit(pid), 130);
+  ASSERT_EQ(run_to_end("resume " + dir + " --quiet"), 0);
+  const auto a = nlohmann::json::parse(read_all(ref_dir + "/summary.json"));
+  const auto b = nlohmann::json::parse(read_all(dir + "/summary.json"));
+  EXPECT_EQ(b["compaction"], a["compaction"]);
+  EXPECT_GE(a["compaction"]["iterations"].get<int>(), 3);
+  EXPECT_EQ(b["state_hash"], a["state_hash"]);
+  EXPECT_EQ(read_all(dir + "/series.csv"), read_all(ref_dir + "/series.csv"));
 }

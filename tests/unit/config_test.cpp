@@ -152,3 +152,12 @@ TEST(Config, KeysAddedLaterAtTheirOldValueAreNoDifference) {
   // A key that is not new is a difference when it is missing.
   EXPECT_EQ(configuration_differences(before, "[wall]\nroughness = 1.0\nspacing_d50 = 2.0\n", all).size(), 1u);
 }
+
+// A run's effective configuration is read again by a resume: with a target void
+// ratio it must not carry the fixed μ_c's default beside it.
+TEST(Config, EffectiveConfigurationWithATargetReadsBackAsItself) {
+  Config c = Config::from_string(kValid + "[specimen]\ntarget_void_ratio = 0.6\n", "test.toml");
+  run_scenario(c, true, false);
+  EXPECT_EQ(c.effective().find("compaction_friction_deg"), std::string::npos) << c.effective();
+  EXPECT_EQ(rejection(c.effective()), "accepted");
+}

@@ -98,15 +98,19 @@ CompactionParams read_compaction(Config& c, double stress, double test_friction,
     read_settling();
     return k;
   }
-  if (c.has("specimen.target_void_ratio"))
+  if (c.has("specimen.target_void_ratio")) {
     k.target_void_ratio = c.real("specimen.target_void_ratio", 0.55, Bounds::positive(), "-");
+    if (c.has("specimen.compaction_friction_deg"))
+      c.fail("specimen.compaction_friction_deg",
+             "give either specimen.target_void_ratio (μ_c is then searched) or a fixed compaction friction, not both");
+  } else {
+    // Read only without a target: its default in the effective configuration beside
+    // a target would refuse that configuration when it is read again (a resume).
+    k.friction = degrees(c.real("specimen.compaction_friction_deg", test_friction * 180.0 / std::numbers::pi,
+                                Bounds::closed(0.0, 89.0), "degrees, used without a target void ratio"));
+  }
   k.void_ratio_tolerance =
       c.real("specimen.void_ratio_tolerance", defaults.void_ratio_tolerance, Bounds::positive(), "-");
-  k.friction = degrees(c.real("specimen.compaction_friction_deg", test_friction * 180.0 / std::numbers::pi,
-                              Bounds::closed(0.0, 89.0), "degrees, used without a target void ratio"));
-  if (k.target_void_ratio && c.has("specimen.compaction_friction_deg"))
-    c.fail("specimen.compaction_friction_deg",
-           "give either specimen.target_void_ratio (μ_c is then searched) or a fixed compaction friction, not both");
   read_settling();
   if (c.has("specimen.local_damping") || defaults.local_damping)
     k.local_damping = c.real("specimen.local_damping", defaults.local_damping.value_or(0.08),
