@@ -4,8 +4,9 @@
 # pressure series (Fig. 9) and the groove types (Figs. 26–27). Each run takes many
 # hours on a small machine (docs/validation.md §3 gives the measured cost); a sweep
 # runs as many at once as there are cores, and running this script again continues
-# where it stopped (finished variants are kept, unfinished ones restart; a single
-# interrupted run continues with `sandwall resume RUN_DIR`).
+# where it stopped (finished variants are kept, stopped ones resume from their last
+# checkpoint, in the preparation too; a single run continues with
+# `sandwall resume RUN_DIR [--threads N]`).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 sandwall=${SANDWALL:-build/release/sandwall}
