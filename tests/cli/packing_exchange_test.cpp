@@ -36,9 +36,14 @@ const std::string kTriaxial = std::string(SANDWALL_SOURCE_DIR) +
                               "/examples/triaxial/quick.toml --quiet --threads 1 --set grains.count=200 "
                               "--set triaxial.final_axial_strain=0.002";
 
+// A file of this test's own: ctest runs the tests side by side.
+std::string own(const std::string& name) {
+  return temp_path(std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" + name);
+}
+
 // The same test for a packing: no [grains] (the packing holds them).
 std::string packing_triaxial() {
-  const std::string path = temp_path("packing_triaxial.toml");
+  const std::string path = own("packing_triaxial.toml");
   write_text(path,
              "scenario = \"triaxial\"\n[triaxial]\nconfining_stress = 200e3\ninertial_number = 1e-3\n"
              "final_axial_strain = 0.002\n");
@@ -54,7 +59,7 @@ const std::string kWallShear = std::string(SANDWALL_SOURCE_DIR) +
                                "--set box.height_d50=10 --set box.width_d50=5 --set shear.inertial_number=2e-3" +
                                kWallShearSettings;
 std::string packing_wall_shear_file() {
-  const std::string path = temp_path("packing_wall_shear.toml");
+  const std::string path = own("packing_wall_shear.toml");
   write_text(path, "scenario = \"wall_shear\"\n[wall]\nroughness = 1.0\n[shear]\nnormal_stress = 100e3\n");
   return path;
 }

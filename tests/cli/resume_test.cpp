@@ -78,7 +78,10 @@ struct Reference {
 };
 const Reference& uninterrupted() {
   static const Reference ref = [] {
-    const std::string dir = temp_path("resume_reference");
+    // One reference per test: ctest runs the tests of this file as processes of
+    // their own, side by side, and a shared directory would be cleared under a run.
+    const std::string dir =
+        temp_path(std::string("resume_reference_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     std::filesystem::remove_all(dir);
     EXPECT_EQ(wait_exit(start_run(dir)), 0);
     return Reference{read_all(dir + "/series.csv"),
