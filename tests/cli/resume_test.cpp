@@ -201,13 +201,16 @@ TEST(Resume, StoppedPreparationResumesBitForBit) {
   pid_t pid = start_run(dir, often);
   for (const std::string phase : {"growth", "compaction", "normal"}) {
     bool caught = false;
-    for (int i = 0; i < 6000 && !caught; ++i) {
+    for (int i = 0; i < 30000 && !caught; ++i) {
       caught = preparation_phase(dir) == phase;
-      if (!caught) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      if (!caught) std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
     ASSERT_TRUE(caught) << "no checkpoint in the phase " << phase;
-    kill(pid, SIGINT);
-    ASSERT_EQ(wait_exit(pid), 130) << phase;
+    // The settling at σn lasts a few hundred steps, less than an interrupt may take to
+    // be noticed: that phase is killed outright, the others stopped with Ctrl-C.
+    const bool kill_outright = phase == "normal";
+    kill(pid, kill_outright ? SIGKILL : SIGINT);
+    ASSERT_EQ(wait_exit(pid), kill_outright ? -SIGKILL : 130) << phase;
     EXPECT_EQ(preparation_phase(dir), phase);
     EXPECT_FALSE(std::filesystem::exists(dir + "/specimen.state"));
     pid = sandwall::testing::start_sandwall({"resume", dir, "--quiet"});
