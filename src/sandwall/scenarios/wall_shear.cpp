@@ -461,12 +461,13 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
     }
     World& world = box.world;
     const double d50 = p.geometry.d50;
-    dir.log(fmt::format(
-        "specimen: {} grains, e0 = {:.4f}, h0 = {:.3f} mm, σxx/σyy = {:.2f}, σzz/σyy = {:.2f}, R_n = {:.2f} "
-        "(h_g = {:.3g} m, s_g = {:.3g} m, α_g = {:.1f}°), {} grains left the box during preparation",
-        world.particles.size(), st.e0, 1e3 * st.h0, st.lateral_stress_ratio, st.out_of_plane_stress_ratio, p.roughness,
-        p.geometry.bottom.height, p.geometry.bottom.spacing, p.geometry.bottom.inclination * kRadToDeg,
-        st.leaked_preparation));
+    const auto ratio_text = [](double r) { return r != 0.0 ? fmt::format("{:.2f}", r) : std::string("n/a"); };
+    dir.log(
+        fmt::format("specimen: {} grains, e0 = {:.4f}, h0 = {:.3f} mm, σxx/σyy = {}, σzz/σyy = {}, R_n = {:.2f} "
+                    "(h_g = {:.3g} m, s_g = {:.3g} m, α_g = {:.1f}°), {} grains left the box during preparation",
+                    world.particles.size(), st.e0, 1e3 * st.h0, ratio_text(st.lateral_stress_ratio),
+                    ratio_text(st.out_of_plane_stress_ratio), p.roughness, p.geometry.bottom.height,
+                    p.geometry.bottom.spacing, p.geometry.bottom.inclination * kRadToDeg, st.leaked_preparation));
 
     // --- shear -----------------------------------------------------------------------
     world.controllers.clear();
