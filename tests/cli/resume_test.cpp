@@ -9,6 +9,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
@@ -171,12 +172,27 @@ TEST(Resume, KilledWallShearRunResumesBitForBit) {
 
 namespace {
 
-// The phase of the preparation checkpoint in `dir`, or "" while there is none.
-std::string preparation_phase(const std::string& dir) {
+// The driver of the preparation checkpoint in `dir`, or null while there is none.
+nlohmann::json preparation_checkpoint(const std::string& dir) {
   const std::string path = dir + "/checkpoint/driver.json";
-  if (!std::filesystem::exists(path)) return "";
+  if (!std::filesystem::exists(path)) return nullptr;
   const auto j = nlohmann::json::parse(read_all(path), nullptr, false);
-  return j.is_object() && j.value("stage", "") == "preparation" ? j.value("phase", "") : "";
+  return j.is_object() && j.value("stage", "") == "preparation" ? j : nlohmann::json(nullptr);
+}
+
+std::string preparation_phase(const std::string& dir) {
+  const nlohmann::json j = preparation_checkpoint(dir);
+  return j.is_object() ? j.value("phase", "") : "";
+}
+
+// Polls (every 2 ms, up to three minutes) until the preparation checkpoint is one `wanted` accepts.
+bool wait_for_preparation(const std::string& dir, const std::function<bool(const nlohmann::json&)>& wanted) {
+  for (int i = 0; i < 90000; ++i) {
+    const nlohmann::json j = preparation_checkpoint(dir);
+    if (j.is_object() && wanted(j)) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return false;
 }
 
 }  // namespace
@@ -200,12 +216,8 @@ TEST(Resume, StoppedPreparationResumesBitForBit) {
   often.insert(often.end(), {"--set", "checkpoint.every_minutes=0.0005"});  // every 100 steps
   pid_t pid = start_run(dir, often);
   for (const std::string phase : {"growth", "compaction", "normal"}) {
-    bool caught = false;
-    for (int i = 0; i < 30000 && !caught; ++i) {
-      caught = preparation_phase(dir) == phase;
-      if (!caught) std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    }
-    ASSERT_TRUE(caught) << "no checkpoint in the phase " << phase;
+    ASSERT_TRUE(wait_for_preparation(dir, [&](const nlohmann::json& j) { return j.value("phase", "") == phase; }))
+        << "no checkpoint in the phase " << phase;
     // The settling at σn lasts a few hundred steps, less than an interrupt may take to
     // be noticed: that phase is killed outright, the others stopped with Ctrl-C.
     const bool kill_outright = phase == "normal";
@@ -249,16 +261,9 @@ TEST(Resume, StoppedSearchForMuCResumesBitForBit) {
   std::vector<std::string> often = run;
   often.insert(often.end(), {"--set", "checkpoint.every_minutes=0.0005"});
   const pid_t pid = start_run(dir, often);
-  bool caught = false;
-  for (int i = 0; i < 12000 && !caught; ++i) {
-    const std::string path = dir + "/checkpoint/driver.json";
-    if (std::filesystem::exists(path)) {
-      const auto j = nlohmann::json::parse(read_all(path), nullptr, false);
-      caught = j.is_object() && j.value("phase", "") == "compaction" && j["trials"].size() >= 2;
-    }
-    if (!caught) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  ASSERT_TRUE(caught) << "no checkpoint in the third compaction";
+  ASSERT_TRUE(wait_for_preparation(dir, [](const nlohmann::json& j) {
+    return j.value("phase", "") == "compaction" && j["trials"].size() >= 2;
+  })) << "no checkpoint in the third compaction";
   kill(pid, SIGINT);
   ASSERT_EQ(wait_exit(pid), 130);
   ASSERT_EQ(run_to_end("resume " + dir + " --quiet"), 0);
