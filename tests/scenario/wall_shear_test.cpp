@@ -122,6 +122,7 @@ TEST(WallShear, ConfigurationRulesNameTheirKey) {
   rejects({"shear.residual_from=3e-3"}, "shear.residual_from");
   rejects({"shear.velocity=0.1"}, "shear.inertial_number");
   rejects({"box.gap_dmax=-1"}, "box.gap_dmax");
+  rejects({"specimen.compaction_steps=50"}, "specimen.compaction_steps");  // fewer than one settling check
 }
 
 // Over the flat floors of groove type 3 an open gap drains the box while the top wall
@@ -179,4 +180,22 @@ TEST(WallShear, GrownSpecimenPreparesInFewerSteps) {
   EXPECT_GT(lateral(grown), lateral(gridded) + 0.1);
   EXPECT_LT(lateral(fixed_top), lateral(grown) - 0.1);
   EXPECT_GT(gridded.summary["out_of_plane_stress_ratio_start"].get<double>(), 0.0);
+}
+
+// specimen.compaction_steps ends the settling at μ_c after that many steps, settled or
+// not; the settling at the test friction still has to meet the criterion. In this box
+// the whole preparation takes 62,600 steps uncapped (GrownSpecimenPreparesInFewerSteps),
+// so a cap of 2,000 must end the settling at μ_c, at exactly growth + 2,000 steps. (So
+// short a cap leaves the grains far from rest: measured e0 = 0.67 against 0.59; it is
+// short only to keep the test quick.)
+TEST(WallShear, CompactionStepsEndTheSettlingAtMuC) {
+  const ShearRun capped = run_small("wall_shear_capped", {"shear.displacement=1e-4", "shear.residual_from=0",
+                                                          "output.vtk_interval=0", "specimen.compaction_steps=2000"});
+  const std::string log = read_all(temp_path("wall_shear_capped") + "/log.txt");
+  EXPECT_NE(log.find("compacted: μ_c = 0.000°"), std::string::npos) << log;
+  EXPECT_NE(log.find(", 12000 steps,"), std::string::npos) << "growth 10,000 + 2,000 settling steps:\n" << log;
+  EXPECT_NE(log.find("specimen.compaction_steps"), std::string::npos) << log;
+  // The normal-load settling that follows met the criterion, so the test ran from it.
+  EXPECT_GT(capped.summary["preparation_steps"].get<double>(), 12000.0);
+  EXPECT_EQ(capped.summary["preparation_steps"].get<double>(), capped.series.front().at("step"));
 }

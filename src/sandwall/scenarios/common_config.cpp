@@ -116,6 +116,11 @@ CompactionParams read_compaction(Config& c, double stress, double test_friction,
     k.local_damping = c.real("specimen.local_damping", defaults.local_damping.value_or(0.08),
                              Bounds::half_open(0.0, 1.0), "α_d while compacting at μ_c");
   k.max_iterations = static_cast<int>(c.integer("specimen.max_iterations", defaults.max_iterations, 2, 100));
+  // Read only where given: absent, the effective configuration has no such key, as
+  // before the key existed (earlier runs resume).
+  if (c.has("specimen.compaction_steps"))
+    k.compaction_steps = static_cast<std::uint64_t>(
+        c.integer("specimen.compaction_steps", 100'000, 100, static_cast<std::int64_t>(k.max_steps)));
   return k;
 }
 

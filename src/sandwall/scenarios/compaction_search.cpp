@@ -9,6 +9,24 @@
 
 namespace sandwall {
 
+std::string unsettled_end(std::uint64_t steps, double void_ratio, double stress_error, double unbalanced) {
+  return fmt::format(
+      "ended unsettled after {} steps (specimen.compaction_steps): e={:.4f}  stress error={:.3f}  unbalanced={:.4f}; "
+      "the settling at the test friction follows",
+      steps, void_ratio, stress_error, unbalanced);
+}
+
+std::string compaction_log_line(const CompactionResult& r, const CompactionParams& p, std::uint64_t steps,
+                                double seconds, double unbalanced) {
+  std::string line = fmt::format(
+      "compacted: μ_c = {:.3f}°, e = {:.4f} after {} compaction(s), {} steps, {:.1f} s; unbalanced force "
+      "ratio {:.4f}",
+      r.friction_deg, r.void_ratio, r.iterations, steps, seconds, unbalanced);
+  if (p.compaction_steps)
+    line += fmt::format(" (the settling at μ_c ends after {} steps: specimen.compaction_steps)", *p.compaction_steps);
+  return line;
+}
+
 CompactionResult search_compaction_friction(
     const CompactionParams& p, const std::function<std::pair<double, std::uint64_t>(double)>& compact_fresh,
     const ProgressReport& progress) {

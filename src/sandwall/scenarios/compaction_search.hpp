@@ -25,6 +25,13 @@ struct CompactionParams {
   double wall_max_speed = 0.2;              // m/s
   double servo_gain = 0.2;                  // -
   std::uint64_t max_steps = 3'000'000;      // per compaction
+  // The settling at μ_c ends after this many steps (from the end of the growth) even
+  // where the unbalanced force is still above the criterion; the settling at the test
+  // friction that ends the preparation must still meet it. Absent: it must settle.
+  // Frictionless grains in a tall box creep towards their densest state for 10^5 steps
+  // and more with the unbalanced force ratio on a plateau above 0.01 (docs/engine.md
+  // "Specimen preparation"): a cap is the setting that bounds such a preparation.
+  std::optional<std::uint64_t> compaction_steps;
   // -, α_d while the grains grow and settle at μ_c (absent: the material's): heavier
   // damping settles sooner. The test's own α_d returns for the settling at the
   // test friction that ends the preparation, so the test starts from its own state.
@@ -50,6 +57,15 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CompactionResult, void_ratio, friction_deg, i
 
 // Progress of a long stage: (stage name, a line of numbers).
 using ProgressReport = std::function<void(const std::string&, const std::string&)>;
+
+// The progress line of a settling at μ_c ended by CompactionParams::compaction_steps
+// before it met the criterion: the numbers the user needs to judge the specimen.
+std::string unsettled_end(std::uint64_t steps, double void_ratio, double stress_error, double unbalanced);
+
+// The run log's line for a finished compaction (`steps`: the World's, `seconds` its
+// wall time, `unbalanced` the ratio it ended with).
+std::string compaction_log_line(const CompactionResult& r, const CompactionParams& p, std::uint64_t steps,
+                                double seconds, double unbalanced);
 
 // `compact_fresh(μ_c in degrees)` compacts a new specimen, keeps it as the current
 // one and returns (e0, steps). The accepted specimen is always the one compacted

@@ -145,8 +145,8 @@ StressServo CubeSpecimen::servo(std::size_t wall, double stress, double gain, do
   return s;
 }
 
-std::uint64_t CubeSpecimen::settle(const CompactionParams& p, const std::string& stage,
-                                   const ProgressReport& progress) {
+std::uint64_t CubeSpecimen::settle(const CompactionParams& p, const std::string& stage, const ProgressReport& progress,
+                                   std::optional<std::uint64_t> end_after) {
   world.controllers.clear();
   for (std::size_t wall = 0; wall < 6; ++wall)
     world.controllers.push_back(servo(wall, p.stress, p.servo_gain, p.wall_max_speed));
@@ -163,6 +163,10 @@ std::uint64_t CubeSpecimen::settle(const CompactionParams& p, const std::string&
       progress(stage, fmt::format("e={:.4f}  worst wall stress error={:.3f}  unbalanced={:.4f}  steps={}", void_ratio(),
                                   worst, ufr, done));
     if (worst < p.stress_tolerance && ufr < p.unbalanced_force) break;
+    if (end_after && done >= *end_after) {
+      if (progress) progress(stage, unsettled_end(done, void_ratio(), worst, ufr));
+      break;
+    }
     if (done >= p.max_steps)
       throw InputError(
           fmt::format("{}: not settled after {} steps (void ratio {:.4f}, worst wall stress error {:.3f}, "
@@ -191,7 +195,7 @@ std::uint64_t CubeSpecimen::compact(const CompactionParams& p, double friction, 
         progress(stage, fmt::format("growing: radii {:.3f}·R  steps={}", growth.factor_at(done, growth_steps), done));
     });
   }
-  steps += settle(p, stage, progress);
+  steps += settle(p, stage, progress, p.compaction_steps);
   world.settings.local_damping = test_damping;
   return steps;
 }

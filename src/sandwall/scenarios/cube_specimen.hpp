@@ -67,7 +67,10 @@ class CubeSpecimen {
   // the steps taken (NumericalError-free; an InputError if it never settles).
   std::uint64_t compact(const CompactionParams& p, double friction, const ProgressReport& progress);
   // Servo-controlled settling at the current friction; returns the steps taken.
-  std::uint64_t settle(const CompactionParams& p, const std::string& stage, const ProgressReport& progress);
+  // `end_after`: the settling ends after this many steps, settled or not (default: it
+  // must settle).
+  std::uint64_t settle(const CompactionParams& p, const std::string& stage, const ProgressReport& progress,
+                       std::optional<std::uint64_t> end_after = std::nullopt);
 };
 
 // Prepares a specimen to p.target_void_ratio by searching μ_c (compaction_search.hpp);

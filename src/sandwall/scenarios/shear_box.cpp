@@ -300,7 +300,7 @@ StressServo ShearBox::top_servo(double stress, double gain, double max_speed) co
 }
 
 std::uint64_t ShearBox::settle(const CompactionParams& p, const std::string& stage, const ProgressReport& progress,
-                               std::optional<std::uint64_t> phase_start) {
+                               std::optional<std::uint64_t> phase_start, std::optional<std::uint64_t> end_after) {
   world.controllers.clear();
   const StressServo servo = top_servo(p.stress, p.servo_gain, p.wall_max_speed);
   world.controllers.push_back(servo);
@@ -314,6 +314,10 @@ std::uint64_t ShearBox::settle(const CompactionParams& p, const std::string& sta
     const double error = std::abs(servo.measured_stress(world) / p.stress - 1.0);
     const double ufr = unbalanced_force_ratio(world);
     if (error < p.stress_tolerance && ufr < p.unbalanced_force) break;
+    if (end_after && done >= *end_after) {
+      if (progress) progress(stage, unsettled_end(done, void_ratio(), error, ufr));
+      break;
+    }
     if (done >= p.max_steps)
       throw InputError(
           fmt::format("{}: not settled after {} steps (void ratio {:.4f}, top stress error {:.3f}, unbalanced force "
@@ -356,7 +360,8 @@ std::uint64_t ShearBox::compact(const CompactionParams& p, double friction, cons
         world.step_count() - growth_start);
   }
   settle(p, stage, progress,
-         resume && resume->phase != "growth" ? std::optional<std::uint64_t>(resume->phase_start) : std::nullopt);
+         resume && resume->phase != "growth" ? std::optional<std::uint64_t>(resume->phase_start) : std::nullopt,
+         p.compaction_steps);
   world.settings.local_damping = test_damping;
   return world.step_count();  // a compaction starts from the placed box, at step 0
 }

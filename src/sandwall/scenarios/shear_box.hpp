@@ -117,9 +117,11 @@ class ShearBox {
   std::uint64_t compact(const CompactionParams& p, double friction, const ProgressReport& progress,
                         const PreparationResume* resume = nullptr);
   // Top-wall servo settling at the current friction; returns the steps taken.
-  // `phase_start`: the step a stopped settling began at (default: now).
+  // `phase_start`: the step a stopped settling began at (default: now). `end_after`:
+  // the settling ends after this many steps, settled or not (default: it must settle).
   std::uint64_t settle(const CompactionParams& p, const std::string& stage, const ProgressReport& progress,
-                       std::optional<std::uint64_t> phase_start = std::nullopt);
+                       std::optional<std::uint64_t> phase_start = std::nullopt,
+                       std::optional<std::uint64_t> end_after = std::nullopt);
 };
 
 }  // namespace sandwall

@@ -228,9 +228,8 @@ std::string execute(const TriaxialParams& p, const RunDirectory& dir, const Tria
         st.compaction = prepare_specimen(make, p.compaction, specimen, report);
         progress.end_line();
         const double compacted_s = seconds_since(prepare_start);
-        dir.log(fmt::format("compacted: μ_c = {:.3f}°, e = {:.4f} after {} compaction(s), {} steps, {:.1f} s",
-                            st.compaction.friction_deg, st.compaction.void_ratio, st.compaction.iterations,
-                            specimen.world.step_count(), compacted_s));
+        dir.log(compaction_log_line(st.compaction, p.compaction, specimen.world.step_count(), compacted_s,
+                                    unbalanced_force_ratio(specimen.world)));
         // --- isotropic: the test friction, settled again at σc ----------------------
         // The spheres first put in the order of where they now are: the settling
         // then leaves every force fresh for the first record.

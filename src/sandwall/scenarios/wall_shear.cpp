@@ -419,9 +419,8 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
               report);
           progress.end_line();
           compacted_s = wall_before + seconds_since(process_start);
-          dir.log(fmt::format("compacted: μ_c = {:.3f}°, e = {:.4f} after {} compaction(s), {} steps, {:.1f} s",
-                              st.compaction.friction_deg, st.compaction.void_ratio, st.compaction.iterations,
-                              box.world.step_count(), compacted_s));
+          dir.log(compaction_log_line(st.compaction, p.compaction, box.world.step_count(), compacted_s,
+                                      unbalanced_force_ratio(box.world)));
           // --- normal: the test friction, settled again at σn ----------------------
           // The spheres first put in the order of where they now are: the settling
           // then leaves every force fresh for the first record.
