@@ -13,12 +13,30 @@ option(SANDWALL_NATIVE "Optimise for the building machine's CPU (-march=native)"
 option(SANDWALL_TESTS "Build the test suite" ON)
 option(SANDWALL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SANDWALL_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+option(SANDWALL_PYTHON "Build the sandwall Python module (pybind11, numpy)" ON)
 
 find_package(OpenMP REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
+
+# The Python module links the core into a shared object: the core is compiled as
+# position-independent code then, without semantic interposition, so that calls
+# inside it stay as direct (and inlinable) as in the executable.
+if(SANDWALL_SANITIZE OR SANDWALL_FUZZ)
+  set(SANDWALL_PYTHON OFF)  # a sanitized extension would need the sanitizer preloaded into Python
+endif()
+if(SANDWALL_PYTHON)
+  # Debian's interpreter, which Debian's numpy, pybind11 and pytest belong to, unless
+  # another is named with -DPython_EXECUTABLE=...
+  if(NOT Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.6 CONFIG REQUIRED)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 # No floating-point contraction: an FMA in one code path and not in another (vector
 # body against scalar remainder of a loop split differently per thread count) would
@@ -51,12 +69,16 @@ add_library(sandwall_core STATIC ${SANDWALL_SOURCES} ${SANDWALL_VERSION_CPP})
 add_dependencies(sandwall_core sandwall_version_file)
 target_include_directories(sandwall_core PUBLIC src)
 target_compile_options(sandwall_core PUBLIC ${SANDWALL_FLAGS})
+if(SANDWALL_PYTHON)
+  target_compile_options(sandwall_core PUBLIC -fno-semantic-interposition)
+endif()
 target_compile_definitions(sandwall_core PRIVATE SANDWALL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(sandwall_core PUBLIC OpenMP::OpenMP_CXX fmt::fmt nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 
 add_executable(sandwall src/sandwall/cli/main.cpp)
 target_link_libraries(sandwall PRIVATE sandwall_core CLI11::CLI11)
 target_compile_definitions(sandwall PRIVATE SANDWALL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+install(TARGETS sandwall RUNTIME DESTINATION bin)
 
 if(SANDWALL_FUZZ)
   add_subdirectory(fuzz)
@@ -65,4 +87,8 @@ endif()
 if(SANDWALL_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(SANDWALL_PYTHON)
+  add_subdirectory(python)
 endif()

@@ -3,7 +3,7 @@
 # .clang-tidy; warnings are listed, the exit status says whether there were any).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-mapfile -t files < <(git ls-files 'src/*.cpp' 'src/*.hpp' 'tests/*.cpp' 'tests/*.hpp' 'fuzz/*.cpp')
+mapfile -t files < <(git ls-files 'src/*.cpp' 'src/*.hpp' 'tests/*.cpp' 'tests/*.hpp' 'fuzz/*.cpp' 'python/src/*.cpp' 'python/src/*.hpp')
 clang-format --dry-run -Werror "${files[@]}"
 echo "lint: clang-format clean"
 if [ "${1:-}" = "--tidy" ]; then

@@ -8,6 +8,7 @@ packages=(
   libomp-dev libfmt-dev nlohmann-json3-dev libcli11-dev libtomlplusplus-dev
   libgtest-dev
   python3-matplotlib python3-numpy python3-vtk9
+  python3-dev pybind11-dev python3-pytest
   clang-format clang-tidy
   clang-14 libclang-rt-14-dev libfuzzer-14-dev
 )

@@ -1,5 +1,7 @@
 #include "sandwall/core/interrupt.hpp"
 
+#include <signal.h>
+
 #include <csignal>
 
 namespace sandwall {
@@ -14,5 +16,24 @@ void install_interrupt_handlers() {
 }
 
 int interrupt_signal() { return static_cast<int>(g_signal); }
+
+struct InterruptScope::Saved {
+  struct sigaction interrupt, terminate;
+};
+
+InterruptScope::InterruptScope() : saved_(std::make_unique<Saved>()) {
+  g_signal = 0;
+  struct sigaction ours {};
+  ours.sa_handler = on_signal;
+  sigemptyset(&ours.sa_mask);
+  sigaction(SIGINT, &ours, &saved_->interrupt);
+  sigaction(SIGTERM, &ours, &saved_->terminate);
+}
+
+InterruptScope::~InterruptScope() {
+  sigaction(SIGINT, &saved_->interrupt, nullptr);
+  sigaction(SIGTERM, &saved_->terminate, nullptr);
+  g_signal = 0;
+}
 
 }  // namespace sandwall

@@ -3,6 +3,7 @@
 // the command line turns into a message and exit status 130.
 #pragma once
 
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -15,6 +16,21 @@ class Interrupted : public std::runtime_error {
 
 // Installs the handlers (idempotent).
 void install_interrupt_handlers();
+
+// For a host program with signal handlers of its own (the Python module): while a
+// scope lives, SIGINT and SIGTERM raise sandwall's flag, cleared when the scope opens
+// and closes; the host's handlers return with it. Scopes do not nest.
+class InterruptScope {
+ public:
+  InterruptScope();
+  ~InterruptScope();
+  InterruptScope(const InterruptScope&) = delete;
+  InterruptScope& operator=(const InterruptScope&) = delete;
+
+ private:
+  struct Saved;
+  std::unique_ptr<Saved> saved_;  // the host's handlers
+};
 // The signal received, or 0.
 int interrupt_signal();
 

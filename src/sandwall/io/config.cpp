@@ -1,5 +1,7 @@
 #include "sandwall/io/config.hpp"
 
+#include <fmt/core.h>
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -136,7 +138,7 @@ const toml::node* Config::find(const std::string& key) const { return table_.at_
 bool Config::has(const std::string& key) const { return find(key) != nullptr; }
 
 std::string Config::where(const std::string& key) const {
-  if (overridden_.count(key)) return "command line (--set " + key + ")";
+  if (overridden_.count(key)) return fmt::format(fmt::runtime(overrides_origin_), key);
   const toml::node* n = find(key);
   if (n && n->source().begin.line > 0) return name_ + ":" + std::to_string(n->source().begin.line);
   return name_;

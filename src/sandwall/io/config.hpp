@@ -43,6 +43,9 @@ class Config {
   // Sets a string key to `value` as it is (a path from the command line: no TOML
   // parsing, so quotes and backslashes in it stay what they are).
   void set_text(const std::string& key, const std::string& value);
+  // How an error names where a set key came from: `origin` with {} for the key
+  // (default "command line (--set {})"; the Python module names its arguments).
+  void name_overrides(std::string origin) { overrides_origin_ = std::move(origin); }
 
   double real(const std::string& key, double fallback, Bounds bounds, const std::string& unit);
   std::int64_t integer(const std::string& key, std::int64_t fallback, std::int64_t min, std::int64_t max);
@@ -68,6 +71,7 @@ class Config {
   toml::table effective_;
   std::set<std::string> known_;
   std::set<std::string> overridden_;
+  std::string overrides_origin_ = "command line (--set {})";
 
   const toml::node* find(const std::string& key) const;
   std::string where(const std::string& key) const;

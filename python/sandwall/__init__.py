@@ -1,0 +1,28 @@
+"""sandwall: discrete element lab tests of sand against structures.
+
+The World and its walls (numpy views of the spheres' arrays), the configured lab tests
+run as the command line runs them, and the run directories they write read into numpy.
+See docs/python.md.
+"""
+
+from ._sandwall import (  # noqa: F401  (the compiled part, re-exported)
+    InputError,
+    Material,
+    NormalModel,
+    NumericalError,
+    RollingLimitRadius,
+    Wall,
+    WallHandle,
+    WallSurface,
+    World,
+    WorldSettings,
+    __version__,
+    commit,
+    mesh_wall,
+    plane_wall,
+    saw_tooth_wall,
+    stl_wall,
+)
+from .lab_test import check, resume, run  # noqa: F401
+from .run_directory import Run, read_run  # noqa: F401
+from .units import degrees, radians  # noqa: F401

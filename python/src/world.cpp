@@ -1,0 +1,390 @@
+// The World in Python: materials, spheres, walls and stepping, with the sphere arrays
+// as numpy views of the World's own memory (docs/python.md "The World").
+//
+// A view is valid while the number and order of the spheres stay as they are: adding
+// or removing spheres, or sorting them, moves the arrays, so take a fresh view after
+// (each property access makes one; it is cheap). Walls are reached through handles
+// that look their wall up on every access, so they stay valid as walls are added.
+#include "sandwall/world/world.hpp"
+
+#include <pybind11/functional.h>
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <array>
+#include <cstring>
+
+#include "bindings.hpp"
+#include "sandwall/analysis/balance.hpp"
+#include "sandwall/core/error.hpp"
+#include "sandwall/core/interrupt.hpp"
+#include "sandwall/walls/saw_tooth.hpp"
+#include "sandwall/walls/stl_reader.hpp"
+
+namespace py = pybind11;
+
+namespace sandwall::python {
+namespace {
+
+static_assert(sizeof(Vec3) == 3 * sizeof(double), "a Vec3 array is an (N, 3) array of doubles");
+
+Vec3 to_vec3(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
+std::array<double, 3> to_array(const Vec3& v) { return {v.x, v.y, v.z}; }
+
+// An (N, 3) float64 view of a column of Vec3, kept alive with the World `owner`.
+py::array vec3_view(std::vector<Vec3>& column, const py::object& owner, bool writeable) {
+  static double none[3];
+  void* data = column.empty() ? static_cast<void*>(none) : static_cast<void*>(column.data());
+  py::array a(py::dtype::of<double>(), {static_cast<py::ssize_t>(column.size()), py::ssize_t{3}},
+              {static_cast<py::ssize_t>(sizeof(Vec3)), static_cast<py::ssize_t>(sizeof(double))}, data, owner);
+  if (!writeable) a.attr("flags").attr("writeable") = false;
+  return a;
+}
+
+template <class T>
+py::array column_view(std::vector<T>& column, const py::object& owner) {
+  static T none[1];
+  void* data = column.empty() ? static_cast<void*>(none) : static_cast<void*>(column.data());
+  py::array a(py::dtype::of<T>(), {static_cast<py::ssize_t>(column.size())}, {static_cast<py::ssize_t>(sizeof(T))},
+              data, owner);
+  a.attr("flags").attr("writeable") = false;  // derived quantities: set through methods
+  return a;
+}
+
+// A wall of a World, by index: valid however many walls are added after it.
+struct WallHandle {
+  World* world;
+  std::size_t index;
+  py::object owner;  // keeps the World alive
+  Wall& wall() const { return world->walls.at(index); }
+};
+
+// A Python callable as a World controller (stage 4 of a step): it runs with the GIL,
+// which the stepping released.
+std::function<void(World&)> python_controller(py::function f) {
+  auto held = std::make_shared<py::function>(std::move(f));
+  return [held](World& w) {
+    py::gil_scoped_acquire gil;
+    (*held)(py::cast(&w, py::return_value_policy::reference));
+  };
+}
+
+[[noreturn]] void raise_interrupt() {
+  PyErr_SetString(PyExc_KeyboardInterrupt, "interrupted while stepping");
+  throw py::error_already_set();
+}
+
+// Steps the World `steps` times with the GIL released, calling `callback(world)`
+// every `every` steps (a callback that returns False ends the run there). Ctrl-C ends
+// it between two steps as a KeyboardInterrupt.
+std::uint64_t run_world(World& w, std::uint64_t steps, const py::object& callback, std::uint64_t every) {
+  if (!callback.is_none() && every == 0) throw InputError("World.run: `every` must be at least 1 with a callback");
+  const std::uint64_t chunk = callback.is_none() ? steps : every;
+  InterruptScope interrupts;
+  std::uint64_t done = 0;
+  while (done < steps) {
+    const std::uint64_t n = std::min(chunk, steps - done);
+    bool interrupted = false;
+    {
+      py::gil_scoped_release release;
+      for (std::uint64_t k = 0; k < n; ++k) {
+        w.step();
+        ++done;
+        if (interrupt_signal() != 0) {
+          interrupted = true;
+          break;
+        }
+      }
+    }
+    if (interrupted) raise_interrupt();
+    if (!callback.is_none()) {
+      const py::object go_on = callback(py::cast(&w, py::return_value_policy::reference));
+      if (!go_on.is_none() && !go_on.cast<bool>()) break;
+    }
+  }
+  return done;
+}
+
+py::dict contacts_of(const World& w) {
+  const PairTable& t = w.pairs;
+  std::vector<std::size_t> rows;
+  for (std::size_t p = 0; p < t.first.size(); ++p)
+    if (t.touching[p]) rows.push_back(p);
+  const auto n = static_cast<py::ssize_t>(rows.size());
+  py::array_t<std::uint32_t> first(n), second(n);
+  py::array_t<double> force({n, py::ssize_t{3}}), branch({n, py::ssize_t{3}});
+  auto f1 = first.mutable_unchecked<1>();
+  auto f2 = second.mutable_unchecked<1>();
+  auto fo = force.mutable_unchecked<2>();
+  auto br = branch.mutable_unchecked<2>();
+  for (py::ssize_t k = 0; k < n; ++k) {
+    const std::size_t p = rows[static_cast<std::size_t>(k)];
+    f1(k) = t.first[p];
+    f2(k) = t.second[p];
+    // From A's centre to B's image in reach: the branch vector of the contact.
+    const Vec3 d = w.particles.position[t.second[p]] + t.shift(p) - w.particles.position[t.first[p]];
+    for (int a = 0; a < 3; ++a) {
+      fo(k, a) = t.force_on_second[p][a];
+      br(k, a) = d[a];
+    }
+  }
+  py::dict out;
+  out["first"] = first;
+  out["second"] = second;
+  out["force_on_second"] = force;
+  out["branch"] = branch;
+  return out;
+}
+
+}  // namespace
+
+void bind_world(py::module_& m) {
+  py::enum_<NormalModel>(m, "NormalModel")
+      .value("linear", NormalModel::linear)
+      .value("hertz_mindlin", NormalModel::hertz_mindlin);
+  py::enum_<RollingLimitRadius>(m, "RollingLimitRadius")
+      .value("mean", RollingLimitRadius::mean)
+      .value("min", RollingLimitRadius::min);
+
+  py::class_<Material>(m, "Material", "A grain material (SI units, angles in radians; the defaults are Table 1's)")
+      .def(py::init<>())
+      .def_readwrite("name", &Material::name)
+      .def_readwrite("density", &Material::density, "kg/m³")
+      .def_readwrite("contact_modulus", &Material::contact_modulus, "Pa, E_c")
+      .def_readwrite("stiffness_ratio", &Material::stiffness_ratio, "-, ν_c = K_s/K_n")
+      .def_readwrite("friction_angle", &Material::friction_angle, "rad, μ")
+      .def_readwrite("rolling", &Material::rolling)
+      .def_readwrite("rolling_stiffness", &Material::rolling_stiffness, "-, β")
+      .def_readwrite("rolling_limit", &Material::rolling_limit, "-, η")
+      .def_readwrite("twisting", &Material::twisting)
+      .def_readwrite("twisting_stiffness", &Material::twisting_stiffness, "-, β_tw")
+      .def_readwrite("twisting_limit", &Material::twisting_limit, "-, η_tw")
+      .def_readwrite("normal_model", &Material::normal_model);
+
+  py::class_<WallSurface>(m, "WallSurface", "A wall's contact surface (angles in radians)")
+      .def(py::init<>())
+      .def_readwrite("friction_angle", &WallSurface::friction_angle, "rad, μ_w")
+      .def_readwrite("rolling", &WallSurface::rolling)
+      .def_readwrite("radius_ratio", &WallSurface::radius_ratio, "-, k: K_n = k·E·R·2/3 … (docs/physics.md)")
+      .def_readwrite("infinite_radius", &WallSurface::infinite_radius, "a flat half-space (k = ∞)");
+
+  py::class_<Wall>(m, "Wall", "A rigid wall, not yet in a World (add it with World.add_wall)")
+      .def_readwrite("name", &Wall::name)
+      .def_readwrite("surface", &Wall::surface)
+      .def_property(
+          "velocity", [](const Wall& w) { return to_array(w.velocity); },
+          [](Wall& w, const std::array<double, 3>& v) { w.velocity = to_vec3(v); }, "m/s");
+  m.def(
+      "plane_wall",
+      [](std::string name, const std::array<double, 3>& point, const std::array<double, 3>& normal,
+         const WallSurface& surface) {
+        return make_plane_wall(std::move(name), to_vec3(point), to_vec3(normal), surface);
+      },
+      py::arg("name"), py::arg("point"), py::arg("normal"), py::arg("surface") = WallSurface{},
+      "An infinite plane through `point` (m) whose `normal` points towards the spheres");
+  m.def(
+      "mesh_wall",
+      [](std::string name, py::array_t<double, py::array::c_style | py::array::forcecast> corners,
+         const WallSurface& surface) {
+        if (corners.ndim() != 3 || corners.shape(1) != 3 || corners.shape(2) != 3)
+          throw InputError("mesh_wall '" + name + "': corners must be an array of shape (T, 3, 3), m");
+        auto c = corners.unchecked<3>();
+        std::vector<std::array<Vec3, 3>> triangles(static_cast<std::size_t>(c.shape(0)));
+        for (py::ssize_t t = 0; t < c.shape(0); ++t)
+          for (py::ssize_t k = 0; k < 3; ++k) triangles[t][k] = {c(t, k, 0), c(t, k, 1), c(t, k, 2)};
+        return make_mesh_wall(name, TriMesh::from_triangles(triangles, name), surface);
+      },
+      py::arg("name"), py::arg("corners"), py::arg("surface") = WallSurface{},
+      "A triangle mesh from corner coordinates, shape (T, 3, 3) in m, counter-clockwise seen from the spheres");
+  m.def(
+      "stl_wall",
+      [](std::string name, const std::string& path, double scale, const WallSurface& surface) {
+        return make_mesh_wall(std::move(name), read_stl(path, scale), surface);
+      },
+      py::arg("name"), py::arg("path"), py::arg("scale") = 1.0, py::arg("surface") = WallSurface{},
+      "A mesh wall from an STL file (ASCII or binary), its coordinates times `scale` to m");
+  m.def(
+      "saw_tooth_wall",
+      [](std::string name, double height, double spacing, double inclination, double length, double width,
+         double x_start, double overhang, const WallSurface& surface) {
+        SawToothProfile p;
+        p.height = height;
+        p.spacing = spacing;
+        p.inclination = inclination;
+        p.length = length;
+        p.width = width;
+        p.x_start = x_start;
+        p.overhang = overhang;
+        return make_mesh_wall(name, make_saw_tooth_mesh(p, name), surface);
+      },
+      py::arg("name"), py::arg("height"), py::arg("spacing"), py::arg("inclination"), py::arg("length"),
+      py::arg("width"), py::arg("x_start") = 0.0, py::arg("overhang") = 0.0, py::arg("surface") = WallSurface{},
+      "The paper's saw-tooth wall (m, rad): teeth of height h_g every s_g along x, flanks at α_g, grooves along z");
+
+  py::class_<WallHandle>(m, "WallHandle", "A wall in a World: its motion and the resultants of the last step")
+      .def_property_readonly("name", [](const WallHandle& h) { return h.wall().name; })
+      .def_property_readonly("index", [](const WallHandle& h) { return h.index; })
+      .def_property(
+          "velocity", [](const WallHandle& h) { return to_array(h.wall().velocity); },
+          [](WallHandle& h, const std::array<double, 3>& v) { h.wall().velocity = to_vec3(v); }, "m/s")
+      .def_property(
+          "translation", [](const WallHandle& h) { return to_array(h.wall().translation); },
+          [](WallHandle& h, const std::array<double, 3>& v) {
+            h.wall().translation = to_vec3(v);
+            h.world->invalidate_neighbors();
+          },
+          "m, from the wall's own frame to where it stands")
+      .def_property_readonly(
+          "force", [](const WallHandle& h) { return to_array(h.wall().force); }, "N, of the spheres on the wall")
+      .def_property_readonly(
+          "moment", [](const WallHandle& h) { return to_array(h.wall().moment); },
+          "N·m, about moment_reference + translation")
+      .def_property(
+          "moment_reference", [](const WallHandle& h) { return to_array(h.wall().moment_reference); },
+          [](WallHandle& h, const std::array<double, 3>& v) { h.wall().moment_reference = to_vec3(v); }, "m")
+      .def_property_readonly(
+          "stiffness", [](const WallHandle& h) { return h.wall().stiffness; }, "N/m, Σ K_n of its contacts")
+      .def_property_readonly("contact_count", [](const WallHandle& h) { return h.wall().contact_count; });
+
+  py::class_<WorldSettings>(m, "WorldSettings")
+      .def_property(
+          "gravity", [](const WorldSettings& s) { return to_array(s.gravity); },
+          [](WorldSettings& s, const std::array<double, 3>& g) { s.gravity = to_vec3(g); }, "m/s²")
+      .def_readwrite("local_damping", &WorldSettings::local_damping, "-, α_d")
+      .def_readwrite("time_step", &WorldSettings::time_step, "s; 0: automatic")
+      .def_readwrite("time_step_safety", &WorldSettings::time_step_safety, "-, of the critical step")
+      .def_readwrite("time_step_interval", &WorldSettings::time_step_interval, "steps between estimates")
+      .def_readwrite("skin", &WorldSettings::skin, "m; 0: 0.1 × the mean radius")
+      .def_readwrite("rolling_limit_radius", &WorldSettings::rolling_limit_radius)
+      .def_readwrite("threads", &WorldSettings::threads, "0: OpenMP's default")
+      .def_readwrite("max_overlap_fraction", &WorldSettings::max_overlap_fraction);
+
+  py::class_<World>(m, "World", "Spheres, walls and their contacts, advanced step by step")
+      .def(py::init<>())
+      .def_property_readonly(
+          "settings", [](World& w) -> WorldSettings& { return w.settings; },
+          py::return_value_policy::reference_internal)
+      .def("add_material", &World::add_material, py::arg("material"), "returns its index")
+      .def(
+          "add_sphere",
+          [](World& w, const std::array<double, 3>& centre, double radius, std::uint16_t material) {
+            return w.add_sphere(to_vec3(centre), radius, material);
+          },
+          py::arg("centre"), py::arg("radius"), py::arg("material") = 0, "m; returns its index")
+      .def(
+          "add_spheres",
+          [](World& w, py::array_t<double, py::array::c_style | py::array::forcecast> centres,
+             py::array_t<double, py::array::c_style | py::array::forcecast> radii, std::uint16_t material) {
+            if (centres.ndim() != 2 || centres.shape(1) != 3)
+              throw InputError("add_spheres: centres must have shape (N, 3), m");
+            if (radii.ndim() != 1 || radii.shape(0) != centres.shape(0))
+              throw InputError("add_spheres: radii must have shape (N,) with N the number of centres");
+            auto c = centres.unchecked<2>();
+            auto r = radii.unchecked<1>();
+            for (py::ssize_t i = 0; i < c.shape(0); ++i) w.add_sphere({c(i, 0), c(i, 1), c(i, 2)}, r(i), material);
+          },
+          py::arg("centres"), py::arg("radii"), py::arg("material") = 0)
+      .def(
+          "add_wall", [](World& w, const Wall& wall) { return w.add_wall(wall); }, py::arg("wall"), "returns its index")
+      .def(
+          "wall",
+          [](py::object self, py::object key) {
+            World& w = self.cast<World&>();
+            if (py::isinstance<py::str>(key)) {
+              const std::string name = key.cast<std::string>();
+              for (std::size_t i = 0; i < w.walls.size(); ++i)
+                if (w.walls[i].name == name) return WallHandle{&w, i, self};
+              throw InputError("World.wall: no wall named '" + name + "'");
+            }
+            const auto i = key.cast<std::size_t>();
+            if (i >= w.walls.size()) throw InputError("World.wall: no wall " + std::to_string(i));
+            return WallHandle{&w, i, self};
+          },
+          py::arg("name_or_index"))
+      .def_property_readonly("wall_count", [](const World& w) { return w.walls.size(); })
+      .def(
+          "set_domain",
+          [](World& w, const std::array<double, 3>& lower, const std::array<double, 3>& upper,
+             const std::array<bool, 3>& periodic) {
+            w.domain = {to_vec3(lower), to_vec3(upper), periodic};
+          },
+          py::arg("lower"), py::arg("upper"), py::arg("periodic") = std::array<bool, 3>{false, false, false},
+          "the box (m) and which of its axes are periodic")
+      .def(
+          "add_controller", [](World& w, py::function f) { w.controllers.push_back(python_controller(std::move(f))); },
+          py::arg("controller"),
+          "f(world), called in every step after the forces are known and before the walls move: set wall "
+          "velocities there")
+      .def("clear_controllers", [](World& w) { w.controllers.clear(); })
+      .def("prepare", &World::prepare, py::call_guard<py::gil_scoped_release>())
+      .def("update_materials", &World::update_materials)
+      .def(
+          "step", [](World& w, std::uint64_t steps) { return run_world(w, steps, py::none(), 0); },
+          py::arg("steps") = 1)
+      .def("run", &run_world, py::arg("steps"), py::arg("callback") = py::none(), py::arg("every") = 1,
+           "steps the World; callback(world) every `every` steps, False from it ends the run; returns the steps "
+           "taken")
+      .def("sort_spatially", &World::sort_spatially)
+      .def("invalidate_neighbors", &World::invalidate_neighbors)
+      .def(
+          "set_radii",
+          [](World& w, py::array_t<double, py::array::c_style | py::array::forcecast> r) {
+            if (r.ndim() != 1 || static_cast<std::size_t>(r.shape(0)) != w.particles.size())
+              throw InputError("set_radii: one radius per sphere");
+            w.set_radii(std::vector<double>(r.data(), r.data() + r.shape(0)));
+          },
+          py::arg("radii"), "m; the masses and inertias follow")
+      .def(
+          "remove_spheres",
+          [](World& w, py::array_t<bool, py::array::c_style | py::array::forcecast> mask) {
+            if (mask.ndim() != 1 || static_cast<std::size_t>(mask.shape(0)) != w.particles.size())
+              throw InputError("remove_spheres: one flag per sphere");
+            std::vector<std::uint8_t> remove(mask.data(), mask.data() + mask.shape(0));
+            return w.remove_spheres(remove);
+          },
+          py::arg("mask"))
+      .def("save_state", &World::save_state, py::arg("path"), py::arg("note") = std::string())
+      .def("load_state", &World::load_state, py::arg("path"), "returns the note stored with the state")
+      .def_property_readonly("sphere_count", [](const World& w) { return w.particles.size(); })
+      .def_property_readonly("time", &World::time, "s")
+      .def_property_readonly("step_count", &World::step_count)
+      .def_property_readonly("time_step", &World::time_step, "s")
+      .def_property_readonly("critical_time_step", &World::critical_time_step, "s, last estimate")
+      .def_property_readonly("contact_count", &World::contact_count)
+      .def("kinetic_energy", &World::kinetic_energy, "J")
+      .def("state_hash", &World::state_hash, "64-bit hash of the dynamic state (the determinism check)")
+      .def("unbalanced_force_ratio", [](const World& w) { return unbalanced_force_ratio(w); })
+      .def("coordination_number", [](const World& w) { return coordination_number(w); })
+      .def("contacts", &contacts_of,
+           "touching sphere pairs: first, second (indices), force_on_second (N), branch (m, first → second)")
+      // Views of the World's own memory (writeable where a state variable).
+      .def_property_readonly(
+          "position", [](py::object s) { return vec3_view(s.cast<World&>().particles.position, s, true); }, "m, (N, 3)")
+      .def_property_readonly(
+          "velocity", [](py::object s) { return vec3_view(s.cast<World&>().particles.velocity, s, true); },
+          "m/s, (N, 3), at the half step")
+      .def_property_readonly(
+          "angular_velocity",
+          [](py::object s) { return vec3_view(s.cast<World&>().particles.angular_velocity, s, true); }, "rad/s, (N, 3)")
+      .def_property_readonly(
+          "force", [](py::object s) { return vec3_view(s.cast<World&>().particles.force, s, false); },
+          "N, (N, 3), of the last step")
+      .def_property_readonly(
+          "torque", [](py::object s) { return vec3_view(s.cast<World&>().particles.torque, s, false); },
+          "N·m, (N, 3), of the last step")
+      .def_property_readonly(
+          "rotation", [](py::object s) { return vec3_view(s.cast<World&>().particles.rotation, s, false); },
+          "rad, (N, 3), ∫ω dt")
+      .def_property_readonly(
+          "displacement", [](py::object s) { return vec3_view(s.cast<World&>().particles.displacement, s, false); },
+          "m, (N, 3), ∫v dt since the stage began")
+      .def_property_readonly(
+          "radius", [](py::object s) { return column_view(s.cast<World&>().particles.radius, s); }, "m, (N,)")
+      .def_property_readonly(
+          "mass", [](py::object s) { return column_view(s.cast<World&>().particles.mass, s); }, "kg, (N,)")
+      .def_property_readonly(
+          "id", [](py::object s) { return column_view(s.cast<World&>().particles.id, s); },
+          "(N,), the order in which the spheres were added");
+}
+
+}  // namespace sandwall::python

@@ -1,0 +1,67 @@
+"""The configured lab tests from Python: the same run as the command line's, to the
+bit; errors with the command line's messages; a run directory read into numpy."""
+
+import json
+import os
+
+import numpy as np
+import pytest
+
+import sandwall as sw
+from conftest import SMALL_SHEAR_BOX, SMALL_TRIAXIAL, assignments, example, run_cli
+
+
+def with_output(sections, path):
+    out = {k: dict(v) for k, v in sections.items()}
+    out.setdefault("run", {})["output"] = path
+    return out
+
+
+@pytest.mark.parametrize(
+    "config, sections",
+    [("quick/wall_shear_Rn1.toml", SMALL_SHEAR_BOX), ("triaxial/quick.toml", SMALL_TRIAXIAL)],
+    ids=["wall_shear", "triaxial"],
+)
+def test_python_run_gives_the_command_lines_bits(config, sections, run_dir):
+    cli_dir, py_dir = run_dir("cli"), run_dir("python")
+    status, _, err = run_cli("run", example(config), "--quiet", *assignments(with_output(sections, cli_dir)))
+    assert status == 0, err
+    run = sw.run(example(config), progress=False, **with_output(sections, py_dir))
+    with open(os.path.join(cli_dir, "summary.json"), encoding="utf-8") as f:
+        cli = json.load(f)
+    assert run.summary["state_hash"] == cli["state_hash"]
+    # The run read back: its series as arrays, its specimen as a World.
+    series = run.series
+    assert len(series["step"]) >= 2 and np.all(np.diff(series["step"]) > 0)
+    world, box = run.state("specimen")
+    # The specimen as the test began: every grain still there (none left the box while
+    # shearing, or they are counted in `leaked`), at the step the preparation ended.
+    assert world.sphere_count == run.summary["spheres"] + run.summary.get("leaked", 0)
+    assert world.step_count == run.summary["preparation_steps"]
+    assert box["scenario"] == ("triaxial" if "triaxial" in config else "wall_shear")
+    assert "specimen" in run.snapshots
+
+
+def test_keyword_configuration_errors_name_the_argument(run_dir):
+    with pytest.raises(sw.InputError) as e:
+        sw.check(example("quick/wall_shear_Rn1.toml"), shear={"inertial_number": -1.0})
+    assert "argument shear.inertial_number of sandwall.run" in str(e.value)
+    assert "must be > 0" in str(e.value)
+    # The command line's message for the same key, but for where the value came from.
+    status, _, err = run_cli("check", example("quick/wall_shear_Rn1.toml"), "--set", "shear.inertial_number=-1.0")
+    assert status == 2
+    cli_message = err.strip().split("key 'shear.inertial_number'", 1)[1]
+    assert str(e.value).split("key 'shear.inertial_number'", 1)[1] == cli_message
+    with pytest.raises(sw.InputError, match="unknown"):
+        sw.check(example("quick/wall_shear_Rn1.toml"), shear={"no_such_key": 1})
+
+
+def test_configuration_from_keywords_alone(run_dir):
+    # No file: the scenario and every key as keyword arguments.
+    path = run_dir("keywords")
+    assert sw.check(scenario="triaxial", grains={"count": 300}, run={"output": path}) == path
+
+
+def test_not_a_run_directory(tmp_path):
+    with pytest.raises(sw.InputError, match="not a run directory"):
+        sw.read_run(tmp_path)

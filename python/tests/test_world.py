@@ -1,0 +1,147 @@
+"""The World from Python: numpy views of its own memory, stepping with callbacks and
+controllers, walls by handle, contacts, errors as exceptions."""
+
+import os
+import signal
+
+import numpy as np
+import pytest
+
+import sandwall as sw
+
+
+def two_spheres_on_a_floor():
+    w = sw.World()
+    w.add_material(sw.Material())
+    w.add_spheres(np.array([[0.0, 0.6e-3, 0.0], [1.2e-3, 0.6e-3, 0.0]]), np.array([0.5e-3, 0.5e-3]))
+    w.add_wall(sw.plane_wall("floor", (0.0, 0.0, 0.0), (0.0, 1.0, 0.0)))
+    w.settings.gravity = (0.0, -9.81, 0.0)
+    w.settings.threads = 1
+    return w
+
+
+def test_views_are_the_worlds_memory():
+    w = two_spheres_on_a_floor()
+    w.prepare()
+    position, velocity = w.position, w.velocity
+    assert position.shape == (2, 3) and velocity.flags.writeable
+    assert np.shares_memory(position, w.position), "two views of one array"
+    # A velocity written through the view is the World's: a sphere out of reach of
+    # everything moves by exactly v·dt per step along x (nothing acts along x).
+    w.settings.gravity = (0.0, 0.0, 0.0)
+    w.position[1] = (5e-3, 5e-3, 0.0)
+    w.invalidate_neighbors()
+    velocity[1, 0] = 0.01
+    x0 = w.position[1, 0]
+    w.step()
+    assert w.position[1, 0] == x0 + 0.01 * w.time_step
+    assert w.velocity[1, 0] == 0.01
+    # Derived quantities are read-only views (radius and mass change together).
+    with pytest.raises(ValueError):
+        w.radius[0] = 1.0
+    w.set_radii(np.array([0.4e-3, 0.5e-3]))
+    assert w.radius[0] == 0.4e-3
+    assert w.mass[0] == pytest.approx(w.mass[1] * 0.8**3, rel=1e-12)
+
+
+def test_run_calls_back_every_n_steps_and_stops_on_false():
+    w = two_spheres_on_a_floor()
+    seen = []
+
+    def callback(world):
+        seen.append(world.step_count)
+        return world.step_count < 300
+
+    assert w.run(1000, callback, every=100) == 300
+    assert seen == [100, 200, 300]
+
+
+def test_python_controller_moves_a_wall_each_step():
+    # A controller sets a wall's velocity in stage 4 of each step; the wall then moves
+    # by exactly v·dt per step.
+    w = two_spheres_on_a_floor()
+    w.add_wall(sw.plane_wall("lid", (0.0, 5e-3, 0.0), (0.0, -1.0, 0.0)))
+    lid = w.wall("lid")
+    calls = []
+
+    def servo(world):
+        calls.append(world.step_count)
+        world.wall("lid").velocity = (0.0, -0.02, 0.0)
+
+    w.add_controller(servo)
+    w.run(50)
+    assert len(calls) == 50
+    assert lid.translation[1] == pytest.approx(-0.02 * w.time_step * 50, rel=1e-9)
+    assert lid.index == 1 and w.wall(1).name == "lid"
+
+
+def test_spheres_settle_on_the_floor_and_the_floor_carries_them():
+    w = two_spheres_on_a_floor()
+    # Heavy damping: with Table 1's α_d = 0.08 a lone grain bounces for a long time.
+    w.settings.local_damping = 0.7
+    w.run(20000)
+    weight = float(np.sum(w.mass)) * 9.81
+    # At rest on the floor (measured: landed by step 16,000, the floor's force within
+    # 1.1e-9 of the weight at 20,000): the floor carries the weight.
+    assert w.wall("floor").contact_count == 2
+    assert w.wall("floor").force[1] == pytest.approx(-weight, rel=1e-6)
+    assert w.contacts()["first"].size == 0, "the spheres 1.2 mm apart do not touch"
+
+
+def test_contacts_of_two_touching_spheres():
+    w = sw.World()
+    w.add_material(sw.Material())
+    w.add_spheres(np.array([[0.0, 0.0, 0.0], [0.99e-3, 0.0, 0.0]]), np.array([0.5e-3, 0.5e-3]))
+    w.settings.threads = 1
+    w.step()
+    c = w.contacts()
+    assert list(c["first"]) == [0] and list(c["second"]) == [1]
+    # The branch vector joins the centres as they are now (pushed apart by one step).
+    assert np.array_equal(c["branch"][0], w.position[1] - w.position[0])
+    assert 0.99e-3 < c["branch"][0, 0] < 1.0e-3
+    # The pair repels: the force on the second sphere points along +x, and it is the
+    # force the second sphere feels.
+    assert c["force_on_second"][0, 0] > 0.0
+    assert c["force_on_second"][0, 0] == pytest.approx(w.force[1, 0], rel=1e-12)
+
+
+def test_errors_are_exceptions_with_the_message():
+    w = two_spheres_on_a_floor()
+    with pytest.raises(sw.InputError, match="no wall named 'roof'"):
+        w.wall("roof")
+    with pytest.raises(sw.InputError, match=r"shape \(N, 3\)"):
+        w.add_spheres(np.zeros((2, 2)), np.ones(2))
+    bad = sw.World()
+    bad.add_material(sw.Material())
+    with pytest.raises(sw.InputError, match="radius"):
+        bad.add_sphere((0.0, 0.0, 0.0), -1.0)
+        bad.prepare()
+
+
+def test_ctrl_c_stops_stepping_between_two_steps():
+    w = two_spheres_on_a_floor()
+
+    def interrupt(world):
+        os.kill(os.getpid(), signal.SIGINT)
+
+    w.add_controller(interrupt)
+    with pytest.raises(KeyboardInterrupt):
+        w.run(1000)
+    assert w.step_count == 1, "the step under way finishes, no further one starts"
+    # Python's own handler is back: a later SIGINT is Python's KeyboardInterrupt.
+    with pytest.raises(KeyboardInterrupt):
+        os.kill(os.getpid(), signal.SIGINT)
+        for _ in range(1000):
+            pass
+
+
+def test_saw_tooth_and_mesh_walls_build():
+    w = sw.World()
+    w.add_material(sw.Material())
+    wall = sw.saw_tooth_wall("grooves", height=0.5e-3, spacing=1e-3, inclination=sw.radians(45.0), length=10e-3,
+                             width=2e-3, overhang=1e-3)
+    assert w.add_wall(wall) == 0
+    triangle = np.array([[[0.0, 0.0, 0.0], [0.0, 0.0, 1e-3], [1e-3, 0.0, 0.0]]])
+    assert w.add_wall(sw.mesh_wall("plate", triangle)) == 1
+    with pytest.raises(sw.InputError, match=r"\(T, 3, 3\)"):
+        sw.mesh_wall("bad", np.zeros((1, 3)))
