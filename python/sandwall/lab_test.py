@@ -69,7 +69,9 @@ def check(config=None, *, set=None, **sections):
     return _sandwall._run_configuration(path, "", assignments, True, False, False, False)
 
 
-def resume(run_dir, *, threads=-1, progress=True, plots=False):
+def resume(run_dir, *, threads=-1, set=None, progress=True, plots=False):
     """Continues a stopped run from its checkpoint (threads ≥ 0 replaces run.threads
-    for this process; no result depends on it). Returns its Run."""
-    return read_run(_sandwall._resume(os.fspath(run_dir), progress, plots, threads))
+    for this process; no result depends on it). set: ["specimen.compaction_steps=N"],
+    the one key a resume may set (docs/configuration.md "Resuming with a cap").
+    Returns its Run."""
+    return read_run(_sandwall._resume(os.fspath(run_dir), progress, plots, threads, list(set or [])))

@@ -42,12 +42,12 @@ void bind_lab_tests(py::module_& m) {
       py::arg("plots"), py::arg("overwrite"));
   m.def(
       "_resume",
-      [](const std::string& run_dir, bool progress, bool plots, int threads) {
+      [](const std::string& run_dir, bool progress, bool plots, int threads, const std::vector<std::string>& set) {
         InterruptScope interrupts;
         py::gil_scoped_release release;
-        return resume_scenario(run_dir, progress, plots, threads);
+        return resume_scenario(run_dir, progress, plots, threads, set);
       },
-      py::arg("run_dir"), py::arg("progress"), py::arg("plots"), py::arg("threads"));
+      py::arg("run_dir"), py::arg("progress"), py::arg("plots"), py::arg("threads"), py::arg("set"));
   m.def(
       "_load_run_state",
       [](const std::string& run_dir, const std::string& label) {

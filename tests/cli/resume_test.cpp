@@ -274,3 +274,50 @@ TEST(Resume, StoppedSearchForMuCResumesBitForBit) {
   EXPECT_EQ(b["state_hash"], a["state_hash"]);
   EXPECT_EQ(read_all(dir + "/series.csv"), read_all(ref_dir + "/series.csv"));
 }
+
+// A cap on the settling at μ_c set when resuming (the paper's box creeps on a plateau
+// for 10^5 steps): the run then is the one a fresh run with the cap gives, bit for bit,
+// and its config.effective.toml says so. A cap the settling has passed, or any other
+// key, is refused: the run would not be what its configuration says.
+TEST(Resume, CapSetAtAResumeGivesTheFreshCappedRun) {
+  std::vector<std::string> run = wall_shear_from("");
+  run.resize(run.size() - 2);  // no specimen.load: prepare one
+  run.insert(run.end(), {"--set", "shear.displacement=0.05e-3", "--set", "shear.residual_from=0", "--set",
+                         "specimen.unbalanced_force=0.002"});
+  const std::string dir = temp_path("resume_cap");
+  std::filesystem::remove_all(dir);
+  std::vector<std::string> often = run;
+  often.insert(often.end(), {"--set", "checkpoint.every_minutes=0.0005"});
+  const pid_t pid = start_run(dir, often);
+  const auto settled_for = [](const nlohmann::json& j) {
+    return j["step"].get<std::uint64_t>() - j["phase_start"].get<std::uint64_t>();
+  };
+  ASSERT_TRUE(wait_for_preparation(dir, [&](const nlohmann::json& j) {
+    return j.value("phase", "") == "compaction" && settled_for(j) >= 1000;
+  })) << "no checkpoint 1,000 steps into the settling at μ_c";
+  kill(pid, SIGINT);
+  ASSERT_EQ(wait_exit(pid), 130);
+  const std::uint64_t done = settled_for(preparation_checkpoint(dir));
+
+  EXPECT_EQ(run_to_end("resume " + dir + " --quiet --set specimen.compaction_steps=" + std::to_string(done)), 2)
+      << "a cap the settling has reached";
+  EXPECT_EQ(run_to_end("resume " + dir + " --quiet --set shear.displacement=1e-3"), 2) << "not a settable key";
+  const std::uint64_t cap = done + 500;
+  const std::string set_cap = "specimen.compaction_steps=" + std::to_string(cap);
+  ASSERT_EQ(run_to_end("resume " + dir + " --quiet --set " + set_cap), 0);
+
+  const std::string ref_dir = temp_path("resume_cap_reference");
+  std::filesystem::remove_all(ref_dir);
+  std::vector<std::string> capped = run;
+  capped.insert(capped.end(), {"--set", set_cap});
+  ASSERT_EQ(wait_exit(start_run(ref_dir, capped)), 0);
+  EXPECT_EQ(nlohmann::json::parse(read_all(dir + "/summary.json"))["state_hash"],
+            nlohmann::json::parse(read_all(ref_dir + "/summary.json"))["state_hash"]);
+  EXPECT_EQ(read_all(dir + "/series.csv"), read_all(ref_dir + "/series.csv"));
+  EXPECT_NE(read_all(dir + "/config.effective.toml").find("compaction_steps = " + std::to_string(cap)),
+            std::string::npos);
+  // The cap ended the settling: the compaction took the growth's 10,000 steps and the cap.
+  const std::string log = read_all(ref_dir + "/log.txt");
+  EXPECT_NE(log.find(", " + std::to_string(10000 + cap) + " steps,"), std::string::npos) << log;
+  EXPECT_NE(read_all(dir + "/log.txt").find("resumed with " + set_cap), std::string::npos);
+}

@@ -117,6 +117,11 @@ int main(int argc, char** argv) try {
       ->add_option("--threads", resume_threads,
                    "OpenMP threads for the rest of the run (0: all cores; default: the run's run.threads)")
       ->check(CLI::Range(0, 1024));
+  std::vector<std::string> resume_overrides;
+  resume_cmd->add_option(
+      "--set", resume_overrides,
+      "specimen.compaction_steps=N only: cap a settling at μ_c still under way (docs/configuration.md "
+      "\"Resuming with a cap\")");
   auto* check_cmd = app.add_subcommand("check", "validate a configuration file without running it");
   check_cmd->add_option("config", config_file, "configuration file (TOML)")->required();
   check_cmd->add_option("--set", overrides, "override a setting: section.key=value (repeatable)");
@@ -168,7 +173,7 @@ int main(int argc, char** argv) try {
   }
   try {
     if (resume_cmd->parsed()) {
-      sandwall::resume_scenario(resume_dir, !quiet, true, resume_threads);
+      sandwall::resume_scenario(resume_dir, !quiet, true, resume_threads, resume_overrides);
       return 0;
     }
     if (run_cmd->parsed() || check_cmd->parsed()) {

@@ -40,6 +40,11 @@ std::vector<KeyDifference> configuration_differences(const std::string& stored, 
 // how often progress and checkpoints come — none changes a bit of the result.
 extern const KeySelection kResumeFree;
 
+// The keys `sandwall resume --set` may set: caps on a preparation stage still under
+// way, which leave the run the one a fresh run with them would have been as long as
+// the stage has not gone past them (the drivers check that).
+inline const std::vector<std::string> kResumeSettable{"specimen.compaction_steps"};
+
 // The note stored with a state: the effective configuration without the settings
 // that change no result (kResumeFree), so that identical runs write identical files
 // wherever they run and on any number of threads.

@@ -16,7 +16,8 @@ std::string run_scenario(Config& config, bool check_only, bool progress, bool pl
   return run_wall_shear(config, check_only, {progress, plots, false, overwrite});
 }
 
-std::string resume_scenario(const std::string& run_dir, bool progress, bool plots, int threads) {
+std::string resume_scenario(const std::string& run_dir, bool progress, bool plots, int threads,
+                            const std::vector<std::string>& assignments) {
   const std::string config_path = run_dir + "/config.effective.toml";
   if (!std::filesystem::exists(config_path))
     throw InputError(run_dir + ": not a run directory (no config.effective.toml)");
@@ -27,8 +28,14 @@ std::string resume_scenario(const std::string& run_dir, bool progress, bool plot
   config.set_text("run.output", run_dir);
   if (threads >= 0) config.set("run.threads=" + std::to_string(threads));
   const std::string name = config.choice("scenario", "wall_shear", kScenarios);
-  if (name == "triaxial") return resume_triaxial(config, run_dir, {progress, plots, true, false});
-  return resume_wall_shear(config, run_dir, {progress, plots, true, false});
+  if (name == "triaxial") {
+    if (!assignments.empty())
+      throw InputError(
+          "resume --set: a triaxial test's preparation is not checkpointed; nothing can be set on its "
+          "resume");
+    return resume_triaxial(config, run_dir, {progress, plots, true, false});
+  }
+  return resume_wall_shear(config, run_dir, {progress, plots, true, false}, assignments);
 }
 
 }  // namespace sandwall

@@ -18,6 +18,8 @@ std::string run_scenario(Config& config, bool check_only, bool progress = true, 
 
 // Continues the interrupted run in `run_dir` (see resume_triaxial, resume_wall_shear);
 // `threads` ≥ 0 replaces run.threads for this process (no result depends on it).
-std::string resume_scenario(const std::string& run_dir, bool progress = true, bool plots = true, int threads = -1);
+// `assignments` ("section.key=value"): the keys a resume may set, kResumeSettable.
+std::string resume_scenario(const std::string& run_dir, bool progress = true, bool plots = true, int threads = -1,
+                            const std::vector<std::string>& assignments = {});
 
 }  // namespace sandwall

@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -62,6 +63,9 @@ struct WallShearParams {
   std::uint64_t checkpoint_steps = 200000;
   double checkpoint_minutes = 10.0;
   std::string state_note;  // stored with every state (saved_state.hpp)
+  // The note the checkpoint a resume continues from carries: state_note, unless the
+  // resume set a key (kResumeSettable), which the states written from then on record.
+  std::string resumed_note;
 };
 
 // What a loaded specimen must share with the configuration that loads it: the
@@ -280,7 +284,7 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
       st = checkpoint->get<ShearState>();
       box = make();
       check_resumed_state(dir.path(), "the checkpoint", load_checkpoint_state(dir, *checkpoint, box.world),
-                          p.state_note);
+                          p.resumed_note);
       box.solid_volume = checkpoint->at("solid_volume");
       series.emplace(
           CsvSeries::resume(dir.file("series.csv"), checkpoint->at("series_bytes").get<long>(), kSeriesHeader));
@@ -378,7 +382,7 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
         const auto restore = [&] {
           box = make();
           check_resumed_state(dir.path(), "the checkpoint", load_checkpoint_state(dir, *preparation, box.world),
-                              p.state_note);
+                              p.resumed_note);
           box.leaked = preparation->at("leaked").get<std::size_t>();
           box.solid_volume = preparation->at("solid_volume");
           box.preparation_check = preparation_check;
@@ -634,6 +638,37 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
   return dir.path();
 }
 
+// A cap on the settling at μ_c set at a resume gives the run a fresh run with the cap
+// would have been only while no settling has gone past it: the one under way in the
+// checkpoint, and every μ_c trial already finished (a settling that met its criterion
+// after d steps is the same under any cap ≥ d, which is checked after the criterion).
+void check_compaction_cap(const RunDirectory& dir, std::uint64_t cap, std::uint64_t growth_steps) {
+  const std::string what = fmt::format("resume --set specimen.compaction_steps={}: ", cap);
+  const std::optional<nlohmann::json> checkpoint = read_checkpoint(dir);
+  if (!checkpoint || checkpoint->value("stage", std::string("shear")) != "preparation")
+    throw InputError(what + dir.path() +
+                     " has no checkpoint of its preparation (the specimen is prepared); the cap is for a settling at "
+                     "μ_c still under way");
+  const std::string phase = checkpoint->at("phase").get<std::string>();
+  if (phase == "normal")
+    throw InputError(what + "the settling at μ_c is over (the run stopped settling at σn with the test friction)");
+  if (phase == "compaction") {
+    const std::uint64_t done =
+        checkpoint->at("step").get<std::uint64_t>() - checkpoint->at("phase_start").get<std::uint64_t>();
+    if (cap <= done)
+      throw InputError(what + fmt::format("the settling at μ_c has gone {} steps already; a cap above that ends it as "
+                                          "a fresh run with the cap would (e.g. {})",
+                                          done, done + 100));
+  }
+  for (const auto& trial : checkpoint->at("trials")) {
+    const std::uint64_t settled = trial.at("steps").get<std::uint64_t>() - growth_steps;
+    if (settled > cap)
+      throw InputError(what + fmt::format("the finished trial at μ_c = {:.3f}° settled in {} steps; a cap below that "
+                                          "would have ended it earlier",
+                                          trial.at("friction_deg").get<double>(), settled));
+  }
+}
+
 }  // namespace
 
 ShearBox wall_shear_box(Config& config) { return make_box(read_params(config)); }
@@ -642,6 +677,7 @@ std::string run_wall_shear(Config& config, bool check_only, const WallShearOptio
   WallShearParams p = read_params(config);
   p.state_note = state_note(config.effective());
   p.outputs.state_note = p.state_note;
+  p.resumed_note = p.state_note;
   // A packing's fit in the box (and its overlaps) is refused by `check` too.
   if (p.packing) make_box(p);
   if (check_only) return p.run.output;
@@ -653,13 +689,36 @@ std::string run_wall_shear(Config& config, bool check_only, const WallShearOptio
   return execute(p, dir, fresh, false);
 }
 
-std::string resume_wall_shear(Config& config, const std::string& run_dir, const WallShearOptions& options) {
+std::string resume_wall_shear(Config& config, const std::string& run_dir, const WallShearOptions& options,
+                              const std::vector<std::string>& assignments) {
   WallShearParams p = read_params(config);
   p.state_note = state_note(config.effective());
   p.outputs.state_note = p.state_note;
+  p.resumed_note = p.state_note;
   check_effective_file(run_dir, read_text_file(run_dir + "/config.effective.toml"), config.effective());
   RunDirectory dir(run_dir);
   dir.lock("resume");
+  if (!assignments.empty()) {
+    const std::string original_note = p.state_note;
+    for (const std::string& a : assignments) {
+      const std::string key = a.substr(0, a.find('='));
+      if (std::find(kResumeSettable.begin(), kResumeSettable.end(), key) == kResumeSettable.end())
+        throw InputError("resume --set " + a +
+                         ": a resume continues the run as it was configured; only specimen.compaction_steps (a cap "
+                         "on a settling still under way) may be set");
+      config.set(a);
+    }
+    p = read_params(config);
+    if (!p.compaction.compaction_steps)
+      throw InputError("resume --set: specimen.compaction_steps applies only where the run compacts its specimen");
+    check_compaction_cap(dir, *p.compaction.compaction_steps, p.placement.growth_steps);
+    p.state_note = state_note(config.effective());
+    p.outputs.state_note = p.state_note;
+    p.resumed_note = original_note;
+    // The run's record says what it ran with from here on.
+    write_file_atomically(dir.file("config.effective.toml"), config.effective());
+    for (const std::string& a : assignments) dir.log("resumed with " + a + " set (sandwall resume --set)");
+  }
   WallShearOptions again = options;
   again.reuse_specimen = true;  // without a checkpoint, shear again from the saved specimen
   return execute(p, dir, again, true);

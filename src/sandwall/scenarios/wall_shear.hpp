@@ -30,7 +30,11 @@ std::string run_wall_shear(Config& config, bool check_only, const WallShearOptio
 
 // Continues an interrupted run from its last checkpoint (bit-identical to a run that
 // was never interrupted); without one, shears again from the saved specimen.
-std::string resume_wall_shear(Config& config, const std::string& run_dir, const WallShearOptions& options = {});
+// `assignments`: keys of kResumeSettable set for the rest of the run, each allowed
+// only where the run goes on exactly as a fresh run with it would have gone
+// (otherwise an InputError saying why); config.effective.toml then records them.
+std::string resume_wall_shear(Config& config, const std::string& run_dir, const WallShearOptions& options = {},
+                              const std::vector<std::string>& assignments = {});
 
 // The shear box a configuration describes, as it is before preparation (the walls
 // and grains a saved state of that run is loaded into).
