@@ -14,7 +14,7 @@ namespace sandwall::testing {
 // Table 1 material with the given friction and rolling switch.
 inline Material table1(double friction_deg = 18.0, bool rolling = true) {
   Material m;
-  m.friction_angle = degrees(friction_deg);
+  m.friction_angle = from_degrees(friction_deg);
   m.rolling = rolling;
   return m;
 }

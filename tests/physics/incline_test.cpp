@@ -24,7 +24,7 @@ struct Incline {
   double mass = sphere_mass(kRadius);
 
   Incline(double theta_deg, bool rolling, double rolling_limit = 0.4) {
-    const double theta = degrees(theta_deg);
+    const double theta = from_degrees(theta_deg);
     world.settings.gravity = {kG * std::sin(theta), -kG * std::cos(theta), 0};
     world.settings.local_damping = 0.0;
     world.settings.threads = 1;
@@ -32,7 +32,7 @@ struct Incline {
     sand.rolling_limit = rolling_limit;
     world.add_material(sand);
     WallSurface floor;
-    floor.friction_angle = degrees(18.0);
+    floor.friction_angle = from_degrees(18.0);
     floor.rolling = rolling;
     world.add_wall(make_plane_wall("floor", {0, 0, 0}, {0, 1, 0}, floor));
     // Start at the static overlap so that the normal force is steady from the first step.
@@ -60,31 +60,31 @@ TEST(Incline, SticksBelowTheFrictionAngle) {
   // Elastic amplitudes, doubled for the undamped overshoot: the shear spring F_t/K_s and
   // the rolling spring, which lets the centre roll by R·(F_t·R)/K_r with
   // K_r = β·K_s·R·2R (paper eq. 5, wall radius 2R).
-  const double shear = inc.mass * kG * std::sin(degrees(15.0));
+  const double shear = inc.mass * kG * std::sin(from_degrees(15.0));
   const double ks = 0.3 * wall_stiffness(kRadius);
   const double kr = 0.7 * ks * kRadius * 2.0 * kRadius;
   const double elastic = 2.0 * (shear / ks + shear * kRadius * kRadius / kr);
   EXPECT_LT(std::abs(x2 - x1), 2.0 * elastic);
   // A sliding sphere (even at a tenth of the slope's pull) would have gone much further.
-  const double sliding = 0.5 * 0.1 * kG * std::sin(degrees(15.0)) * (t2 * t2 - t1 * t1);
+  const double sliding = 0.5 * 0.1 * kG * std::sin(from_degrees(15.0)) * (t2 * t2 - t1 * t1);
   EXPECT_LT(std::abs(x2 - x1), 1e-2 * sliding);
 }
 
 TEST(Incline, SlidesAboveTheFrictionAngleWithTheCoulombAcceleration) {
-  const double theta = degrees(25.0);
+  const double theta = from_degrees(25.0);
   Incline inc(25.0, true);
   inc.world.run(20000);
   const double t1 = inc.world.time(), v1 = inc.vx();
   inc.world.run(40000);
   const double t2 = inc.world.time(), v2 = inc.vx();
-  const double expected = kG * (std::sin(theta) - std::tan(degrees(18.0)) * std::cos(theta));
+  const double expected = kG * (std::sin(theta) - std::tan(from_degrees(18.0)) * std::cos(theta));
   // Coulomb friction is saturated throughout, so the net force is constant and the
   // leapfrog velocity exact up to round-off (measured: 4e-12 relative).
   EXPECT_NEAR((v2 - v1) / (t2 - t1), expected, 1e-6 * expected);
 }
 
 TEST(Incline, RollsWithoutSlippingWithoutRollingResistance) {
-  const double theta = degrees(10.0);
+  const double theta = from_degrees(10.0);
   Incline inc(10.0, false);
   inc.world.run(100000);
   const double t = inc.world.time();
@@ -142,7 +142,7 @@ TEST(RollingResistance, StopsARollingSphereAfterTheClosedFormDistance) {
 // balance without slip, so the spin is stopped first — I·dω/dt = −(1.5η − tan μ)·m·g·R —
 // and the sphere then slides to rest under Coulomb friction: s = v0²/(2·tan μ·g).
 TEST(RollingResistance, TableOneSphereStopsSpinningThenSlidesToRest) {
-  const double eta = 0.4, v0 = 0.05, mu = std::tan(degrees(18.0));
+  const double eta = 0.4, v0 = 0.05, mu = std::tan(from_degrees(18.0));
   const double spin_deceleration = (1.5 * eta - mu) * kG / 0.4;  // of ω·R, I = 0.4·m·R²
   const double spin_stop = v0 / spin_deceleration;
   const double distance = v0 * v0 / (2.0 * mu * kG);

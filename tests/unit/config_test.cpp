@@ -116,11 +116,11 @@ TEST(Config, WallSurfaceKeysSetTheStiffnessRuleRollingAndFriction) {
   EXPECT_EQ(facet.radius_ratio, 2.0);  // K_n = 4/3·E_c·R, every wall so far
   EXPECT_FALSE(facet.infinite_radius);
   EXPECT_TRUE(facet.rolling);
-  EXPECT_DOUBLE_EQ(facet.friction_angle, degrees(18.0));
+  EXPECT_DOUBLE_EQ(facet.friction_angle, from_degrees(18.0));
   const WallSurface box = surface("[wall]\nstiffness = \"box\"\nrolling = false\nfriction_deg = 30\n");
   EXPECT_EQ(box.radius_ratio, 1.0);  // K_n = E_c·R, YADE's Box bodies
   EXPECT_FALSE(box.rolling);
-  EXPECT_DOUBLE_EQ(box.friction_angle, degrees(30.0));
+  EXPECT_DOUBLE_EQ(box.friction_angle, from_degrees(30.0));
   EXPECT_TRUE(surface("[wall]\nstiffness = \"half_space\"\n").infinite_radius);
   try {
     surface("[wall]\nstiffness = \"soft\"\n");

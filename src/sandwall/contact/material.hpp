@@ -11,7 +11,9 @@
 
 namespace sandwall {
 
-constexpr double degrees(double deg) { return deg * std::numbers::pi / 180.0; }
+// An angle given in degrees (as configurations give them), in radians (as the engine
+// works): from_degrees(18.0) is Table 1's μ.
+constexpr double from_degrees(double deg) { return deg * std::numbers::pi / 180.0; }
 
 enum class NormalModel { linear, hertz_mindlin };
 
@@ -22,10 +24,10 @@ enum class RollingLimitRadius { mean, min };
 // Defaults are the paper's Table 1.
 struct Material {
   std::string name = "sand";
-  double density = 2600.0;                // kg/m³, ρ
-  double contact_modulus = 300e6;         // Pa, E_c
-  double stiffness_ratio = 0.3;           // -, ν_c = K_s/K_n (Poisson's ratio for Hertz–Mindlin)
-  double friction_angle = degrees(18.0);  // rad, μ
+  double density = 2600.0;                     // kg/m³, ρ
+  double contact_modulus = 300e6;              // Pa, E_c
+  double stiffness_ratio = 0.3;                // -, ν_c = K_s/K_n (Poisson's ratio for Hertz–Mindlin)
+  double friction_angle = from_degrees(18.0);  // rad, μ
   bool rolling = true;
   double rolling_stiffness = 0.7;  // -, β
   double rolling_limit = 0.4;      // -, η
@@ -38,10 +40,10 @@ struct Material {
 // How a rigid wall touches spheres (docs/model.md "Sphere–wall contact"): the wall
 // stands in for a sphere of radius k·R; k = 2 is YADE's facet convention.
 struct WallSurface {
-  double friction_angle = degrees(18.0);  // rad, μ_w (paper: μ_sw = μ)
-  bool rolling = true;                    // rolling resistance at this wall's contacts
-  double radius_ratio = 2.0;              // -, k
-  bool infinite_radius = false;           // k = "infinite": a flat half-space
+  double friction_angle = from_degrees(18.0);  // rad, μ_w (paper: μ_sw = μ)
+  bool rolling = true;                         // rolling resistance at this wall's contacts
+  double radius_ratio = 2.0;                   // -, k
+  bool infinite_radius = false;                // k = "infinite": a flat half-space
 };
 
 // The law between spheres of materials a and b. Mixing rules for unlike materials:

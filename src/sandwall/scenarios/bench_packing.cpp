@@ -30,9 +30,10 @@ Packing compact_tile(std::size_t m, std::uint64_t seed, const ProgressReport& pr
   tile.compact(p, 0.0, progress);
 
   const World& w = tile.world;
-  const Vec3 lower{std::get<PlaneShape>(w.walls[x_minus].shape).point.x + w.walls[x_minus].translation.x,
-                   std::get<PlaneShape>(w.walls[y_minus].shape).point.y + w.walls[y_minus].translation.y,
-                   std::get<PlaneShape>(w.walls[z_minus].shape).point.z + w.walls[z_minus].translation.z};
+  const Vec3 lower{
+      std::get<PlaneShape>(w.walls[CubeWall::x_minus].shape).point.x + w.walls[CubeWall::x_minus].translation.x,
+      std::get<PlaneShape>(w.walls[CubeWall::y_minus].shape).point.y + w.walls[CubeWall::y_minus].translation.y,
+      std::get<PlaneShape>(w.walls[CubeWall::z_minus].shape).point.z + w.walls[CubeWall::z_minus].translation.z};
   Packing packing;
   packing.box = tile.size();
   for (std::size_t i = 0; i < w.particles.size(); ++i) {

@@ -27,7 +27,7 @@ MaterialSettings read_material(Config& c) {
            fmt::format("with contact_model = \"hertz_mindlin\" it is the Poisson ratio ν and must be below 0.5 "
                        "({:.4g} here)",
                        m.stiffness_ratio));
-  m.friction_angle = degrees(c.real("material.friction_angle_deg", 18.0, Bounds::half_open(0.0, 90.0), "degrees"));
+  m.friction_angle = from_degrees(c.real("material.friction_angle_deg", 18.0, Bounds::half_open(0.0, 90.0), "degrees"));
   m.rolling = c.boolean("material.rolling", true);
   m.rolling_stiffness = c.real("material.rolling_stiffness", 0.7, Bounds::non_negative(), "β");
   m.rolling_limit = c.real("material.rolling_limit", 0.4, Bounds::non_negative(), "η");
@@ -106,8 +106,8 @@ CompactionParams read_compaction(Config& c, double stress, double test_friction,
   } else {
     // Read only without a target: its default in the effective configuration beside
     // a target would refuse that configuration when it is read again (a resume).
-    k.friction = degrees(c.real("specimen.compaction_friction_deg", test_friction * 180.0 / std::numbers::pi,
-                                Bounds::closed(0.0, 89.0), "degrees, used without a target void ratio"));
+    k.friction = from_degrees(c.real("specimen.compaction_friction_deg", test_friction * 180.0 / std::numbers::pi,
+                                     Bounds::closed(0.0, 89.0), "degrees, used without a target void ratio"));
   }
   k.void_ratio_tolerance =
       c.real("specimen.void_ratio_tolerance", defaults.void_ratio_tolerance, Bounds::positive(), "-");
@@ -148,7 +148,7 @@ WallSurface read_wall_surface(Config& c, const std::string& prefix, double frict
                               const std::string& what) {
   WallSurface w;
   w.friction_angle =
-      degrees(c.real(prefix + "friction_deg", friction_deg, Bounds::half_open(0.0, 90.0), "degrees, " + what));
+      from_degrees(c.real(prefix + "friction_deg", friction_deg, Bounds::half_open(0.0, 90.0), "degrees, " + what));
   w.rolling = c.boolean(prefix + "rolling", rolling);
   // The wall stands in for a sphere of radius k·R (docs/model.md "Sphere–wall contact").
   const std::string stiffness = c.choice(prefix + "stiffness", "facet", {"facet", "box", "half_space"});

@@ -19,7 +19,7 @@ struct CompactionParams {
   double stress = 200e3;                    // Pa, target
   std::optional<double> target_void_ratio;  // -, absent: compact once with `friction`
   double void_ratio_tolerance = 0.005;      // -
-  double friction = degrees(18.0);          // rad, μ_c when there is no target
+  double friction = from_degrees(18.0);     // rad, μ_c when there is no target
   double unbalanced_force = 0.01;           // -, settled below this…
   double stress_tolerance = 0.01;           // -, …with every servo wall within this of the target
   double wall_max_speed = 0.2;              // m/s

@@ -114,13 +114,14 @@ double wall_coordinate(const World& w, std::size_t wall, int axis) {
 }  // namespace
 
 Vec3 CubeSpecimen::lower_corner() const {
-  return {wall_coordinate(world, x_minus, 0), wall_coordinate(world, y_minus, 1), wall_coordinate(world, z_minus, 2)};
+  return {wall_coordinate(world, CubeWall::x_minus, 0), wall_coordinate(world, CubeWall::y_minus, 1),
+          wall_coordinate(world, CubeWall::z_minus, 2)};
 }
 
 Vec3 CubeSpecimen::size() const {
-  return {wall_coordinate(world, x_plus, 0) - wall_coordinate(world, x_minus, 0),
-          wall_coordinate(world, y_plus, 1) - wall_coordinate(world, y_minus, 1),
-          wall_coordinate(world, z_plus, 2) - wall_coordinate(world, z_minus, 2)};
+  return {wall_coordinate(world, CubeWall::x_plus, 0) - wall_coordinate(world, CubeWall::x_minus, 0),
+          wall_coordinate(world, CubeWall::y_plus, 1) - wall_coordinate(world, CubeWall::y_minus, 1),
+          wall_coordinate(world, CubeWall::z_plus, 2) - wall_coordinate(world, CubeWall::z_minus, 2)};
 }
 
 double CubeSpecimen::face_area(int axis) const {
@@ -206,7 +207,7 @@ CompactionResult prepare_specimen(const std::function<CubeSpecimen()>& make, con
       p,
       [&](double friction_deg) {
         out = make();
-        const std::uint64_t steps = out.compact(p, degrees(friction_deg), progress);
+        const std::uint64_t steps = out.compact(p, from_degrees(friction_deg), progress);
         return std::make_pair(out.void_ratio(), steps);
       },
       progress);

@@ -20,8 +20,10 @@
 
 namespace sandwall {
 
-// Wall indices of the cube, in the order they are added.
-enum CubeWall : std::size_t { x_minus = 0, x_plus, y_minus, y_plus, z_minus, z_plus };
+// Wall indices of the cube, in the order they are added (scoped names, plain indices).
+struct CubeWall {
+  static constexpr std::size_t x_minus = 0, x_plus = 1, y_minus = 2, y_plus = 3, z_minus = 4, z_plus = 5;
+};
 
 // The cell's rigid walls as the paper has them (§3): smooth, no rolling resistance,
 // the facet stiffness rule.

@@ -242,18 +242,18 @@ ShearBox ShearBox::from_packing(const ShearBoxGeometry& geometry, const PackingS
 }
 
 void ShearBox::open_gap() {
-  for (std::size_t wall : {left, right}) world.walls[wall].translation.y = 0.0;
+  for (std::size_t wall : {ShearBoxWall::left, ShearBoxWall::right}) world.walls[wall].translation.y = 0.0;
   world.invalidate_neighbors();
 }
 
-double ShearBox::shear_displacement() const { return world.walls[left].translation.x; }
+double ShearBox::shear_displacement() const { return world.walls[ShearBoxWall::left].translation.x; }
 
 double ShearBox::top() const {
   const Wall& w = world.walls[ShearBoxWall::top];
   return std::get<PlaneShape>(w.shape).point.y + w.translation.y;
 }
 
-double ShearBox::left_edge() const { return world.walls[left].translation.x; }
+double ShearBox::left_edge() const { return world.walls[ShearBoxWall::left].translation.x; }
 
 double ShearBox::enclosed_volume() const {
   const double x0 = left_edge(), x1 = x0 + geometry.length;
@@ -264,7 +264,8 @@ double ShearBox::normal_force() const { return world.walls[ShearBoxWall::top].fo
 
 double ShearBox::shear_force() const {
   // The sand resists the box moving along +x: its force on the box points along −x.
-  return -(world.walls[left].force.x + world.walls[right].force.x + world.walls[ShearBoxWall::top].force.x);
+  return -(world.walls[ShearBoxWall::left].force.x + world.walls[ShearBoxWall::right].force.x +
+           world.walls[ShearBoxWall::top].force.x);
 }
 
 std::size_t ShearBox::remove_leaked() {

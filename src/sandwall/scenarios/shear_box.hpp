@@ -27,8 +27,10 @@
 
 namespace sandwall {
 
-// Wall indices of the box, in the order they are added.
-enum ShearBoxWall : std::size_t { bottom = 0, left, right, top };
+// Wall indices of the box, in the order they are added (scoped names, plain indices).
+struct ShearBoxWall {
+  static constexpr std::size_t bottom = 0, left = 1, right = 2, top = 3;
+};
 
 struct ShearBoxGeometry {
   double d50 = 0.5e-3;     // m, the size unit of the box and of its analysis
@@ -39,7 +41,7 @@ struct ShearBoxGeometry {
   double travel = 7e-3;    // m, shear displacement the bottom wall must cover
   SawToothProfile bottom;  // height, spacing, inclination (length and placement are set here)
   // The saw-tooth wall: μ_w = 18°, rolling resistance, the facet stiffness rule.
-  WallSurface bottom_surface{degrees(18.0), true, 2.0, false};
+  WallSurface bottom_surface{from_degrees(18.0), true, 2.0, false};
   // The side and top walls: smooth, rolling resistance, the facet stiffness rule.
   WallSurface box_surface{0.0, true, 2.0, false};
   double estimated_void_ratio = 0.55;  // -, for the number of grains that fill l × h × D

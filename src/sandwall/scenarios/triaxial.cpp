@@ -265,7 +265,7 @@ std::string execute(const TriaxialParams& p, const RunDirectory& dir, const Tria
 
     // --- shear -----------------------------------------------------------------------
     world.controllers.clear();
-    for (std::size_t wall : {x_minus, x_plus, z_minus, z_plus})
+    for (std::size_t wall : {CubeWall::x_minus, CubeWall::x_plus, CubeWall::z_minus, CubeWall::z_plus})
       world.controllers.push_back(
           specimen.servo(wall, p.confining_stress, p.compaction.servo_gain, p.compaction.wall_max_speed));
     // The axial walls speed up linearly in time over the ramp: at full speed from the
@@ -275,8 +275,8 @@ std::string execute(const TriaxialParams& p, const RunDirectory& dir, const Tria
     const double ramp_time = 2.0 * p.ramp_strain / p.strain_rate;
     world.controllers.push_back([axial_speed, ramp_time, time0 = st.time0](World& w) {
       const double ramp = ramp_time > 0.0 ? std::min(1.0, (w.time() - time0 + w.time_step()) / ramp_time) : 1.0;
-      w.walls[y_minus].velocity = {0, ramp * axial_speed, 0};
-      w.walls[y_plus].velocity = {0, -ramp * axial_speed, 0};
+      w.walls[CubeWall::y_minus].velocity = {0, ramp * axial_speed, 0};
+      w.walls[CubeWall::y_plus].velocity = {0, -ramp * axial_speed, 0};
     });
     const double d50 = p.packing ? p.packing->d50 : p.grains.distribution.nominal_d50();
 
@@ -287,9 +287,9 @@ std::string execute(const TriaxialParams& p, const RunDirectory& dir, const Tria
     for (;;) {
       const double strain = 1.0 - specimen.size().y / st.h0;
       if (strain >= st.next_record || strain >= p.final_strain) {
-        const double s1 = 0.5 * (specimen.wall_stress(y_minus) + specimen.wall_stress(y_plus));
-        const double sx = 0.5 * (specimen.wall_stress(x_minus) + specimen.wall_stress(x_plus));
-        const double sz = 0.5 * (specimen.wall_stress(z_minus) + specimen.wall_stress(z_plus));
+        const double s1 = 0.5 * (specimen.wall_stress(CubeWall::y_minus) + specimen.wall_stress(CubeWall::y_plus));
+        const double sx = 0.5 * (specimen.wall_stress(CubeWall::x_minus) + specimen.wall_stress(CubeWall::x_plus));
+        const double sz = 0.5 * (specimen.wall_stress(CubeWall::z_minus) + specimen.wall_stress(CubeWall::z_plus));
         const double s3 = 0.5 * (sx + sz);
         const double mean = (s1 + 2.0 * s3) / 3.0;
         const double dilation = specimen.volume() / st.v0 - 1.0;  // εv, dilation positive

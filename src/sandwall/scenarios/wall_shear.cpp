@@ -54,9 +54,9 @@ struct WallShearParams {
   double velocity = 0.0;                   // m/s, of the box along +x
   double displacement = 7e-3;              // m, final u_x
   double record_displacement = 1e-5;       // m, between records
-  double ramp_displacement = 5e-5;         // m, u_x over which the box reaches its velocity
+  double ramp_displacement = 0.0;          // m, u_x over which the box reaches its velocity (default 0.1·d50)
   double residual_from = 3e-3;             // m, φw,res averaged over u_x ≥ this
-  double peak_window = 2.5e-4;             // m, φw,max from window means of this width
+  double peak_window = 0.0;                // m, φw,max from window means of this width (default 0.5·d50)
   double servo_max_speed = 0.2;            // m/s, of the top wall while shearing
   double servo_gain = 0.5;                 // -, of the top wall while shearing
   RunOutputSettings outputs;
@@ -76,6 +76,7 @@ const KeySelection kSpecimenKeys{{"scenario", "grains.", "box.", "wall."},
 
 WallShearParams read_params(Config& c) {
   WallShearParams p;
+  const WallShearParams defaults;  // the getters' fallbacks: each default written once, above
   c.choice("scenario", "wall_shear", {"wall_shear"});
   const std::string stem = std::filesystem::path(c.name()).stem().string();
   p.run = read_run(c, "runs/" + (stem.empty() ? std::string("wall_shear") : stem));
@@ -143,7 +144,7 @@ WallShearParams read_params(Config& c) {
   }
   g.bottom_surface = read_wall_surface(c, "wall.", 18.0, true, "μ_w of the grooves");
 
-  p.normal_stress = c.real("shear.normal_stress", 100e3, Bounds::positive(), "Pa, σn");
+  p.normal_stress = c.real("shear.normal_stress", defaults.normal_stress, Bounds::positive(), "Pa, σn");
   // In the shear box only the top wall moves, through ~4 times the final height:
   // a faster wall and more steps than the cube's.
   CompactionParams box_defaults;
@@ -171,7 +172,7 @@ WallShearParams read_params(Config& c) {
     const double inertial = c.real("shear.inertial_number", 1e-4, Bounds::positive(), "-, γ̇ = v/h");
     p.velocity = inertial * g.height / (d50 * std::sqrt(p.material.material.density / p.normal_stress));
   }
-  p.displacement = c.real("shear.displacement", 7e-3, Bounds::positive(), "m, final u_x");
+  p.displacement = c.real("shear.displacement", defaults.displacement, Bounds::positive(), "m, final u_x");
   g.travel = p.displacement;
   // The grains that fill the box, and the saw-tooth mesh (4 triangles a period)
   // over the box's length, its travel and the margins.
@@ -183,27 +184,31 @@ WallShearParams read_params(Config& c) {
                          : g.length * g.height * g.width / (1.0 + g.estimated_void_ratio) /
                                mean_grain_volume(p.grains.distribution),
                4.0 * (g.length + g.travel + 8.0 * d_max) / g.bottom.spacing);
-  p.record_displacement = c.real("shear.record_displacement", 1e-5, Bounds::positive(), "m");
+  p.record_displacement = c.real("shear.record_displacement", defaults.record_displacement, Bounds::positive(), "m");
   p.ramp_displacement = c.real("shear.ramp_displacement", 0.1 * d50, Bounds::non_negative(),
                                "m, u_x over which the box speeds up to its velocity");
-  p.residual_from = c.real("shear.residual_from", 3e-3, Bounds::non_negative(), "m");
+  p.residual_from = c.real("shear.residual_from", defaults.residual_from, Bounds::non_negative(), "m");
   p.peak_window = c.real("shear.peak_window", 0.5 * d50, Bounds::non_negative(),
                          "m of u_x over which φw is averaged to find φw,max (0: raw records)");
   if (p.residual_from >= p.displacement)
     c.fail("shear.residual_from", fmt::format("must be smaller than shear.displacement ({:.4g} m)", p.displacement));
-  p.servo_max_speed = c.real("shear.servo_max_speed", 0.2, Bounds::positive(), "m/s, top wall while shearing");
+  p.servo_max_speed =
+      c.real("shear.servo_max_speed", defaults.servo_max_speed, Bounds::positive(), "m/s, top wall while shearing");
   // A gain of 1 corrects the whole force error against the top contacts' own
   // stiffness, an upper bound of the specimen's: no overshoot, and the lag behind a
   // dilating specimen is v_h·ΣK·dt/g, so a higher gain than compaction's holds σn closer.
-  p.servo_gain = c.real("shear.servo_gain", 0.5, Bounds{0.0, 1.0, true, false}, "-, top wall while shearing");
+  p.servo_gain =
+      c.real("shear.servo_gain", defaults.servo_gain, Bounds{0.0, 1.0, true, false}, "-, top wall while shearing");
   RunOutputSettings& o = p.outputs;
   o.snapshot_peak = c.boolean("output.snapshot_peak", true);
   o.snapshot_end = c.boolean("output.snapshot_end", true);
   o.snapshot_displacements = c.reals("output.snapshots", {}, Bounds::non_negative(), "m of u_x");
   o.peak_window = p.peak_window;
   o.vtk_interval = c.real("output.vtk_interval", 1e-3, Bounds::non_negative(), "m of u_x; 0: no ParaView output");
-  p.checkpoint_steps = static_cast<std::uint64_t>(c.integer("checkpoint.every_steps", 200'000, 1, 1'000'000'000'000));
-  p.checkpoint_minutes = c.real("checkpoint.every_minutes", 10.0, Bounds::positive(), "minutes of wall time");
+  p.checkpoint_steps = static_cast<std::uint64_t>(
+      c.integer("checkpoint.every_steps", static_cast<std::int64_t>(defaults.checkpoint_steps), 1, 1'000'000'000'000));
+  p.checkpoint_minutes =
+      c.real("checkpoint.every_minutes", defaults.checkpoint_minutes, Bounds::positive(), "minutes of wall time");
   c.reject_unknown();
   return p;
 }
@@ -411,11 +416,11 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
                   dir.log(fmt::format("resumed the preparation ({}, μ_c = {:.3f}°) at step {}", resumed_phase,
                                       friction_deg, box.world.step_count()));
                   const PreparationResume at{resumed_phase, preparation->at("phase_start").get<std::uint64_t>()};
-                  steps = box.compact(p.compaction, degrees(friction_deg), report, &at);
+                  steps = box.compact(p.compaction, from_degrees(friction_deg), report, &at);
                 } else {
                   box = make();
                   box.preparation_check = preparation_check;
-                  steps = box.compact(p.compaction, degrees(friction_deg), report);
+                  steps = box.compact(p.compaction, from_degrees(friction_deg), report);
                 }
                 finished.push_back({friction_deg, box.void_ratio(), steps});
                 return std::make_pair(box.void_ratio(), steps);
@@ -483,7 +488,8 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
     const double time0 = st.time0;
     world.controllers.push_back([v = p.velocity, ramp_time, time0](World& w) {
       const double ramp = ramp_time > 0.0 ? std::min(1.0, (w.time() - time0 + w.time_step()) / ramp_time) : 1.0;
-      for (std::size_t wall : {left, right, top}) w.walls[wall].velocity.x = ramp * v;
+      for (std::size_t wall : {ShearBoxWall::left, ShearBoxWall::right, ShearBoxWall::top})
+        w.walls[wall].velocity.x = ramp * v;
     });
 
     RunOutputs outputs(dir, p.outputs);
@@ -520,7 +526,8 @@ std::string execute(const WallShearParams& p, const RunDirectory& dir, const Wal
                         "6e},{:.9e},{:.9e},{}",
                         world.step_count(), world.time(), u, n, t, phi, sigma_n, t / area, ev, h, box.void_ratio(),
                         coordination_number(world), st.leaked_shear, inertial, unbalanced_force_ratio(world),
-                        world.walls[bottom].force.x, -world.walls[bottom].force.y, world.particles.size()));
+                        world.walls[ShearBoxWall::bottom].force.x, -world.walls[ShearBoxWall::bottom].force.y,
+                        world.particles.size()));
         outputs.record(world, u, phi / kRadToDeg, u >= p.displacement);
         while (st.next_record <= u) st.next_record += p.record_displacement;
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -108,14 +108,14 @@ void World::validate() const {
     if (!(m.density > 0.0)) throw InputError(where + "density must be positive");
     if (!(m.contact_modulus > 0.0)) throw InputError(where + "contact modulus E_c must be positive");
     if (!(m.stiffness_ratio > 0.0)) throw InputError(where + "stiffness ratio ν_c must be positive");
-    if (!(m.friction_angle >= 0.0 && m.friction_angle < degrees(90.0)))
+    if (!(m.friction_angle >= 0.0 && m.friction_angle < from_degrees(90.0)))
       throw InputError(where + "friction angle must lie in [0°, 90°)");
     if (m.rolling && !(m.rolling_stiffness >= 0.0 && m.rolling_limit >= 0.0))
       throw InputError(where + "rolling coefficients β and η must not be negative");
   }
   for (const Wall& w : walls) {
     const std::string where = "wall '" + w.name + "': ";
-    if (!(w.surface.friction_angle >= 0.0 && w.surface.friction_angle < degrees(90.0)))
+    if (!(w.surface.friction_angle >= 0.0 && w.surface.friction_angle < from_degrees(90.0)))
       throw InputError(where + "friction angle must lie in [0°, 90°)");
     if (!w.surface.infinite_radius && !(w.surface.radius_ratio > 0.0))
       throw InputError(where + "radius ratio k must be positive");

@@ -2,6 +2,22 @@
 // law of one material pair (after LAMMPS GRANULAR's sub-models). The
 // composition is a type, so the force loop is compiled once per composition with no
 // dispatch inside it; AnyContactLaw lists the compositions a configuration may pick.
+//
+// How to add a contact model (say a new normal law):
+//   1. Write the slot beside its kind (laws/normal.hpp): a struct with its `Params`
+//      (SI, the defaults of docs/model.md) and a static `respond` generic over one
+//      contact (double, Vec3) and kLanes contacts (LaneReal, Vec3Lanes) — the same
+//      arithmetic both ways, no branch on data (use `select`), citing its equation.
+//      A tangential, rolling or twisting slot has `update(params, kinematics, normal,
+//      history, dt)` and `has_history` instead; its history lives in
+//      BasicContactHistory (kinematics.hpp) and in the state file's columns.
+//   2. Compose it: a `using …Law = ContactLaw<…>` below, and add it to AnyContactLaw.
+//   3. Fill its Params from the Material (contact/material.cpp, `fill` and
+//      `compose`), and give the Material the field that selects it; the
+//      configuration key goes to scenarios/common_config.cpp (`[material]`) and
+//      docs/configuration.md.
+//   4. Test it against a closed form (tests/physics/: a head-on collision, an
+//      incline) and with lanes on and off (the same bits).
 #pragma once
 
 #include <variant>
