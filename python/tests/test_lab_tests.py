@@ -3,6 +3,8 @@ bit; errors with the command line's messages; a run directory read into numpy.""
 
 import json
 import os
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -40,6 +42,25 @@ def test_python_run_gives_the_command_lines_bits(config, sections, run_dir):
     assert world.step_count == run.summary["preparation_steps"]
     assert box["scenario"] == ("triaxial" if "triaxial" in config else "wall_shear")
     assert "specimen" in run.snapshots
+    if box["scenario"] == "wall_shear":
+        check_rotation_example(run)
+
+
+def check_rotation_example(run):
+    """examples/python/rotation_profile.py on the run: the box moves along +x over
+    the fixed grooves (du_x/dy > 0), so the grains of the lowest layer turn clockwise,
+    θ_z < 0 (measured −1.3° after 0.2 mm), and the picture is written."""
+    sys.path.insert(0, example("python"))
+    import rotation_profile
+
+    height, theta, d50 = rotation_profile.rotation_since_specimen(run, "end")
+    assert len(theta) == run.summary["spheres"]
+    _, mean = rotation_profile.layer_means(height, theta, d50)
+    assert mean[0] < 0.0
+    out = os.path.join(run.path, "rotation.png")
+    subprocess.run([sys.executable, example("python/rotation_profile.py"), run.path, "--out", out], check=True,
+                   capture_output=True)
+    assert os.path.getsize(out) > 0
 
 
 def test_keyword_configuration_errors_name_the_argument(run_dir):
