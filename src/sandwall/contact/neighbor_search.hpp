@@ -9,8 +9,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "sandwall/core/domain.hpp"
 #include "sandwall/core/vec3.hpp"
-#include "sandwall/world/domain.hpp"
 
 namespace sandwall {
 

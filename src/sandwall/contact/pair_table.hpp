@@ -16,7 +16,7 @@
 #include "sandwall/contact/history_columns.hpp"
 #include "sandwall/contact/kinematics.hpp"
 #include "sandwall/contact/neighbor_search.hpp"
-#include "sandwall/world/domain.hpp"
+#include "sandwall/core/domain.hpp"
 
 namespace sandwall {
 

@@ -22,11 +22,11 @@
 
 #include "sandwall/contact/material.hpp"
 #include "sandwall/contact/pair_table.hpp"
+#include "sandwall/core/domain.hpp"
 #include "sandwall/dynamics/integrator.hpp"
 #include "sandwall/particles/particle_store.hpp"
 #include "sandwall/walls/wall.hpp"
 #include "sandwall/walls/wall_contact_table.hpp"
-#include "sandwall/world/domain.hpp"
 #include "sandwall/world/team_balance.hpp"
 
 namespace sandwall {
