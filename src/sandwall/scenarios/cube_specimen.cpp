@@ -5,10 +5,10 @@
 #include <cmath>
 #include <numbers>
 
-#include "sandwall/analysis/balance.hpp"
 #include "sandwall/core/error.hpp"
 #include "sandwall/core/random.hpp"
 #include "sandwall/particles/random_placement.hpp"
+#include "sandwall/scenarios/servo_settling.hpp"
 
 namespace sandwall {
 namespace {
@@ -151,33 +151,18 @@ std::uint64_t CubeSpecimen::settle(const CompactionParams& p, const std::string&
   world.controllers.clear();
   for (std::size_t wall = 0; wall < 6; ++wall)
     world.controllers.push_back(servo(wall, p.stress, p.servo_gain, p.wall_max_speed));
-  const std::uint64_t start = world.step_count();
-  const std::uint64_t check_every = 100;
-  for (;;) {
-    world.step();
-    const std::uint64_t done = world.step_count() - start;
-    if (done % check_every != 0) continue;
+  SettlingHooks hooks;
+  hooks.stress_error = [&] {
     double worst = 0.0;
     for (std::size_t wall = 0; wall < 6; ++wall) worst = std::max(worst, std::abs(wall_stress(wall) / p.stress - 1.0));
-    const double ufr = unbalanced_force_ratio(world);
-    if (progress && done % (50 * check_every) == 0)
-      progress(stage, fmt::format("e={:.4f}  worst wall stress error={:.3f}  unbalanced={:.4f}  steps={}", void_ratio(),
-                                  worst, ufr, done));
-    if (worst < p.stress_tolerance && ufr < p.unbalanced_force) break;
-    if (end_after && done >= *end_after) {
-      if (progress) progress(stage, unsettled_end(done, void_ratio(), worst, ufr));
-      break;
-    }
-    if (done >= p.max_steps)
-      throw InputError(
-          fmt::format("{}: not settled after {} steps (void ratio {:.4f}, worst wall stress error {:.3f}, "
-                      "unbalanced force {:.4f}); raise specimen.max_steps or relax "
-                      "specimen.unbalanced_force / specimen.stress_tolerance",
-                      stage, done, void_ratio(), worst, ufr));
-  }
+    return worst;
+  };
+  hooks.void_ratio = [&] { return void_ratio(); };
+  hooks.error_name = "worst wall stress error";
+  const std::uint64_t steps = settle_under_servos(world, p, stage, progress, world.step_count(), end_after, hooks);
   world.controllers.clear();
   for (Wall& w : world.walls) w.velocity = {};
-  return world.step_count() - start;
+  return steps;
 }
 
 std::uint64_t CubeSpecimen::compact(const CompactionParams& p, double friction, const ProgressReport& progress) {

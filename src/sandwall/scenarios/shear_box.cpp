@@ -5,10 +5,10 @@
 #include <cmath>
 #include <numbers>
 
-#include "sandwall/analysis/balance.hpp"
 #include "sandwall/core/error.hpp"
 #include "sandwall/core/random.hpp"
 #include "sandwall/particles/random_placement.hpp"
+#include "sandwall/scenarios/servo_settling.hpp"
 
 namespace sandwall {
 namespace {
@@ -306,31 +306,17 @@ std::uint64_t ShearBox::settle(const CompactionParams& p, const std::string& sta
   const StressServo servo = top_servo(p.stress, p.servo_gain, p.wall_max_speed);
   world.controllers.push_back(servo);
   const std::uint64_t start = phase_start.value_or(world.step_count());
-  const std::uint64_t check_every = 100;
-  for (;;) {
-    world.step();
-    const std::uint64_t done = world.step_count() - start;
-    if (done % check_every != 0) continue;
+  SettlingHooks hooks;
+  hooks.stress_error = [&] {
     remove_leaked();
-    const double error = std::abs(servo.measured_stress(world) / p.stress - 1.0);
-    const double ufr = unbalanced_force_ratio(world);
-    if (error < p.stress_tolerance && ufr < p.unbalanced_force) break;
-    if (end_after && done >= *end_after) {
-      if (progress) progress(stage, unsettled_end(done, void_ratio(), error, ufr));
-      break;
-    }
-    if (done >= p.max_steps)
-      throw InputError(
-          fmt::format("{}: not settled after {} steps (void ratio {:.4f}, top stress error {:.3f}, unbalanced force "
-                      "{:.4f}); raise specimen.max_steps or relax specimen.unbalanced_force / "
-                      "specimen.stress_tolerance",
-                      stage, done, void_ratio(), error, ufr));
-    // A checkpoint only where the settling goes on: its resume steps on from here.
-    if (preparation_check) preparation_check(stage, start);
-    if (progress && done % (50 * check_every) == 0)
-      progress(stage, fmt::format("e={:.4f}  h={:.3f} mm  top stress error={:.3f}  unbalanced={:.4f}  steps={}",
-                                  void_ratio(), 1e3 * height(), error, ufr, done));
-  }
+    return std::abs(servo.measured_stress(world) / p.stress - 1.0);
+  };
+  hooks.void_ratio = [&] { return void_ratio(); };
+  hooks.error_name = "top stress error";
+  // A checkpoint only where the settling goes on: its resume steps on from here.
+  if (preparation_check) hooks.going_on = [&] { preparation_check(stage, start); };
+  hooks.progress_extra = [&] { return fmt::format("h={:.3f} mm", 1e3 * height()); };
+  settle_under_servos(world, p, stage, progress, start, end_after, hooks);
   world.controllers.clear();
   for (Wall& w : world.walls) w.velocity = {};
   return world.step_count() - start;
