@@ -654,8 +654,8 @@ void check_compaction_cap(const RunDirectory& dir, std::uint64_t cap, std::uint6
   const std::optional<nlohmann::json> checkpoint = read_checkpoint(dir);
   if (!checkpoint || checkpoint->value("stage", std::string("shear")) != "preparation")
     throw InputError(what + dir.path() +
-                     " has no checkpoint of its preparation (the specimen is prepared); the cap is for a settling at "
-                     "μ_c still under way");
+                     " has no checkpoint of its preparation (stopped before its first one, or its specimen is "
+                     "prepared); the cap is for a settling at μ_c still under way in a checkpoint");
   const std::string phase = checkpoint->at("phase").get<std::string>();
   if (phase == "normal")
     throw InputError(what + "the settling at μ_c is over (the run stopped settling at σn with the test friction)");
