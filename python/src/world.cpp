@@ -165,7 +165,8 @@ void bind_world(py::module_& m) {
       .def(py::init<>())
       .def_readwrite("friction_angle", &WallSurface::friction_angle, "rad, μ_w")
       .def_readwrite("rolling", &WallSurface::rolling)
-      .def_readwrite("radius_ratio", &WallSurface::radius_ratio, "-, k: K_n = k·E·R·2/3 … (docs/physics.md)")
+      .def_readwrite("radius_ratio", &WallSurface::radius_ratio,
+                     "-, k: the wall acts as a sphere of radius k·R (k = 2: K_n = 4/3·E_c·R; docs/model.md)")
       .def_readwrite("infinite_radius", &WallSurface::infinite_radius, "a flat half-space (k = ∞)");
 
   py::class_<Wall>(m, "Wall", "A rigid wall, not yet in a World (add it with World.add_wall)")
