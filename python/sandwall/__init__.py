@@ -1,18 +1,22 @@
 """sandwall: discrete element lab tests of sand against structures.
 
 The World and its walls (numpy views of the spheres' arrays), the configured lab tests
-run as the command line runs them, and the run directories they write read into numpy.
+run as the command line runs them or stage by stage, and the run directories they
+write read into numpy.
 See docs/python.md.
 """
 
 from ._sandwall import (  # noqa: F401  (the compiled part, re-exported)
     InputError,
+    LabTest,
     Material,
     NormalModel,
     NumericalError,
     RollingLimitRadius,
+    TriaxialTest,
     Wall,
     WallHandle,
+    WallShearTest,
     WallSurface,
     World,
     WorldSettings,
@@ -23,6 +27,6 @@ from ._sandwall import (  # noqa: F401  (the compiled part, re-exported)
     saw_tooth_wall,
     stl_wall,
 )
-from .lab_test import check, resume, run  # noqa: F401
+from .lab_test import check, lab_test, resume, run  # noqa: F401
 from .run_directory import Run, read_run  # noqa: F401
 from .units import degrees, radians  # noqa: F401

@@ -1,6 +1,7 @@
 // The lab tests in Python: a configured test run, checked or resumed as the command
-// line does it (same run directory, same messages), and a state of a finished run read
-// back into a World (docs/python.md "Lab tests").
+// line does it (same run directory, same messages), or opened and run stage by stage
+// with its specimen's World in reach between the stages; and a state of a finished run
+// read back into a World (docs/python.md "Lab tests", "Stage by stage").
 #include <pybind11/stl.h>
 
 #include <optional>
@@ -10,6 +11,8 @@
 #include "sandwall/io/config.hpp"
 #include "sandwall/scenarios/run_state.hpp"
 #include "sandwall/scenarios/scenario.hpp"
+#include "sandwall/scenarios/triaxial.hpp"
+#include "sandwall/scenarios/wall_shear.hpp"
 
 namespace py = pybind11;
 
@@ -19,9 +22,9 @@ namespace {
 // A configuration from a file, or from TOML text, with "section.key=value"
 // assignments over it (as `--set`).
 Config configuration(const std::optional<std::string>& path, const std::optional<std::string>& text,
-                     const std::vector<std::string>& assignments) {
+                     const std::vector<std::string>& assignments, const std::string& function = "sandwall.run") {
   Config c = path ? Config::from_file(*path) : Config::from_string(text.value_or(""), "<python>");
-  c.name_overrides("argument {} of sandwall.run");
+  c.name_overrides("argument {} of " + function);
   for (const auto& a : assignments) c.set(a);
   return c;
 }
@@ -48,6 +51,88 @@ void bind_lab_tests(py::module_& m) {
         return resume_scenario(run_dir, progress, plots, threads, set);
       },
       py::arg("run_dir"), py::arg("progress"), py::arg("plots"), py::arg("threads"), py::arg("set"));
+  py::class_<LabTest> lab_test(m, "LabTest",
+                               "A configured lab test as its stages: place, compact, consolidate, shear, summarise "
+                               "(docs/python.md \"Stage by stage\")");
+  lab_test
+      .def_property_readonly_static("stages",
+                                    [](const py::object&) {
+                                      std::vector<std::string> names(kLabStages.begin(), kLabStages.end());
+                                      return names;
+                                    })
+      .def_property_readonly("next_stage", &LabTest::next_stage, "the next stage due, or '' when finished")
+      .def_property_readonly("run_directory", &LabTest::run_directory)
+      .def_property_readonly(
+          "world", [](LabTest& t) -> World& { return t.world(); }, py::return_value_policy::reference_internal,
+          "the specimen's World, the same object through all stages")
+      .def(
+          "run_stage",
+          [](LabTest& t, const std::string& stage) {
+            InterruptScope interrupts;
+            py::gil_scoped_release release;
+            t.run_stage(stage);
+          },
+          py::arg("stage"), "runs the stage named, which must be the next one due")
+      .def(
+          "run",
+          [](LabTest& t) {
+            InterruptScope interrupts;
+            py::gil_scoped_release release;
+            return t.run();
+          },
+          "runs every stage still due; returns the run directory");
+  static std::vector<std::string> stage_docs;  // pybind11 keeps the pointer, so they live as long as the module
+  for (const char* stage : kLabStages)
+    stage_docs.push_back(std::string("runs the stage '") + stage + "' (it must be the next one due)");
+  for (std::size_t i = 0; i < kLabStages.size(); ++i)
+    lab_test.def(
+        kLabStages[i],
+        [name = std::string(kLabStages[i])](LabTest& t) {
+          InterruptScope interrupts;
+          py::gil_scoped_release release;
+          t.run_stage(name);
+        },
+        stage_docs[i].c_str());
+  py::class_<TriaxialTest, LabTest>(m, "TriaxialTest", "The triaxial test (cube walls: x-, x+, y-, y+, z-, z+)")
+      .def(
+          "wall_stress", [](TriaxialTest& t, std::size_t wall) { return t.specimen().wall_stress(wall); },
+          py::arg("wall"), "Pa, compression positive, on wall 0–5")
+      .def_property_readonly("size",
+                             [](TriaxialTest& t) {
+                               const Vec3 s = t.specimen().size();
+                               return std::array<double, 3>{s.x, s.y, s.z};
+                             })
+      .def_property_readonly("void_ratio", [](TriaxialTest& t) { return t.specimen().void_ratio(); });
+  py::class_<WallShearTest, LabTest>(m, "WallShearTest",
+                                     "The wall shear test (walls: bottom (grooves), left, right, top)")
+      .def_property_readonly(
+          "shear_displacement", [](WallShearTest& t) { return t.box().shear_displacement(); }, "m, u_x of the box")
+      .def_property_readonly(
+          "normal_force", [](WallShearTest& t) { return t.box().normal_force(); }, "N, of the sand on the top wall")
+      .def_property_readonly(
+          "shear_force", [](WallShearTest& t) { return t.box().shear_force(); },
+          "N, of the sand against the box (top and side walls)")
+      .def_property_readonly(
+          "height", [](WallShearTest& t) { return t.box().height(); }, "m, of the top wall above the valley floor")
+      .def_property_readonly(
+          "area", [](WallShearTest& t) { return t.box().area(); }, "m², of the top wall")
+      .def_property_readonly("void_ratio", [](WallShearTest& t) { return t.box().void_ratio(); })
+      .def_property_readonly(
+          "d50", [](WallShearTest& t) { return t.box().geometry.d50; }, "m")
+      .def(
+          "open_gap", [](WallShearTest& t) { t.box().open_gap(); },
+          "raises the side walls to the gap above the peaks (the shear stage does it first)")
+      .def(
+          "remove_leaked", [](WallShearTest& t) { return t.box().remove_leaked(); },
+          "removes the grains wholly outside the box; returns how many");
+  m.def(
+      "_open_lab_test",
+      [](const std::optional<std::string>& path, const std::vector<std::string>& assignments, bool progress, bool plots,
+         bool overwrite) {
+        Config c = configuration(path, std::nullopt, assignments, "sandwall.lab_test");
+        return open_lab_test(c, {progress, plots, false, overwrite});
+      },
+      py::arg("path"), py::arg("assignments"), py::arg("progress"), py::arg("plots"), py::arg("overwrite"));
   m.def(
       "_load_run_state",
       [](const std::string& run_dir, const std::string& label) {

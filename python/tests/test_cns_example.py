@@ -1,25 +1,25 @@
-"""examples/python/cns_wall_shear.py: a constant normal stiffness shear written in
-Python on a specimen the wall shear test prepared. Its normal stress must follow
-σn = σn0 + k·Δh."""
+"""examples/python/cns_wall_shear.py: a constant normal stiffness shear composed of
+the wall shear test's preparation stages and a shear stage written in Python. Its
+normal stress must follow σn = σn0 + k·Δh."""
 
 import sys
 
 import numpy as np
 
-import sandwall as sw
 from conftest import SMALL_SHEAR_BOX, example
+from sandwall.lab_test import _assignments
 
 
 def test_cns_normal_stress_follows_the_spring(run_dir):
     sections = {k: dict(v) for k, v in SMALL_SHEAR_BOX.items()}
-    sections["shear"]["displacement"] = 1e-5  # only the specimen is wanted
-    sections["run"]["output"] = run_dir("specimen")
-    run = sw.run(example("quick/wall_shear_Rn1.toml"), progress=False, **sections)
+    sections["run"]["output"] = run_dir("cns")
     sys.path.insert(0, example("python"))
     import cns_wall_shear
 
+    test = cns_wall_shear.prepare(example("quick/wall_shear_Rn1.toml"), set=_assignments(sections), progress=False)
+    assert test.next_stage == "shear"
     k = 1e9  # Pa/m: the ~80 µm this dense specimen dilates in 0.3 mm raise σn by ~80 %
-    s = cns_wall_shear.cns_shear(run, k, displacement=3e-4, inertial_number=2e-3)
+    s = cns_wall_shear.cns_shear(test, k, displacement=3e-4, inertial_number=2e-3)
     sheared = s["u_x_m"] > 5e-5  # past the ramp (0.1·d50) and the first contacts' rise
     # Measured when this was written: Δh = +81 µm, the target up from 100 to 181 kPa.
     assert s["dh_m"][-1] > 40e-6 and s["sigma_n_target_Pa"][-1] > 1.4e5

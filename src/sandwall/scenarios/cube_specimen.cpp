@@ -187,11 +187,13 @@ std::uint64_t CubeSpecimen::compact(const CompactionParams& p, double friction, 
 }
 
 CompactionResult prepare_specimen(const std::function<CubeSpecimen()>& make, const CompactionParams& p,
-                                  CubeSpecimen& out, const ProgressReport& progress) {
+                                  CubeSpecimen& out, const ProgressReport& progress, bool out_is_placed) {
+  bool placed = out_is_placed;
   return search_compaction_friction(
       p,
       [&](double friction_deg) {
-        out = make();
+        if (!placed) out = make();
+        placed = false;
         const std::uint64_t steps = out.compact(p, from_degrees(friction_deg), progress);
         return std::make_pair(out.void_ratio(), steps);
       },

@@ -76,9 +76,10 @@ class CubeSpecimen {
 };
 
 // Prepares a specimen to p.target_void_ratio by searching μ_c (compaction_search.hpp);
-// every trial restarts from `make()`. An unreachable target is an InputError naming
-// the range of e0 reached.
+// every trial restarts from `make()`, but for the first where `out_is_placed`: `out`
+// is a placement of `make()` already (perhaps changed by the caller since), compacted
+// as it is. An unreachable target is an InputError naming the range of e0 reached.
 CompactionResult prepare_specimen(const std::function<CubeSpecimen()>& make, const CompactionParams& p,
-                                  CubeSpecimen& out, const ProgressReport& progress);
+                                  CubeSpecimen& out, const ProgressReport& progress, bool out_is_placed = false);
 
 }  // namespace sandwall

@@ -8,10 +8,23 @@
 
 namespace sandwall {
 
-std::string run_scenario(Config& config, bool check_only, bool progress, bool plots, bool overwrite) {
+namespace {
+
+std::string scenario_name(Config& config) {
   if (!config.has("scenario"))
     config.fail("scenario", "missing: say which test this file runs, e.g. scenario = \"wall_shear\"");
-  const std::string name = config.choice("scenario", "wall_shear", kScenarios);
+  return config.choice("scenario", "wall_shear", kScenarios);
+}
+
+}  // namespace
+
+std::unique_ptr<LabTest> open_lab_test(Config& config, const LabTestOptions& options) {
+  if (scenario_name(config) == "triaxial") return std::make_unique<TriaxialTest>(config, options);
+  return std::make_unique<WallShearTest>(config, options);
+}
+
+std::string run_scenario(Config& config, bool check_only, bool progress, bool plots, bool overwrite) {
+  const std::string name = scenario_name(config);
   if (name == "triaxial") return run_triaxial(config, check_only, {progress, plots, false, overwrite});
   return run_wall_shear(config, check_only, {progress, plots, false, overwrite});
 }

@@ -2,14 +2,20 @@
 // `scenario` (one of kScenarios).
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "sandwall/io/config.hpp"
+#include "sandwall/scenarios/lab_test.hpp"
 
 namespace sandwall {
 
 inline const std::vector<std::string> kScenarios{"wall_shear", "triaxial"};
+
+// The lab test a configuration describes (its `scenario`): every key validated, its
+// run directory opened for a fresh run, its stages still to run (lab_test.hpp).
+std::unique_ptr<LabTest> open_lab_test(Config& config, const LabTestOptions& options);
 
 // Validates every key; runs the scenario unless check_only. Returns the run directory.
 // A run directory that holds files already is refused unless `overwrite`.

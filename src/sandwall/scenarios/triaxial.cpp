@@ -21,6 +21,7 @@
 #include "sandwall/io/run_directory.hpp"
 #include "sandwall/scenarios/common_config.hpp"
 #include "sandwall/scenarios/cube_specimen.hpp"
+#include "sandwall/scenarios/loading_stage.hpp"
 #include "sandwall/scenarios/memory_estimate.hpp"
 #include "sandwall/scenarios/saved_state.hpp"
 #include "sandwall/scenarios/sphere_order.hpp"
@@ -165,277 +166,323 @@ CubeSpecimen make_cube(const TriaxialParams& p) {
                              p.run.seed, p.wall_surface);
 }
 
-// Everything after the configuration is read: prepare (or load), shear, summarise.
-// `resume_from` is a checkpoint driver file to continue from, or empty.
-std::string execute(const TriaxialParams& p, const RunDirectory& dir, const TriaxialOptions& options,
-                    const std::string& resume_from) {
-  install_interrupt_handlers();
-  Progress progress(options.progress, p.run.progress_interval);
-  const auto report = [&](const std::string& stage, const std::string& text) {
-    if (interrupt_signal() != 0) throw Interrupted("interrupted during " + stage);
-    progress(stage, text);
-  };
-  const auto make = [&] { return make_cube(p); };
-  CubeSpecimen specimen;
-  ShearState st;
-  std::optional<CsvSeries> series;
-  try {
-    if (!resume_from.empty()) {
-      // --- resume from a checkpoint ----------------------------------------------------
-      const nlohmann::json j = *read_checkpoint(dir);
-      st = j.get<ShearState>();
-      specimen = make();
-      check_resumed_state(dir.path(), "the checkpoint", load_checkpoint_state(dir, j, specimen.world), p.state_note);
-      if (st.solid_volume > 0.0) specimen.solid_volume = st.solid_volume;  // 0: a checkpoint of before 2026-12
-      series.emplace(CsvSeries::resume(dir.file("series.csv"), j.at("series_bytes").get<long>(), kSeriesHeader));
-      dir.log(fmt::format("resumed from checkpoint at step {}", specimen.world.step_count()));
-    } else {
-      // --- prepare -----------------------------------------------------------------
-      const std::string saved = !p.specimen_file.empty() ? p.specimen_file
-                                : std::filesystem::exists(dir.file("specimen.state")) && options.reuse_specimen
-                                    ? dir.file("specimen.state")
-                                    : std::string();
-      if (!saved.empty()) {
-        // Built with the same walls as the run that saved it; the material is this
-        // run's configuration's (saved_state.hpp).
-        specimen = make();
-        load_specimen(specimen.world, make().world, saved, saved == p.specimen_file, kSpecimenKeys, dir.path(),
-                      p.state_note);
-        st.from_saved_specimen = true;
-        dir.log("loaded specimen " + saved);
-      } else if (p.packing) {
-        // --- a packing, consolidated at σc with the test friction or as it is ------
-        const auto prepare_start = std::chrono::steady_clock::now();
-        specimen = make();
-        dir.log(fmt::format("packing {}: {} grains, box {:.4g} × {:.4g} × {:.4g} m, e = {:.4f}",
-                            p.packing->packing.path, specimen.world.particles.size(), specimen.size().x,
-                            specimen.size().y, specimen.size().z, specimen.void_ratio()));
-        st.order.sort(specimen.world);
-        if (p.packing->consolidate) {
-          const std::uint64_t steps = specimen.settle(p.compaction, "consolidation", report);
-          progress.end_line();
-          dir.log(fmt::format("consolidated at σc in {} steps, {:.1f} s: e = {:.4f}", steps,
-                              seconds_since(prepare_start), specimen.void_ratio()));
-        }
-        st.preparation_wall_s = seconds_since(prepare_start);
-        st.compaction.void_ratio = specimen.void_ratio();
-        specimen.world.save_state(dir.file("specimen.state"), p.state_note);
-      } else {
-        dir.log(fmt::format("preparing {} grains ({}, d = {:.3g}–{:.3g} m) at σc = {:.0f} kPa", p.grains.count,
-                            p.grains.distribution.describe(), p.grains.distribution.d_min(),
-                            p.grains.distribution.d_max(), p.confining_stress / 1e3));
-        const auto prepare_start = std::chrono::steady_clock::now();
-        st.compaction = prepare_specimen(make, p.compaction, specimen, report);
-        progress.end_line();
-        const double compacted_s = seconds_since(prepare_start);
-        dir.log(compaction_log_line(st.compaction, p.compaction, specimen.world.step_count(), compacted_s,
-                                    unbalanced_force_ratio(specimen.world)));
-        // --- isotropic: the test friction, settled again at σc ----------------------
-        // The spheres first put in the order of where they now are: the settling
-        // then leaves every force fresh for the first record.
-        st.order.sort(specimen.world);
-        specimen.world.materials[0].friction_angle = p.material.material.friction_angle;
-        specimen.world.update_materials();
-        const std::uint64_t isotropic_steps = specimen.settle(p.compaction, "isotropic", report);
-        progress.end_line();
-        st.preparation_wall_s = seconds_since(prepare_start);
-        dir.log(fmt::format("isotropic: settled at σc in {} steps, {:.1f} s; preparation {} steps, {:.1f} s",
-                            isotropic_steps, st.preparation_wall_s - compacted_s, specimen.world.step_count(),
-                            st.preparation_wall_s));
-        specimen.world.save_state(dir.file("specimen.state"), p.state_note);
-      }
-      // The void ratio while shearing counts the grains in the World, in its order:
-      // the same bits whether the specimen was prepared here or loaded.
-      specimen.solid_volume = specimen.world.particles.solid_volume();
-      st.solid_volume = specimen.solid_volume;
-      st.h0 = specimen.size().y;
-      st.v0 = specimen.volume();
-      st.e0 = specimen.void_ratio();
-      st.step0 = specimen.world.step_count();
-      st.time0 = specimen.world.time();
-      series.emplace(dir.file("series.csv"), kSeriesHeader);
+// The compression: the loop's questions answered from the cell (loading_stage.hpp).
+class Compression : public LoadingStage {
+ public:
+  Compression(const TriaxialParams& p, CubeSpecimen& specimen, ShearState& st, CsvSeries& series,
+              const RunDirectory& dir)
+      : p_(p),
+        specimen_(specimen),
+        st_(st),
+        series_(series),
+        dir_(dir),
+        d50_(p.packing ? p.packing->d50 : p.grains.distribution.nominal_d50()) {}
+
+  double measure() const override { return 1.0 - specimen_.size().y / st_.h0; }
+  double final_measure() const override { return p_.final_strain; }
+  double measure_per_step() const override { return p_.strain_rate; }
+  bool record_due(double strain) const override { return strain >= st_.next_record; }
+
+  std::string record(double strain) override {
+    const World& world = specimen_.world;
+    const double s1 = 0.5 * (specimen_.wall_stress(CubeWall::y_minus) + specimen_.wall_stress(CubeWall::y_plus));
+    const double sx = 0.5 * (specimen_.wall_stress(CubeWall::x_minus) + specimen_.wall_stress(CubeWall::x_plus));
+    const double sz = 0.5 * (specimen_.wall_stress(CubeWall::z_minus) + specimen_.wall_stress(CubeWall::z_plus));
+    const double s3 = 0.5 * (sx + sz);
+    const double mean = (s1 + 2.0 * s3) / 3.0;
+    const double dilation = specimen_.volume() / st_.v0 - 1.0;  // εv, dilation positive
+    const double inertial = p_.strain_rate * d50_ * std::sqrt(p_.material.material.density / std::max(mean, 1e-30));
+    if (world.step_count() > st_.step0) {
+      const double error = std::abs(s3 / p_.confining_stress - 1.0);
+      if (error > kServoWarning && st_.max_sigma3_error <= kServoWarning)
+        dir_.log(
+            fmt::format("warning: the lateral servo is {:.1f} % off σc at ε1 = {:.4f}; lower the strain rate "
+                        "(triaxial.inertial_number) or raise specimen.servo_gain",
+                        100.0 * error, strain));
+      st_.max_sigma3_error = std::max(st_.max_sigma3_error, error);
+      st_.inertial_sum += inertial;
+      ++st_.inertial_count;
     }
-    std::vector<double> diameters;
-    for (double r : specimen.world.particles.radius) diameters.push_back(2.0 * r);
-    const GrainSizeSummary grains = summarize(diameters);
-    World& world = specimen.world;
-    dir.log(fmt::format(
-        "specimen: {} grains, d50 = {:.3g} m, U_c = {:.2f}, e0 = {:.4f}, box {:.4g} × {:.4g} × {:.4g} m", grains.count,
-        grains.d50, grains.uniformity, st.e0, specimen.size().x, specimen.size().y, specimen.size().z));
-
-    // --- shear -----------------------------------------------------------------------
-    world.controllers.clear();
-    for (std::size_t wall : {CubeWall::x_minus, CubeWall::x_plus, CubeWall::z_minus, CubeWall::z_plus})
-      world.controllers.push_back(
-          specimen.servo(wall, p.confining_stress, p.compaction.servo_gain, p.compaction.wall_max_speed));
-    // The axial walls speed up linearly in time over the ramp: at full speed from the
-    // first step, q would rise in stress-wave steps and the modulus fitted over the
-    // first 0.1 % of strain depend on where a step falls.
-    const double axial_speed = 0.5 * p.strain_rate * st.h0;  // m/s, each axial wall
-    const double ramp_time = 2.0 * p.ramp_strain / p.strain_rate;
-    world.controllers.push_back([axial_speed, ramp_time, time0 = st.time0](World& w) {
-      const double ramp = ramp_time > 0.0 ? std::min(1.0, (w.time() - time0 + w.time_step()) / ramp_time) : 1.0;
-      w.walls[CubeWall::y_minus].velocity = {0, ramp * axial_speed, 0};
-      w.walls[CubeWall::y_plus].velocity = {0, -ramp * axial_speed, 0};
-    });
-    const double d50 = p.packing ? p.packing->d50 : p.grains.distribution.nominal_d50();
-
-    const auto start = std::chrono::steady_clock::now();
-    const double shear_wall_before = st.shear_wall_s;  // s, by the processes before a resume
-    auto last_checkpoint = start;
-    const std::uint64_t resumed_at = world.step_count();
-    for (;;) {
-      const double strain = 1.0 - specimen.size().y / st.h0;
-      if (strain >= st.next_record || strain >= p.final_strain) {
-        const double s1 = 0.5 * (specimen.wall_stress(CubeWall::y_minus) + specimen.wall_stress(CubeWall::y_plus));
-        const double sx = 0.5 * (specimen.wall_stress(CubeWall::x_minus) + specimen.wall_stress(CubeWall::x_plus));
-        const double sz = 0.5 * (specimen.wall_stress(CubeWall::z_minus) + specimen.wall_stress(CubeWall::z_plus));
-        const double s3 = 0.5 * (sx + sz);
-        const double mean = (s1 + 2.0 * s3) / 3.0;
-        const double dilation = specimen.volume() / st.v0 - 1.0;  // εv, dilation positive
-        const double inertial = p.strain_rate * d50 * std::sqrt(p.material.material.density / std::max(mean, 1e-30));
-        if (world.step_count() > st.step0) {
-          const double error = std::abs(s3 / p.confining_stress - 1.0);
-          if (error > kServoWarning && st.max_sigma3_error <= kServoWarning)
-            dir.log(
-                fmt::format("warning: the lateral servo is {:.1f} % off σc at ε1 = {:.4f}; lower the strain rate "
-                            "(triaxial.inertial_number) or raise specimen.servo_gain",
-                            100.0 * error, strain));
-          st.max_sigma3_error = std::max(st.max_sigma3_error, error);
-          st.inertial_sum += inertial;
-          ++st.inertial_count;
-        }
-        series->row(fmt::format(
-            "{},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.6f},{:.6e},{:.6e},{:.9e},{:.9e}",
-            world.step_count(), world.time(), strain, s1, s3, s1 - s3, mean, dilation, specimen.void_ratio(),
-            coordination_number(world), unbalanced_force_ratio(world), inertial, sx, sz));
-        st.next_record += strain < p.fine_until ? p.fine_record_strain : p.record_strain;
-        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        const double steps_per_s = static_cast<double>(world.step_count() - resumed_at) / std::max(elapsed, 1e-9);
-        const double remaining = (p.final_strain - strain) / (p.strain_rate * world.time_step());  // steps
-        progress(
-            "shear",
-            fmt::format("ε1={:.4f}  σ1={:.1f} kPa  σ3={:.1f} kPa  εv={:+.4f}  {:.0f} steps/s  ETA {:.0f} s", strain,
-                        s1 / 1e3, s3 / 1e3, dilation, steps_per_s, steps_per_s > 0 ? remaining / steps_per_s : 0.0));
-        if (strain >= p.final_strain) break;
-      }
-      // A sort rebuilds the contact table and its force rows: before a step, so that
-      // a record reads the forces of the step before it.
-      st.order.keep(world, world.step_count() - st.step0);
-      world.step();
-      // A checkpoint between steps: resuming re-enters the loop at its top.
-      const auto now = std::chrono::steady_clock::now();
-      const bool due = (world.step_count() - st.step0) % p.checkpoint_steps == 0 ||
-                       std::chrono::duration<double>(now - last_checkpoint).count() > 60.0 * p.checkpoint_minutes;
-      if (due || interrupt_signal() != 0) {
-        nlohmann::json driver = st;
-        driver["stage"] = "shear";
-        driver["shear_wall_s"] = shear_wall_before + seconds_since(start);
-        write_checkpoint(dir, world, driver, series->bytes(), p.state_note);
-        last_checkpoint = now;
-        if (interrupt_signal() != 0)
-          throw Interrupted(
-              fmt::format("interrupted at step {} (ε1 = {:.4f}); checkpoint written — continue with "
-                          "`sandwall resume {}`",
-                          world.step_count(), strain, dir.path()));
-      }
-    }
-    progress.end_line();
-    series.reset();
-    st.shear_wall_s = shear_wall_before + seconds_since(start);
-    dir.log(fmt::format("shear: {} steps, {:.1f} s (spheres re-sorted {} times)", world.step_count() - st.step0,
-                        st.shear_wall_s, st.order.sorts));
-
-    // The analysis reads the recorded series, so a resumed run and an uninterrupted
-    // one derive their numbers from the same digits.
-    const TriaxialResponse r =
-        analyse_triaxial(read_series_points(dir.file("series.csv")), p.elastic_strain, p.dilatancy_window);
-    char hash[17];
-    std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(world.state_hash()));
-    nlohmann::json summary = {
-        {"scenario", "triaxial"},
-        {"sandwall_version", fmt::format("{} (commit {})", kVersion, kCommit)},
-        {"spheres", world.particles.size()},
-        {"grains",
-         {{"d50_m", grains.d50},
-          {"d50_number_m", grains.d50_number},
-          {"d10_m", grains.d10},
-          {"d60_m", grains.d60},
-          {"uniformity_coefficient", grains.uniformity},
-          {"d_min_m", grains.d_min},
-          {"d_max_m", grains.d_max}}},
-        {"confining_stress_kPa", p.confining_stress / 1e3},
-        {"e0", st.e0},
-        {"compaction", compaction_summary(st.compaction, st.from_saved_specimen, p.packing)},
-        {"E_MPa", r.young_modulus / 1e6},
-        {"nu", r.poisson_ratio},
-        {"E_nu_axial_strain_range", {0.0, r.elastic_strain}},
-        {"E_nu_points", r.elastic_points},
-        {"phi_max_deg", r.friction_angle_max * kRadToDeg},
-        {"axial_strain_at_phi_max", r.strain_at_peak},
-        {"psi_deg", r.dilatancy_angle * kRadToDeg},
-        {"psi_axial_strain_window",
-         {r.strain_at_max_dilation - 0.5 * r.dilatancy_window, r.strain_at_max_dilation + 0.5 * r.dilatancy_window}},
-        {"axial_strain_rate_per_s", p.strain_rate},
-        {"inertial_number", st.inertial_count ? st.inertial_sum / static_cast<double>(st.inertial_count) : 0.0},
-        {"sigma3_max_relative_error", st.max_sigma3_error},
-        {"time_step_s", world.time_step()},
-        {"time_step_fraction_of_critical", world.time_step() / world.critical_time_step()},
-        {"preparation_steps", st.step0},
-        {"shear_steps", world.step_count() - st.step0},
-        {"preparation_wall_s", st.preparation_wall_s},
-        {"shear_wall_s", st.shear_wall_s},
-        {"sphere_order_sorts", st.order.sorts},
-        {"final_axial_strain", p.final_strain},
-        {"state_hash", hash},
-    };
-    dir.write_json("summary.json", summary);
-    std::filesystem::remove_all(dir.file("checkpoint"));  // finished: nothing left to resume
-    if (options.plots) dir.log(run_plot_script("triaxial.py", "'" + dir.path() + "'"));
-    dir.log(fmt::format("E = {:.1f} MPa, ν = {:.3f}, φ_max = {:.1f}° at ε1 = {:.3f}, ψ = {:.1f}°; results in {}/",
-                        r.young_modulus / 1e6, r.poisson_ratio, r.friction_angle_max * kRadToDeg, r.strain_at_peak,
-                        r.dilatancy_angle * kRadToDeg, dir.path()));
-  } catch (const NumericalError& e) {
-    // A final checkpoint of the failing state (for inspection; resuming would fail again).
-    if (specimen.world.particles.size() > 0) specimen.world.save_state(dir.file("failure.state"), p.state_note);
-    dir.log(std::string("numerical failure: ") + e.what());
-    throw;
-  } catch (const Interrupted& e) {
-    progress.end_line();
-    dir.log(e.what());
-    throw;
+    series_.row(
+        fmt::format("{},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.6f},{:.6e},{:.6e},{:.9e},{:.9e}",
+                    world.step_count(), world.time(), strain, s1, s3, s1 - s3, mean, dilation, specimen_.void_ratio(),
+                    coordination_number(world), unbalanced_force_ratio(world), inertial, sx, sz));
+    st_.next_record += strain < p_.fine_until ? p_.fine_record_strain : p_.record_strain;
+    return fmt::format("ε1={:.4f}  σ1={:.1f} kPa  σ3={:.1f} kPa  εv={:+.4f}", strain, s1 / 1e3, s3 / 1e3, dilation);
   }
-  return dir.path();
-}
+
+  void before_step(std::uint64_t stage_steps) override { st_.order.keep(specimen_.world, stage_steps); }
+
+  nlohmann::json checkpoint_state(double wall_s) const override {
+    nlohmann::json driver = st_;
+    driver["shear_wall_s"] = wall_s;
+    return driver;
+  }
+
+  std::string describe(double strain) const override { return fmt::format("ε1 = {:.4f}", strain); }
+
+ private:
+  const TriaxialParams& p_;
+  CubeSpecimen& specimen_;
+  ShearState& st_;
+  CsvSeries& series_;
+  const RunDirectory& dir_;
+  double d50_;
+};
 
 }  // namespace
 
-CubeSpecimen triaxial_cube(Config& config) { return make_cube(read_params(config)); }
+struct TriaxialTest::Impl {
+  explicit Impl(TriaxialParams params) : p(std::move(params)) {}
 
-std::string run_triaxial(Config& config, bool check_only, const TriaxialOptions& options) {
-  TriaxialParams p = read_params(config);
+  TriaxialParams p;
+  CubeSpecimen specimen;
+  ShearState st;
+  std::optional<CsvSeries> series;
+  bool resumed = false;  // from a checkpoint of the shear
+  bool loaded = false;   // a saved specimen: prepared already
+  std::chrono::steady_clock::time_point prepare_start;
+  double compacted_s = 0.0;  // s of wall time to the end of the compaction
+
+  LabRun open(Config& config, const LabTestOptions& options, const std::optional<std::string>& resume_dir);
+};
+
+// The run a test's stages share; a resume's checkpoint read in.
+LabRun TriaxialTest::Impl::open(Config& config, const LabTestOptions& options,
+                                const std::optional<std::string>& resume_dir) {
+  Impl& impl = *this;
   p.state_note = state_note(config.effective());
-  // A packing's fit in the box (and its overlaps) is refused by `check` too.
+  // A packing's fit in the box (and its overlaps) is refused before a run starts.
   if (p.packing) make_cube(p);
-  if (check_only) return p.run.output;
-  RunDirectory dir(p.run.output);
-  dir.lock("run");
-  dir.start_fresh(config.effective(), options.overwrite);
-  TriaxialOptions fresh = options;
-  fresh.reuse_specimen = false;
-  return execute(p, dir, fresh, "");
+  LabRun lab(open_run_directory(config, p.run.output, options.overwrite, resume_dir), options, p.run.progress_interval,
+             p.state_note);
+  if (const std::optional<nlohmann::json> j = resume_dir ? read_checkpoint(lab.dir) : std::nullopt) {
+    impl.st = j->get<ShearState>();
+    impl.specimen = make_cube(p);
+    check_resumed_state(lab.dir.path(), "the checkpoint", load_checkpoint_state(lab.dir, *j, impl.specimen.world),
+                        p.state_note);
+    // 0: a checkpoint of before 2026-12, without it.
+    if (impl.st.solid_volume > 0.0) impl.specimen.solid_volume = impl.st.solid_volume;
+    impl.series.emplace(
+        CsvSeries::resume(lab.dir.file("series.csv"), j->at("series_bytes").get<long>(), kSeriesHeader));
+    lab.dir.log(fmt::format("resumed from checkpoint at step {}", impl.specimen.world.step_count()));
+    impl.resumed = true;
+  }
+  return lab;
 }
 
-std::string resume_triaxial(Config& config, const std::string& run_dir, const TriaxialOptions& options) {
-  TriaxialParams p = read_params(config);
-  p.state_note = state_note(config.effective());
-  check_effective_file(run_dir, read_text_file(run_dir + "/config.effective.toml"), config.effective());
-  RunDirectory dir(run_dir);
-  dir.lock("resume");
-  const std::string driver = dir.file("checkpoint/driver.json");
-  TriaxialOptions again = options;
+TriaxialTest::TriaxialTest(Config& config, const LabTestOptions& options, const std::optional<std::string>& resume_dir)
+    : TriaxialTest(std::make_unique<Impl>(read_params(config)), config, options, resume_dir) {}
+
+TriaxialTest::TriaxialTest(std::unique_ptr<Impl> impl, Config& config, const LabTestOptions& options,
+                           const std::optional<std::string>& resume_dir)
+    : LabTest(impl->open(config, options, resume_dir)), impl_(std::move(impl)) {
+  if (impl_->resumed) resume_at("shear");
+}
+
+TriaxialTest::~TriaxialTest() = default;
+
+World& TriaxialTest::world() { return impl_->specimen.world; }
+CubeSpecimen& TriaxialTest::specimen() { return impl_->specimen; }
+
+void TriaxialTest::place() {
+  Impl& m = *impl_;
+  const TriaxialParams& p = m.p;
+  const RunDirectory& dir = lab_.dir;
+  const std::string saved = lab_.specimen_to_load(p.specimen_file);
+  m.prepare_start = std::chrono::steady_clock::now();
+  if (!saved.empty()) {
+    // Built with the same walls as the run that saved it; the material is this
+    // run's configuration's (saved_state.hpp).
+    m.specimen = make_cube(p);
+    load_specimen(m.specimen.world, make_cube(p).world, saved, saved == p.specimen_file, kSpecimenKeys, dir.path(),
+                  p.state_note);
+    m.st.from_saved_specimen = true;
+    m.loaded = true;
+    dir.log("loaded specimen " + saved);
+  } else if (p.packing) {
+    m.specimen = make_cube(p);
+    dir.log(fmt::format("packing {}: {} grains, box {:.4g} × {:.4g} × {:.4g} m, e = {:.4f}", p.packing->packing.path,
+                        m.specimen.world.particles.size(), m.specimen.size().x, m.specimen.size().y,
+                        m.specimen.size().z, m.specimen.void_ratio()));
+    m.st.order.sort(m.specimen.world);
+  } else {
+    dir.log(fmt::format("preparing {} grains ({}, d = {:.3g}–{:.3g} m) at σc = {:.0f} kPa", p.grains.count,
+                        p.grains.distribution.describe(), p.grains.distribution.d_min(), p.grains.distribution.d_max(),
+                        p.confining_stress / 1e3));
+    m.specimen = make_cube(p);
+  }
+}
+
+void TriaxialTest::compact() {
+  Impl& m = *impl_;
+  const TriaxialParams& p = m.p;
+  if (m.loaded || p.packing) return;  // prepared already, or a packing: consolidated as it is
+  m.st.compaction = prepare_specimen([&] { return make_cube(p); }, p.compaction, m.specimen, lab_.report(), true);
+  lab_.progress.end_line();
+  m.compacted_s = seconds_since(m.prepare_start);
+  lab_.dir.log(compaction_log_line(m.st.compaction, p.compaction, m.specimen.world.step_count(), m.compacted_s,
+                                   unbalanced_force_ratio(m.specimen.world)));
+}
+
+void TriaxialTest::consolidate() {
+  Impl& m = *impl_;
+  const TriaxialParams& p = m.p;
+  const RunDirectory& dir = lab_.dir;
+  if (m.loaded) return;
+  if (p.packing) {
+    // At σc with the test friction, or as it is.
+    if (p.packing->consolidate) {
+      const std::uint64_t steps = m.specimen.settle(p.compaction, "consolidation", lab_.report());
+      lab_.progress.end_line();
+      dir.log(fmt::format("consolidated at σc in {} steps, {:.1f} s: e = {:.4f}", steps, seconds_since(m.prepare_start),
+                          m.specimen.void_ratio()));
+    }
+    m.st.preparation_wall_s = seconds_since(m.prepare_start);
+    m.st.compaction.void_ratio = m.specimen.void_ratio();
+  } else {
+    // The test friction, settled again at σc. The spheres first put in the order of
+    // where they now are: the settling then leaves every force fresh for the first record.
+    World& world = m.specimen.world;
+    m.st.order.sort(world);
+    world.materials[0].friction_angle = p.material.material.friction_angle;
+    world.update_materials();
+    const std::uint64_t isotropic_steps = m.specimen.settle(p.compaction, "isotropic", lab_.report());
+    lab_.progress.end_line();
+    m.st.preparation_wall_s = seconds_since(m.prepare_start);
+    dir.log(fmt::format("isotropic: settled at σc in {} steps, {:.1f} s; preparation {} steps, {:.1f} s",
+                        isotropic_steps, m.st.preparation_wall_s - m.compacted_s, world.step_count(),
+                        m.st.preparation_wall_s));
+  }
+  m.specimen.world.save_state(dir.file("specimen.state"), p.state_note);
+}
+
+void TriaxialTest::shear() {
+  Impl& m = *impl_;
+  const TriaxialParams& p = m.p;
+  CubeSpecimen& specimen = m.specimen;
+  ShearState& st = m.st;
+  World& world = specimen.world;
+  if (!m.resumed) {
+    // The void ratio while shearing counts the grains in the World, in its order:
+    // the same bits whether the specimen was prepared here or loaded.
+    specimen.solid_volume = world.particles.solid_volume();
+    st.solid_volume = specimen.solid_volume;
+    st.h0 = specimen.size().y;
+    st.v0 = specimen.volume();
+    st.e0 = specimen.void_ratio();
+    st.step0 = world.step_count();
+    st.time0 = world.time();
+    m.series.emplace(lab_.dir.file("series.csv"), kSeriesHeader);
+  }
+  std::vector<double> diameters;
+  for (double r : world.particles.radius) diameters.push_back(2.0 * r);
+  const GrainSizeSummary grains = summarize(diameters);
+  lab_.dir.log(fmt::format(
+      "specimen: {} grains, d50 = {:.3g} m, U_c = {:.2f}, e0 = {:.4f}, box {:.4g} × {:.4g} × {:.4g} m", grains.count,
+      grains.d50, grains.uniformity, st.e0, specimen.size().x, specimen.size().y, specimen.size().z));
+
+  world.controllers.clear();
+  for (std::size_t wall : {CubeWall::x_minus, CubeWall::x_plus, CubeWall::z_minus, CubeWall::z_plus})
+    world.controllers.push_back(
+        specimen.servo(wall, p.confining_stress, p.compaction.servo_gain, p.compaction.wall_max_speed));
+  // The axial walls speed up linearly in time over the ramp: at full speed from the
+  // first step, q would rise in stress-wave steps and the modulus fitted over the
+  // first 0.1 % of strain depend on where a step falls.
+  const double axial_speed = 0.5 * p.strain_rate * st.h0;  // m/s, each axial wall
+  const double ramp_time = 2.0 * p.ramp_strain / p.strain_rate;
+  world.controllers.push_back([axial_speed, ramp_time, time0 = st.time0](World& w) {
+    const double ramp = ramp_time > 0.0 ? std::min(1.0, (w.time() - time0 + w.time_step()) / ramp_time) : 1.0;
+    w.walls[CubeWall::y_minus].velocity = {0, ramp * axial_speed, 0};
+    w.walls[CubeWall::y_plus].velocity = {0, -ramp * axial_speed, 0};
+  });
+
+  Compression compression(p, specimen, st, *m.series, lab_.dir);
+  st.shear_wall_s = run_loading(lab_, world, compression, *m.series,
+                                {st.step0, p.checkpoint_steps, p.checkpoint_minutes, st.shear_wall_s})
+                        .wall_s;
+  m.series.reset();
+  lab_.dir.log(fmt::format("shear: {} steps, {:.1f} s (spheres re-sorted {} times)", world.step_count() - st.step0,
+                           st.shear_wall_s, st.order.sorts));
+}
+
+void TriaxialTest::summarise() {
+  Impl& m = *impl_;
+  const TriaxialParams& p = m.p;
+  const ShearState& st = m.st;
+  const RunDirectory& dir = lab_.dir;
+  const World& world = m.specimen.world;
+  std::vector<double> diameters;
+  for (double r : world.particles.radius) diameters.push_back(2.0 * r);
+  const GrainSizeSummary grains = summarize(diameters);
+  // The analysis reads the recorded series, so a resumed run and an uninterrupted
+  // one derive their numbers from the same digits.
+  const TriaxialResponse r =
+      analyse_triaxial(read_series_points(dir.file("series.csv")), p.elastic_strain, p.dilatancy_window);
+  char hash[17];
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(world.state_hash()));
+  nlohmann::json summary = {
+      {"scenario", "triaxial"},
+      {"sandwall_version", fmt::format("{} (commit {})", kVersion, kCommit)},
+      {"spheres", world.particles.size()},
+      {"grains",
+       {{"d50_m", grains.d50},
+        {"d50_number_m", grains.d50_number},
+        {"d10_m", grains.d10},
+        {"d60_m", grains.d60},
+        {"uniformity_coefficient", grains.uniformity},
+        {"d_min_m", grains.d_min},
+        {"d_max_m", grains.d_max}}},
+      {"confining_stress_kPa", p.confining_stress / 1e3},
+      {"e0", st.e0},
+      {"compaction", compaction_summary(st.compaction, st.from_saved_specimen, p.packing)},
+      {"E_MPa", r.young_modulus / 1e6},
+      {"nu", r.poisson_ratio},
+      {"E_nu_axial_strain_range", {0.0, r.elastic_strain}},
+      {"E_nu_points", r.elastic_points},
+      {"phi_max_deg", r.friction_angle_max * kRadToDeg},
+      {"axial_strain_at_phi_max", r.strain_at_peak},
+      {"psi_deg", r.dilatancy_angle * kRadToDeg},
+      {"psi_axial_strain_window",
+       {r.strain_at_max_dilation - 0.5 * r.dilatancy_window, r.strain_at_max_dilation + 0.5 * r.dilatancy_window}},
+      {"axial_strain_rate_per_s", p.strain_rate},
+      {"inertial_number", st.inertial_count ? st.inertial_sum / static_cast<double>(st.inertial_count) : 0.0},
+      {"sigma3_max_relative_error", st.max_sigma3_error},
+      {"time_step_s", world.time_step()},
+      {"time_step_fraction_of_critical", world.time_step() / world.critical_time_step()},
+      {"preparation_steps", st.step0},
+      {"shear_steps", world.step_count() - st.step0},
+      {"preparation_wall_s", st.preparation_wall_s},
+      {"shear_wall_s", st.shear_wall_s},
+      {"sphere_order_sorts", st.order.sorts},
+      {"final_axial_strain", p.final_strain},
+      {"state_hash", hash},
+  };
+  dir.write_json("summary.json", summary);
+  std::filesystem::remove_all(dir.file("checkpoint"));  // finished: nothing left to resume
+  if (lab_.options.plots) dir.log(run_plot_script("triaxial.py", "'" + dir.path() + "'"));
+  dir.log(fmt::format("E = {:.1f} MPa, ν = {:.3f}, φ_max = {:.1f}° at ε1 = {:.3f}, ψ = {:.1f}°; results in {}/",
+                      r.young_modulus / 1e6, r.poisson_ratio, r.friction_angle_max * kRadToDeg, r.strain_at_peak,
+                      r.dilatancy_angle * kRadToDeg, dir.path()));
+}
+
+CubeSpecimen triaxial_cube(Config& config) { return make_cube(read_params(config)); }
+
+std::string run_triaxial(Config& config, bool check_only, const LabTestOptions& options) {
+  if (check_only) {
+    const TriaxialParams p = read_params(config);
+    if (p.packing) make_cube(p);  // a packing's fit in the box (and its overlaps) is refused by `check` too
+    return p.run.output;
+  }
+  LabTestOptions fresh = options;
+  fresh.reuse_specimen = false;
+  return TriaxialTest(config, fresh).run();
+}
+
+std::string resume_triaxial(Config& config, const std::string& run_dir, const LabTestOptions& options) {
+  LabTestOptions again = options;
   again.reuse_specimen = true;  // without a checkpoint, shear again from the saved specimen
-  return execute(p, dir, again, std::filesystem::exists(driver) ? driver : "");
+  return TriaxialTest(config, again, run_dir).run();
 }
 
 }  // namespace sandwall

@@ -22,6 +22,7 @@
 #include "sandwall/io/progress.hpp"
 #include "sandwall/io/run_directory.hpp"
 #include "sandwall/scenarios/common_config.hpp"
+#include "sandwall/scenarios/loading_stage.hpp"
 #include "sandwall/scenarios/memory_estimate.hpp"
 #include "sandwall/scenarios/run_outputs.hpp"
 #include "sandwall/scenarios/saved_state.hpp"
@@ -266,383 +267,83 @@ ShearBox make_box(const WallShearParams& p) {
                    : ShearBox::place(p.geometry, p.grains, p.material, p.world, p.placement, p.run.seed);
 }
 
-// Everything after the configuration is read: prepare (or load), shear, summarise.
-std::string execute(const WallShearParams& p, const RunDirectory& dir, const WallShearOptions& options, bool resume) {
-  install_interrupt_handlers();
-  const auto process_start = std::chrono::steady_clock::now();
-  Progress progress(options.progress, p.run.progress_interval);
-  const auto report = [&](const std::string& stage, const std::string& text) {
-    if (interrupt_signal() != 0) throw Interrupted("interrupted during " + stage);
-    progress(stage, text);
-  };
-  const auto make = [&] { return make_box(p); };
-  ShearBox box;
-  ShearState st;
-  std::optional<CsvSeries> series;
-  std::optional<nlohmann::json> checkpoint = resume ? read_checkpoint(dir) : std::nullopt;
-  // A checkpoint of the preparation (a long one: the paper's box takes hours) resumes
-  // the preparation; one of the shear, the shear.
-  std::optional<nlohmann::json> preparation;
-  if (checkpoint && checkpoint->value("stage", std::string("shear")) == "preparation") preparation.swap(checkpoint);
-  try {
-    if (checkpoint) {
-      st = checkpoint->get<ShearState>();
-      box = make();
-      check_resumed_state(dir.path(), "the checkpoint", load_checkpoint_state(dir, *checkpoint, box.world),
-                          p.resumed_note);
-      box.solid_volume = checkpoint->at("solid_volume");
-      series.emplace(
-          CsvSeries::resume(dir.file("series.csv"), checkpoint->at("series_bytes").get<long>(), kSeriesHeader));
-      dir.log(fmt::format("resumed from checkpoint at step {}", box.world.step_count()));
-    } else {
-      const std::string saved =
-          !p.specimen_file.empty() ? p.specimen_file
-          : std::filesystem::exists(dir.file("specimen.state")) && options.reuse_specimen && !preparation
-              ? dir.file("specimen.state")
-              : std::string();
-      if (!saved.empty()) {
-        // Built with the same walls as the run that saved it. The state holds the
-        // material and the walls' surfaces as they were; this run's configuration
-        // decides them (e.g. a specimen reused with another friction). The solid
-        // volume is the specimen's own (its JSON).
-        box = make();
-        load_specimen(box.world, make().world, saved, saved == p.specimen_file, kSpecimenKeys, dir.path(),
-                      p.state_note);
-        std::ifstream in(saved + ".json");
-        if (!in) throw InputError(saved + ".json: missing (the specimen's solid volume, leak count and compaction)");
-        try {
-          const nlohmann::json meta = nlohmann::json::parse(in);
-          box.solid_volume = meta.at("solid_volume");
-          st.leaked_preparation = meta.at("leaked");
-          st.compaction = meta.at("compaction").get<CompactionResult>();
-        } catch (const nlohmann::json::exception& e) {
-          throw InputError(saved + ".json: unreadable (" + std::string(e.what()) + ")");
-        }
-        st.from_saved_specimen = true;
-        dir.log("loaded specimen " + saved);
-      } else if (p.packing) {
-        // --- a packing, consolidated at σn with the test friction or as it is ------
-        const auto prepare_start = std::chrono::steady_clock::now();
-        box = make();
-        dir.log(fmt::format("packing {}: {} grains, d50 = {:.4g} m, box {:.4g} × {:.4g} × {:.4g} m, e = {:.4f}",
-                            p.packing->packing.path, box.world.particles.size(), p.geometry.d50, p.geometry.length,
-                            box.height(), p.geometry.width, box.void_ratio()));
-        st.order.sort(box.world);
-        if (p.packing->consolidate) {
-          const std::uint64_t steps = box.settle(p.compaction, "consolidation", report);
-          progress.end_line();
-          dir.log(fmt::format("consolidated at σn in {} steps, {:.1f} s: e = {:.4f}", steps,
-                              seconds_since(prepare_start), box.void_ratio()));
-        }
-        st.preparation_wall_s = seconds_since(prepare_start);
-        st.compaction.void_ratio = box.void_ratio();
-        st.leaked_preparation = static_cast<std::int64_t>(box.leaked);
-        box.world.save_state(dir.file("specimen.state"), p.state_note);
-        dir.write_json(
-            "specimen.state.json",
-            {{"solid_volume", box.solid_volume}, {"leaked", st.leaked_preparation}, {"compaction", st.compaction}});
-      } else {
-        dir.log(
-            fmt::format("preparing the specimen ({}, d = {:.3g}–{:.3g} m) in a box {:.4g} × {:.4g} × {:.4g} m "
-                        "at σn = {:.0f} kPa",
-                        p.grains.distribution.describe(), p.grains.distribution.d_min(), p.grains.distribution.d_max(),
-                        p.geometry.length, p.geometry.height, p.geometry.width, p.normal_stress / 1e3));
-        // Checkpoints of the preparation: every checkpoint.every_minutes and on an
-        // interrupt, the World with the phase it is in, the search's finished trials
-        // and the wall time so far.
-        const double wall_before = preparation ? preparation->at("preparation_wall_s").get<double>() : 0.0;
-        std::vector<CompactionTrial> finished = preparation
-                                                    ? preparation->at("trials").get<std::vector<CompactionTrial>>()
-                                                    : std::vector<CompactionTrial>{};
-        const std::string resumed_phase = preparation ? preparation->at("phase").get<std::string>() : std::string();
-        bool searching = true;
-        double friction_now = 0.0;  // degrees, μ_c of the compaction under way
-        auto last_checkpoint = std::chrono::steady_clock::now();
-        const auto preparation_check = [&](const std::string& stage, std::uint64_t phase_start) {
-          const bool stop = interrupt_signal() != 0;
-          const auto now = std::chrono::steady_clock::now();
-          if (!stop && std::chrono::duration<double>(now - last_checkpoint).count() < 60.0 * p.checkpoint_minutes)
-            return;
-          nlohmann::json driver = {{"stage", "preparation"},
-                                   {"phase", stage == "growth" ? "growth"
-                                             : searching       ? "compaction"
-                                                               : "normal"},
-                                   {"phase_start", phase_start},
-                                   {"friction_deg", friction_now},
-                                   {"trials", finished},
-                                   {"compaction", st.compaction},
-                                   {"order", st.order},
-                                   {"leaked", box.leaked},
-                                   {"solid_volume", box.solid_volume},
-                                   {"preparation_wall_s", wall_before + seconds_since(process_start)}};
-          write_checkpoint(dir, box.world, driver, 0, p.state_note);
-          last_checkpoint = now;
-          if (stop)
-            throw Interrupted(
-                fmt::format("interrupted during the preparation ({}, step {}); checkpoint written — "
-                            "continue with `sandwall resume {}`",
-                            stage, box.world.step_count(), dir.path()));
-        };
-        // The box of a checkpoint, as it was.
-        const auto restore = [&] {
-          box = make();
-          check_resumed_state(dir.path(), "the checkpoint", load_checkpoint_state(dir, *preparation, box.world),
-                              p.resumed_note);
-          box.leaked = preparation->at("leaked").get<std::size_t>();
-          box.solid_volume = preparation->at("solid_volume");
-          box.preparation_check = preparation_check;
-        };
-        double compacted_s = 0.0;
-        std::optional<std::uint64_t> normal_start;
-        if (resumed_phase == "normal") {
-          restore();
-          st.compaction = preparation->at("compaction").get<CompactionResult>();
-          st.order = preparation->at("order").get<SphereOrder>();
-          normal_start = preparation->at("phase_start").get<std::uint64_t>();
-          dir.log(fmt::format("resumed the preparation (normal load) at step {}", box.world.step_count()));
-        } else {
-          bool resumed = false;
-          st.compaction = search_compaction_friction(
-              p.compaction,
-              [&](double friction_deg) {
-                // A trial the stopped run finished: its result, as the search had it.
-                for (const CompactionTrial& t : finished)
-                  if (t.friction_deg == friction_deg) return std::make_pair(t.void_ratio, t.steps);
-                friction_now = friction_deg;
-                std::uint64_t steps = 0;
-                if (preparation && !resumed && friction_deg == preparation->at("friction_deg").get<double>()) {
-                  restore();
-                  resumed = true;
-                  dir.log(fmt::format("resumed the preparation ({}, μ_c = {:.3f}°) at step {}", resumed_phase,
-                                      friction_deg, box.world.step_count()));
-                  const PreparationResume at{resumed_phase, preparation->at("phase_start").get<std::uint64_t>()};
-                  steps = box.compact(p.compaction, from_degrees(friction_deg), report, &at);
-                } else {
-                  box = make();
-                  box.preparation_check = preparation_check;
-                  steps = box.compact(p.compaction, from_degrees(friction_deg), report);
-                }
-                finished.push_back({friction_deg, box.void_ratio(), steps});
-                return std::make_pair(box.void_ratio(), steps);
-              },
-              report);
-          progress.end_line();
-          compacted_s = wall_before + seconds_since(process_start);
-          dir.log(compaction_log_line(st.compaction, p.compaction, box.world.step_count(), compacted_s,
-                                      unbalanced_force_ratio(box.world)));
-          // --- normal: the test friction, settled again at σn ----------------------
-          // The spheres first put in the order of where they now are: the settling
-          // then leaves every force fresh for the first record.
-          st.order.sort(box.world);
-          box.world.materials[0].friction_angle = p.material.material.friction_angle;
-          box.world.update_materials();
-        }
-        searching = false;
-        const std::uint64_t normal_steps = box.settle(p.compaction, "normal load", report, normal_start);
-        progress.end_line();
-        st.preparation_wall_s = wall_before + seconds_since(process_start);
-        dir.log(fmt::format("normal load: settled at σn in {} steps, {:.1f} s; preparation {} steps, {:.1f} s",
-                            normal_steps, st.preparation_wall_s - compacted_s, box.world.step_count(),
-                            st.preparation_wall_s));
-        box.preparation_check = nullptr;
-        st.leaked_preparation = static_cast<std::int64_t>(box.leaked);
-        box.world.save_state(dir.file("specimen.state"), p.state_note);
-        dir.write_json(
-            "specimen.state.json",
-            {{"solid_volume", box.solid_volume}, {"leaked", st.leaked_preparation}, {"compaction", st.compaction}});
-        // The saved specimen supersedes the preparation's checkpoint.
-        std::filesystem::remove_all(dir.file("checkpoint"));
-      }
-      if (!p.geometry.gap_open_during_preparation) box.open_gap();
-      box.world.particles.reset_displacement();
-      st.h0 = box.height();
-      st.e0 = box.void_ratio();
-      st.step0 = box.world.step_count();
-      st.time0 = box.world.time();
-      // A packing tested as it is carries no contact forces before its first step:
-      // no ratio (0 here, null in the summary).
-      const Tensor3 stress = average_stress(box.world, box.enclosed_volume());
-      const bool stressed = stress[1][1] != 0.0;
-      st.lateral_stress_ratio = stressed ? stress[0][0] / stress[1][1] : 0.0;
-      st.out_of_plane_stress_ratio = stressed ? stress[2][2] / stress[1][1] : 0.0;
-      series.emplace(dir.file("series.csv"), kSeriesHeader);
+// The shear: the loop's questions answered from the box (loading_stage.hpp).
+class Shearing : public LoadingStage {
+ public:
+  Shearing(const WallShearParams& p, ShearBox& box, ShearState& st, CsvSeries& series, RunOutputs& outputs,
+           const RunDirectory& dir)
+      : p_(p), box_(box), st_(st), series_(series), outputs_(outputs), dir_(dir) {}
+
+  double measure() const override { return box_.shear_displacement(); }
+  double final_measure() const override { return p_.displacement; }
+  double measure_per_step() const override { return p_.velocity; }
+  bool record_due(double u) const override { return u >= st_.next_record; }
+
+  std::string record(double u) override {
+    const World& world = box_.world;
+    const double area = box_.area();
+    const double n = box_.normal_force(), t = box_.shear_force();
+    const double sigma_n = n / area;
+    const double h = box_.height();
+    const double ev = (h - st_.h0) / st_.h0;
+    const double inertial =
+        p_.velocity / h * p_.geometry.d50 * std::sqrt(p_.material.material.density / std::max(sigma_n, 1e-30));
+    if (world.step_count() > st_.step0) {
+      const double error = std::abs(sigma_n / p_.normal_stress - 1.0);
+      if (error > kServoWarning && st_.max_sigma_n_error <= kServoWarning)
+        dir_.log(
+            fmt::format("warning: the top wall servo is {:.1f} % off σn at u_x = {:.3f} mm; lower the shear "
+                        "rate (shear.inertial_number) or raise shear.servo_max_speed",
+                        100.0 * error, 1e3 * u));
+      st_.max_sigma_n_error = std::max(st_.max_sigma_n_error, error);
+      st_.sigma_n_error_sum += error;
+      st_.inertial_sum += inertial;
+      ++st_.record_count;
     }
-    World& world = box.world;
-    const double d50 = p.geometry.d50;
-    const auto ratio_text = [](double r) { return r != 0.0 ? fmt::format("{:.2f}", r) : std::string("n/a"); };
-    dir.log(
-        fmt::format("specimen: {} grains, e0 = {:.4f}, h0 = {:.3f} mm, σxx/σyy = {}, σzz/σyy = {}, R_n = {:.2f} "
-                    "(h_g = {:.3g} m, s_g = {:.3g} m, α_g = {:.1f}°), {} grains left the box during preparation",
-                    world.particles.size(), st.e0, 1e3 * st.h0, ratio_text(st.lateral_stress_ratio),
-                    ratio_text(st.out_of_plane_stress_ratio), p.roughness, p.geometry.bottom.height,
-                    p.geometry.bottom.spacing, p.geometry.bottom.inclination * kRadToDeg, st.leaked_preparation));
-
-    // --- shear -----------------------------------------------------------------------
-    world.controllers.clear();
-    const StressServo servo = box.top_servo(p.normal_stress, p.servo_gain, p.servo_max_speed);
-    world.controllers.push_back(servo);
-    // The box speeds up linearly in time over the ramp (a sudden start would add the
-    // specimen's inertia to T as a spurious early peak), then keeps its velocity.
-    // The servo sets the top wall's normal velocity; the box carries it along x.
-    const double ramp_time = 2.0 * p.ramp_displacement / p.velocity;
-    const double time0 = st.time0;
-    world.controllers.push_back([v = p.velocity, ramp_time, time0](World& w) {
-      const double ramp = ramp_time > 0.0 ? std::min(1.0, (w.time() - time0 + w.time_step()) / ramp_time) : 1.0;
-      for (std::size_t wall : {ShearBoxWall::left, ShearBoxWall::right, ShearBoxWall::top})
-        w.walls[wall].velocity.x = ramp * v;
-    });
-
-    RunOutputs outputs(dir, p.outputs);
-    if (checkpoint) outputs.from_json(checkpoint->at("outputs"));
-    const double area = box.area();
-    const auto start = std::chrono::steady_clock::now();
-    const double shear_wall_before = st.shear_wall_s;  // s, by the processes before a resume
-    auto last_checkpoint = start;
-    const std::uint64_t resumed_at = world.step_count();
-    for (;;) {
-      const double u = box.shear_displacement();
-      if (u >= st.next_record || u >= p.displacement) {
-        const double n = box.normal_force(), t = box.shear_force();
-        const double sigma_n = n / area;
-        const double h = box.height();
-        const double ev = (h - st.h0) / st.h0;
-        const double inertial =
-            p.velocity / h * d50 * std::sqrt(p.material.material.density / std::max(sigma_n, 1e-30));
-        if (world.step_count() > st.step0) {
-          const double error = std::abs(sigma_n / p.normal_stress - 1.0);
-          if (error > kServoWarning && st.max_sigma_n_error <= kServoWarning)
-            dir.log(
-                fmt::format("warning: the top wall servo is {:.1f} % off σn at u_x = {:.3f} mm; lower the shear "
-                            "rate (shear.inertial_number) or raise shear.servo_max_speed",
-                            100.0 * error, 1e3 * u));
-          st.max_sigma_n_error = std::max(st.max_sigma_n_error, error);
-          st.sigma_n_error_sum += error;
-          st.inertial_sum += inertial;
-          ++st.record_count;
-        }
-        const double phi = std::atan2(t, n) * kRadToDeg;
-        series->row(
-            fmt::format("{},{:.9e},{:.9e},{:.9e},{:.9e},{:.6f},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.6f},{},{:.6e},{:."
-                        "6e},{:.9e},{:.9e},{}",
-                        world.step_count(), world.time(), u, n, t, phi, sigma_n, t / area, ev, h, box.void_ratio(),
-                        coordination_number(world), st.leaked_shear, inertial, unbalanced_force_ratio(world),
-                        world.walls[ShearBoxWall::bottom].force.x, -world.walls[ShearBoxWall::bottom].force.y,
-                        world.particles.size()));
-        outputs.record(world, u, phi / kRadToDeg, u >= p.displacement);
-        while (st.next_record <= u) st.next_record += p.record_displacement;
-        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        const double steps_per_s = static_cast<double>(world.step_count() - resumed_at) / std::max(elapsed, 1e-9);
-        const double remaining = (p.displacement - u) / (p.velocity * world.time_step());  // steps
-        progress("shear", fmt::format("u_x={:.3f} mm  φw={:.1f}°  σn={:.1f} kPa  εv={:+.3f} %  leaked={}  {:.0f} "
-                                      "steps/s  ETA {:.0f} s",
-                                      1e3 * u, phi, sigma_n / 1e3, 100.0 * ev, st.leaked_shear, steps_per_s,
-                                      steps_per_s > 0 ? remaining / steps_per_s : 0.0));
-        if (u >= p.displacement) break;
-      }
-      // Removing grains and sorting rebuild the contact table and with it every
-      // force row: both come before a step, so that a record reads the forces of
-      // the step before it.
-      const std::uint64_t stage_steps = world.step_count() - st.step0;
-      if (stage_steps > 0 && stage_steps % kLeakCheckSteps == 0)
-        st.leaked_shear += static_cast<std::int64_t>(box.remove_leaked());
-      st.order.keep(world, stage_steps);
-      world.step();
-      // A checkpoint between steps: resuming re-enters the loop at its top.
-      const auto now = std::chrono::steady_clock::now();
-      const bool due = (world.step_count() - st.step0) % p.checkpoint_steps == 0 ||
-                       std::chrono::duration<double>(now - last_checkpoint).count() > 60.0 * p.checkpoint_minutes;
-      if (due || interrupt_signal() != 0) {
-        nlohmann::json driver = st;
-        driver["stage"] = "shear";
-        driver["solid_volume"] = box.solid_volume;
-        driver["outputs"] = outputs.to_json();
-        driver["shear_wall_s"] = shear_wall_before + seconds_since(start);
-        write_checkpoint(dir, world, driver, series->bytes(), p.state_note);
-        last_checkpoint = now;
-        if (interrupt_signal() != 0)
-          throw Interrupted(
-              fmt::format("interrupted at step {} (u_x = {:.3f} mm); checkpoint written — continue "
-                          "with `sandwall resume {}`",
-                          world.step_count(), 1e3 * box.shear_displacement(), dir.path()));
-      }
-    }
-    progress.end_line();
-    series.reset();
-    st.shear_wall_s = shear_wall_before + seconds_since(start);
-    dir.log(fmt::format("shear: {} steps, {:.1f} s (spheres re-sorted {} times)", world.step_count() - st.step0,
-                        st.shear_wall_s, st.order.sorts));
-
-    // The analysis reads the recorded series, so a resumed run and an uninterrupted
-    // one derive their numbers from the same digits.
-    const WallShearResponse r =
-        analyse_wall_shear(read_series_points(dir.file("series.csv")), p.residual_from, p.peak_window);
-    char hash[17];
-    std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(world.state_hash()));
-    const auto records = static_cast<double>(std::max<std::int64_t>(st.record_count, 1));
-    nlohmann::json summary = {
-        {"scenario", "wall_shear"},
-        {"sandwall_version", fmt::format("{} (commit {})", kVersion, kCommit)},
-        {"spheres", world.particles.size()},
-        {"box_m", {p.geometry.length, st.h0, p.geometry.width}},
-        {"d50_m", d50},
-        {"roughness_Rn", p.roughness},
-        {"groove_type", p.groove_type},
-        {"groove",
-         {{"height_m", p.geometry.bottom.height},
-          {"spacing_m", p.geometry.bottom.spacing},
-          {"inclination_deg", p.geometry.bottom.inclination * kRadToDeg}}},
-        {"normal_stress_kPa", p.normal_stress / 1e3},
-        {"e0", st.e0},
-        {"h0_m", st.h0},
-        {"lateral_stress_ratio_start", ratio_or_null(st.lateral_stress_ratio)},
-        {"out_of_plane_stress_ratio_start", ratio_or_null(st.out_of_plane_stress_ratio)},
-        {"compaction", compaction_summary(st.compaction, st.from_saved_specimen, p.packing)},
-        {"phi_w_max_deg", r.peak_friction * kRadToDeg},
-        {"u_x_at_peak_mm", 1e3 * r.displacement_at_peak},
-        {"phi_w_max_window_mm", 1e3 * r.peak_window},
-        {"phi_w_max_raw_deg", r.raw_peak_friction * kRadToDeg},
-        {"phi_w_res_deg", r.residual_friction * kRadToDeg},
-        {"phi_w_res_range_deg", {r.residual_min * kRadToDeg, r.residual_max * kRadToDeg}},
-        {"residual_from_mm", 1e3 * r.residual_from},
-        {"eps_v_dilation_final_pct", 100.0 * r.final_volumetric_strain},
-        {"leaked", st.leaked_shear},
-        {"leaked_preparation", st.leaked_preparation},
-        {"shear_velocity_m_per_s", p.velocity},
-        {"inertial_number", st.inertial_sum / records},
-        {"sigma_n_max_relative_error", st.max_sigma_n_error},
-        {"sigma_n_mean_relative_error", st.sigma_n_error_sum / records},
-        {"time_step_s", world.time_step()},
-        {"time_step_fraction_of_critical", world.time_step() / world.critical_time_step()},
-        {"preparation_steps", st.step0},
-        {"shear_steps", world.step_count() - st.step0},
-        {"preparation_wall_s", st.preparation_wall_s},
-        {"shear_wall_s", st.shear_wall_s},
-        {"sphere_order_sorts", st.order.sorts},
-        {"final_displacement_mm", 1e3 * p.displacement},
-        {"state_hash", hash},
-        // Of this process's shear (a resumed run counts from its resume).
-        {"particle_steps_per_s",
-         static_cast<double>(world.step_count() - resumed_at) * static_cast<double>(world.particles.size()) /
-             std::max(1e-9, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count())},
-    };
-    dir.write_json("summary.json", summary);
-    std::filesystem::remove_all(dir.file("checkpoint"));  // finished: nothing left to resume
-    if (options.plots) dir.log(run_plot_script("wall_shear.py", "'" + dir.path() + "'"));
-    dir.log(
-        fmt::format("φw,max = {:.1f}° at u_x = {:.2f} mm, φw,res = {:.1f}° (u_x ≥ {:.1f} mm), εv = {:+.2f} %, "
-                    "{} grains leaked; results in {}/",
-                    r.peak_friction * kRadToDeg, 1e3 * r.displacement_at_peak, r.residual_friction * kRadToDeg,
-                    1e3 * r.residual_from, 100.0 * r.final_volumetric_strain, st.leaked_shear, dir.path()));
-  } catch (const NumericalError& e) {
-    if (box.world.particles.size() > 0) box.world.save_state(dir.file("failure.state"), p.state_note);
-    dir.log(std::string("numerical failure: ") + e.what());
-    throw;
-  } catch (const Interrupted& e) {
-    progress.end_line();
-    dir.log(e.what());
-    throw;
+    const double phi = std::atan2(t, n) * kRadToDeg;
+    series_.row(fmt::format(
+        "{},{:.9e},{:.9e},{:.9e},{:.9e},{:.6f},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.6f},{},{:.6e},{:."
+        "6e},{:.9e},{:.9e},{}",
+        world.step_count(), world.time(), u, n, t, phi, sigma_n, t / area, ev, h, box_.void_ratio(),
+        coordination_number(world), st_.leaked_shear, inertial, unbalanced_force_ratio(world),
+        world.walls[ShearBoxWall::bottom].force.x, -world.walls[ShearBoxWall::bottom].force.y, world.particles.size()));
+    outputs_.record(world, u, phi / kRadToDeg, u >= p_.displacement);
+    while (st_.next_record <= u) st_.next_record += p_.record_displacement;
+    return fmt::format("u_x={:.3f} mm  φw={:.1f}°  σn={:.1f} kPa  εv={:+.3f} %  leaked={}", 1e3 * u, phi, sigma_n / 1e3,
+                       100.0 * ev, st_.leaked_shear);
   }
-  return dir.path();
+
+  // Removing grains and sorting rebuild the contact table and with it every force row.
+  void before_step(std::uint64_t stage_steps) override {
+    if (stage_steps > 0 && stage_steps % kLeakCheckSteps == 0)
+      st_.leaked_shear += static_cast<std::int64_t>(box_.remove_leaked());
+    st_.order.keep(box_.world, stage_steps);
+  }
+
+  nlohmann::json checkpoint_state(double wall_s) const override {
+    nlohmann::json driver = st_;
+    driver["solid_volume"] = box_.solid_volume;
+    driver["outputs"] = outputs_.to_json();
+    driver["shear_wall_s"] = wall_s;
+    return driver;
+  }
+
+  std::string describe(double u) const override { return fmt::format("u_x = {:.3f} mm", 1e3 * u); }
+
+ private:
+  const WallShearParams& p_;
+  ShearBox& box_;
+  ShearState& st_;
+  CsvSeries& series_;
+  RunOutputs& outputs_;
+  const RunDirectory& dir_;
+};
+
+// The saved specimen's companion file: what the World state does not hold.
+void write_specimen_meta(const RunDirectory& dir, const ShearBox& box, const ShearState& st) {
+  dir.write_json(
+      "specimen.state.json",
+      {{"solid_volume", box.solid_volume}, {"leaked", st.leaked_preparation}, {"compaction", st.compaction}});
 }
 
 // A cap on the settling at μ_c set at a resume gives the run a fresh run with the cap
@@ -678,33 +379,90 @@ void check_compaction_cap(const RunDirectory& dir, std::uint64_t cap, std::uint6
 
 }  // namespace
 
-ShearBox wall_shear_box(Config& config) { return make_box(read_params(config)); }
+struct WallShearTest::Impl {
+  explicit Impl(WallShearParams params) : p(std::move(params)) {}
 
-std::string run_wall_shear(Config& config, bool check_only, const WallShearOptions& options) {
-  WallShearParams p = read_params(config);
+  WallShearParams p;
+  LabRun* lab = nullptr;  // the test's own (set once it is constructed)
+  ShearBox box;
+  ShearState st;
+  std::optional<CsvSeries> series;
+  std::optional<nlohmann::json> checkpoint;   // of the shear being resumed
+  std::optional<nlohmann::json> preparation;  // of the preparation being resumed
+  bool loaded = false;                        // a saved specimen: prepared already
+  bool placed = false;                        // `box` is a fresh placement, not compacted yet
+  std::chrono::steady_clock::time_point process_start = std::chrono::steady_clock::now();
+  // The preparation's checkpoints: every checkpoint.every_minutes and at a stop
+  // request, the World with the phase it is in, the search's finished trials and the
+  // wall time so far.
+  double wall_before = 0.0;  // s of preparation in the processes before a resume
+  std::vector<CompactionTrial> finished;
+  bool searching = true;
+  double friction_now = 0.0;  // degrees, μ_c of the compaction under way
+  std::chrono::steady_clock::time_point last_checkpoint = std::chrono::steady_clock::now();
+  double compacted_s = 0.0;
+  LoadingResult shearing;
+
+  std::string resumed_phase() const {
+    return preparation ? preparation->at("phase").get<std::string>() : std::string();
+  }
+
+  void preparation_check(const std::string& stage, std::uint64_t phase_start) {
+    const bool stop = interrupt_signal() != 0;
+    const auto now = std::chrono::steady_clock::now();
+    if (!stop && std::chrono::duration<double>(now - last_checkpoint).count() < 60.0 * p.checkpoint_minutes) return;
+    nlohmann::json driver = {{"stage", "preparation"},
+                             {"phase", stage == "growth" ? "growth"
+                                       : searching       ? "compaction"
+                                                         : "normal"},
+                             {"phase_start", phase_start},
+                             {"friction_deg", friction_now},
+                             {"trials", finished},
+                             {"compaction", st.compaction},
+                             {"order", st.order},
+                             {"leaked", box.leaked},
+                             {"solid_volume", box.solid_volume},
+                             {"preparation_wall_s", wall_before + seconds_since(process_start)}};
+    write_checkpoint(lab->dir, box.world, driver, 0, p.state_note);
+    last_checkpoint = now;
+    if (stop)
+      throw Interrupted(
+          fmt::format("interrupted during the preparation ({}, step {}); checkpoint written — "
+                      "continue with `sandwall resume {}`",
+                      stage, box.world.step_count(), lab->dir.path()));
+  }
+
+  // A box to compact, its preparation checkpointed.
+  void fresh_box() {
+    box = make_box(p);
+    box.preparation_check = [this](const std::string& stage, std::uint64_t start) { preparation_check(stage, start); };
+  }
+
+  // The box of the preparation's checkpoint, as it was.
+  void restore_preparation() {
+    box = make_box(p);
+    check_resumed_state(lab->dir.path(), "the checkpoint", load_checkpoint_state(lab->dir, *preparation, box.world),
+                        p.resumed_note);
+    box.leaked = preparation->at("leaked").get<std::size_t>();
+    box.solid_volume = preparation->at("solid_volume");
+    box.preparation_check = [this](const std::string& stage, std::uint64_t start) { preparation_check(stage, start); };
+  }
+
+  LabRun open(Config& config, const LabTestOptions& options, const std::optional<std::string>& resume_dir,
+              const std::vector<std::string>& assignments);
+};
+
+// The run a test's stages share; a resume's checkpoint and `assignments` read in.
+LabRun WallShearTest::Impl::open(Config& config, const LabTestOptions& options,
+                                 const std::optional<std::string>& resume_dir,
+                                 const std::vector<std::string>& assignments) {
+  Impl& m = *this;
   p.state_note = state_note(config.effective());
   p.outputs.state_note = p.state_note;
   p.resumed_note = p.state_note;
-  // A packing's fit in the box (and its overlaps) is refused by `check` too.
+  // A packing's fit in the box (and its overlaps) is refused before a run starts.
   if (p.packing) make_box(p);
-  if (check_only) return p.run.output;
-  RunDirectory dir(p.run.output);
-  dir.lock("run");
-  dir.start_fresh(config.effective(), options.overwrite);
-  WallShearOptions fresh = options;
-  fresh.reuse_specimen = false;
-  return execute(p, dir, fresh, false);
-}
-
-std::string resume_wall_shear(Config& config, const std::string& run_dir, const WallShearOptions& options,
-                              const std::vector<std::string>& assignments) {
-  WallShearParams p = read_params(config);
-  p.state_note = state_note(config.effective());
-  p.outputs.state_note = p.state_note;
-  p.resumed_note = p.state_note;
-  check_effective_file(run_dir, read_text_file(run_dir + "/config.effective.toml"), config.effective());
-  RunDirectory dir(run_dir);
-  dir.lock("resume");
+  RunDirectory dir = open_run_directory(config, p.run.output, options.overwrite, resume_dir);
   if (!assignments.empty()) {
     const std::string original_note = p.state_note;
     for (const std::string& a : assignments) {
@@ -726,9 +484,318 @@ std::string resume_wall_shear(Config& config, const std::string& run_dir, const 
     write_file_atomically(dir.file("config.effective.toml"), config.effective());
     for (const std::string& a : assignments) dir.log("resumed with " + a + " set (sandwall resume --set)");
   }
-  WallShearOptions again = options;
+  LabRun lab(std::move(dir), options, p.run.progress_interval, p.state_note);
+  m.checkpoint = resume_dir ? read_checkpoint(lab.dir) : std::nullopt;
+  // A checkpoint of the preparation (a long one: the paper's box takes hours) resumes
+  // the preparation; one of the shear, the shear.
+  if (m.checkpoint && m.checkpoint->value("stage", std::string("shear")) == "preparation")
+    m.preparation.swap(m.checkpoint);
+  if (m.preparation) {
+    m.wall_before = m.preparation->at("preparation_wall_s").get<double>();
+    m.finished = m.preparation->at("trials").get<std::vector<CompactionTrial>>();
+  }
+  if (m.checkpoint) {
+    m.st = m.checkpoint->get<ShearState>();
+    m.box = make_box(p);
+    check_resumed_state(lab.dir.path(), "the checkpoint", load_checkpoint_state(lab.dir, *m.checkpoint, m.box.world),
+                        p.resumed_note);
+    m.box.solid_volume = m.checkpoint->at("solid_volume");
+    m.series.emplace(
+        CsvSeries::resume(lab.dir.file("series.csv"), m.checkpoint->at("series_bytes").get<long>(), kSeriesHeader));
+    lab.dir.log(fmt::format("resumed from checkpoint at step {}", m.box.world.step_count()));
+  }
+  return lab;
+}
+
+WallShearTest::WallShearTest(Config& config, const LabTestOptions& options,
+                             const std::optional<std::string>& resume_dir, const std::vector<std::string>& assignments)
+    : WallShearTest(std::make_unique<Impl>(read_params(config)), config, options, resume_dir, assignments) {}
+
+WallShearTest::WallShearTest(std::unique_ptr<Impl> impl, Config& config, const LabTestOptions& options,
+                             const std::optional<std::string>& resume_dir, const std::vector<std::string>& assignments)
+    : LabTest(impl->open(config, options, resume_dir, assignments)), impl_(std::move(impl)) {
+  impl_->lab = &lab_;
+  if (impl_->checkpoint)
+    resume_at("shear");
+  else if (impl_->preparation)
+    resume_at(impl_->resumed_phase() == "normal" ? "consolidate" : "compact");
+}
+
+WallShearTest::~WallShearTest() = default;
+
+World& WallShearTest::world() { return impl_->box.world; }
+ShearBox& WallShearTest::box() { return impl_->box; }
+
+void WallShearTest::place() {
+  Impl& m = *impl_;
+  const WallShearParams& p = m.p;
+  const RunDirectory& dir = lab_.dir;
+  const std::string saved = lab_.specimen_to_load(p.specimen_file);
+  if (!saved.empty()) {
+    // Built with the same walls as the run that saved it. The state holds the
+    // material and the walls' surfaces as they were; this run's configuration
+    // decides them (e.g. a specimen reused with another friction). The solid
+    // volume is the specimen's own (its JSON).
+    m.box = make_box(p);
+    load_specimen(m.box.world, make_box(p).world, saved, saved == p.specimen_file, kSpecimenKeys, dir.path(),
+                  p.state_note);
+    std::ifstream in(saved + ".json");
+    if (!in) throw InputError(saved + ".json: missing (the specimen's solid volume, leak count and compaction)");
+    try {
+      const nlohmann::json meta = nlohmann::json::parse(in);
+      m.box.solid_volume = meta.at("solid_volume");
+      m.st.leaked_preparation = meta.at("leaked");
+      m.st.compaction = meta.at("compaction").get<CompactionResult>();
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(saved + ".json: unreadable (" + std::string(e.what()) + ")");
+    }
+    m.st.from_saved_specimen = true;
+    m.loaded = true;
+    dir.log("loaded specimen " + saved);
+  } else if (p.packing) {
+    m.box = make_box(p);
+    dir.log(fmt::format("packing {}: {} grains, d50 = {:.4g} m, box {:.4g} × {:.4g} × {:.4g} m, e = {:.4f}",
+                        p.packing->packing.path, m.box.world.particles.size(), p.geometry.d50, p.geometry.length,
+                        m.box.height(), p.geometry.width, m.box.void_ratio()));
+    m.st.order.sort(m.box.world);
+  } else {
+    dir.log(
+        fmt::format("preparing the specimen ({}, d = {:.3g}–{:.3g} m) in a box {:.4g} × {:.4g} × {:.4g} m "
+                    "at σn = {:.0f} kPa",
+                    p.grains.distribution.describe(), p.grains.distribution.d_min(), p.grains.distribution.d_max(),
+                    p.geometry.length, p.geometry.height, p.geometry.width, p.normal_stress / 1e3));
+    m.fresh_box();
+    m.placed = true;
+  }
+}
+
+void WallShearTest::compact() {
+  Impl& m = *impl_;
+  const WallShearParams& p = m.p;
+  if (m.loaded || p.packing) return;  // prepared already, or a packing: consolidated as it is
+  const std::string resumed_phase = m.resumed_phase();
+  bool resumed = false;
+  const ProgressReport report = lab_.report();
+  m.st.compaction = search_compaction_friction(
+      p.compaction,
+      [&](double friction_deg) {
+        // A trial the stopped run finished: its result, as the search had it.
+        for (const CompactionTrial& t : m.finished)
+          if (t.friction_deg == friction_deg) return std::make_pair(t.void_ratio, t.steps);
+        m.friction_now = friction_deg;
+        std::uint64_t steps = 0;
+        if (m.preparation && !resumed && friction_deg == m.preparation->at("friction_deg").get<double>()) {
+          m.restore_preparation();
+          resumed = true;
+          lab_.dir.log(fmt::format("resumed the preparation ({}, μ_c = {:.3f}°) at step {}", resumed_phase,
+                                   friction_deg, m.box.world.step_count()));
+          const PreparationResume at{resumed_phase, m.preparation->at("phase_start").get<std::uint64_t>()};
+          steps = m.box.compact(p.compaction, from_degrees(friction_deg), report, &at);
+        } else {
+          // The first trial compacts the box `place` put there (a caller may have
+          // changed it since); every later one a fresh placement.
+          if (!m.placed) m.fresh_box();
+          m.placed = false;
+          steps = m.box.compact(p.compaction, from_degrees(friction_deg), report);
+        }
+        m.finished.push_back({friction_deg, m.box.void_ratio(), steps});
+        return std::make_pair(m.box.void_ratio(), steps);
+      },
+      report);
+  lab_.progress.end_line();
+  m.compacted_s = m.wall_before + seconds_since(m.process_start);
+  lab_.dir.log(compaction_log_line(m.st.compaction, p.compaction, m.box.world.step_count(), m.compacted_s,
+                                   unbalanced_force_ratio(m.box.world)));
+}
+
+void WallShearTest::consolidate() {
+  Impl& m = *impl_;
+  const WallShearParams& p = m.p;
+  const RunDirectory& dir = lab_.dir;
+  if (m.loaded) return;
+  const ProgressReport report = lab_.report();
+  if (p.packing) {
+    // At σn with the test friction, or as it is.
+    if (p.packing->consolidate) {
+      const std::uint64_t steps = m.box.settle(p.compaction, "consolidation", report);
+      lab_.progress.end_line();
+      dir.log(fmt::format("consolidated at σn in {} steps, {:.1f} s: e = {:.4f}", steps, seconds_since(m.process_start),
+                          m.box.void_ratio()));
+    }
+    m.st.preparation_wall_s = seconds_since(m.process_start);
+    m.st.compaction.void_ratio = m.box.void_ratio();
+    m.st.leaked_preparation = static_cast<std::int64_t>(m.box.leaked);
+    m.box.world.save_state(dir.file("specimen.state"), p.state_note);
+    write_specimen_meta(dir, m.box, m.st);
+    return;
+  }
+  std::optional<std::uint64_t> normal_start;
+  if (m.resumed_phase() == "normal") {
+    m.restore_preparation();
+    m.st.compaction = m.preparation->at("compaction").get<CompactionResult>();
+    m.st.order = m.preparation->at("order").get<SphereOrder>();
+    normal_start = m.preparation->at("phase_start").get<std::uint64_t>();
+    dir.log(fmt::format("resumed the preparation (normal load) at step {}", m.box.world.step_count()));
+  } else {
+    // The test friction, settled again at σn. The spheres first put in the order of
+    // where they now are: the settling then leaves every force fresh for the first record.
+    m.st.order.sort(m.box.world);
+    m.box.world.materials[0].friction_angle = p.material.material.friction_angle;
+    m.box.world.update_materials();
+  }
+  m.searching = false;
+  const std::uint64_t normal_steps = m.box.settle(p.compaction, "normal load", report, normal_start);
+  lab_.progress.end_line();
+  m.st.preparation_wall_s = m.wall_before + seconds_since(m.process_start);
+  dir.log(fmt::format("normal load: settled at σn in {} steps, {:.1f} s; preparation {} steps, {:.1f} s", normal_steps,
+                      m.st.preparation_wall_s - m.compacted_s, m.box.world.step_count(), m.st.preparation_wall_s));
+  m.box.preparation_check = nullptr;
+  m.st.leaked_preparation = static_cast<std::int64_t>(m.box.leaked);
+  m.box.world.save_state(dir.file("specimen.state"), p.state_note);
+  write_specimen_meta(dir, m.box, m.st);
+  // The saved specimen supersedes the preparation's checkpoint.
+  std::filesystem::remove_all(dir.file("checkpoint"));
+}
+
+void WallShearTest::shear() {
+  Impl& m = *impl_;
+  const WallShearParams& p = m.p;
+  ShearBox& box = m.box;
+  ShearState& st = m.st;
+  World& world = box.world;
+  if (!m.checkpoint) {
+    if (!p.geometry.gap_open_during_preparation) box.open_gap();
+    world.particles.reset_displacement();
+    st.h0 = box.height();
+    st.e0 = box.void_ratio();
+    st.step0 = world.step_count();
+    st.time0 = world.time();
+    // A packing tested as it is carries no contact forces before its first step:
+    // no ratio (0 here, null in the summary).
+    const Tensor3 stress = average_stress(world, box.enclosed_volume());
+    const bool stressed = stress[1][1] != 0.0;
+    st.lateral_stress_ratio = stressed ? stress[0][0] / stress[1][1] : 0.0;
+    st.out_of_plane_stress_ratio = stressed ? stress[2][2] / stress[1][1] : 0.0;
+    m.series.emplace(lab_.dir.file("series.csv"), kSeriesHeader);
+  }
+  const auto ratio_text = [](double r) { return r != 0.0 ? fmt::format("{:.2f}", r) : std::string("n/a"); };
+  lab_.dir.log(
+      fmt::format("specimen: {} grains, e0 = {:.4f}, h0 = {:.3f} mm, σxx/σyy = {}, σzz/σyy = {}, R_n = {:.2f} "
+                  "(h_g = {:.3g} m, s_g = {:.3g} m, α_g = {:.1f}°), {} grains left the box during preparation",
+                  world.particles.size(), st.e0, 1e3 * st.h0, ratio_text(st.lateral_stress_ratio),
+                  ratio_text(st.out_of_plane_stress_ratio), p.roughness, p.geometry.bottom.height,
+                  p.geometry.bottom.spacing, p.geometry.bottom.inclination * kRadToDeg, st.leaked_preparation));
+
+  world.controllers.clear();
+  world.controllers.push_back(box.top_servo(p.normal_stress, p.servo_gain, p.servo_max_speed));
+  // The box speeds up linearly in time over the ramp (a sudden start would add the
+  // specimen's inertia to T as a spurious early peak), then keeps its velocity.
+  // The servo sets the top wall's normal velocity; the box carries it along x.
+  const double ramp_time = 2.0 * p.ramp_displacement / p.velocity;
+  world.controllers.push_back([v = p.velocity, ramp_time, time0 = st.time0](World& w) {
+    const double ramp = ramp_time > 0.0 ? std::min(1.0, (w.time() - time0 + w.time_step()) / ramp_time) : 1.0;
+    for (std::size_t wall : {ShearBoxWall::left, ShearBoxWall::right, ShearBoxWall::top})
+      w.walls[wall].velocity.x = ramp * v;
+  });
+
+  RunOutputs outputs(lab_.dir, p.outputs);
+  if (m.checkpoint) outputs.from_json(m.checkpoint->at("outputs"));
+  Shearing shearing(p, box, st, *m.series, outputs, lab_.dir);
+  m.shearing = run_loading(lab_, world, shearing, *m.series,
+                           {st.step0, p.checkpoint_steps, p.checkpoint_minutes, st.shear_wall_s});
+  m.series.reset();
+  st.shear_wall_s = m.shearing.wall_s;
+  lab_.dir.log(fmt::format("shear: {} steps, {:.1f} s (spheres re-sorted {} times)", world.step_count() - st.step0,
+                           st.shear_wall_s, st.order.sorts));
+}
+
+void WallShearTest::summarise() {
+  const Impl& m = *impl_;
+  const WallShearParams& p = m.p;
+  const ShearState& st = m.st;
+  const RunDirectory& dir = lab_.dir;
+  const World& world = m.box.world;
+  // The analysis reads the recorded series, so a resumed run and an uninterrupted
+  // one derive their numbers from the same digits.
+  const WallShearResponse r =
+      analyse_wall_shear(read_series_points(dir.file("series.csv")), p.residual_from, p.peak_window);
+  char hash[17];
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(world.state_hash()));
+  const auto records = static_cast<double>(std::max<std::int64_t>(st.record_count, 1));
+  nlohmann::json summary = {
+      {"scenario", "wall_shear"},
+      {"sandwall_version", fmt::format("{} (commit {})", kVersion, kCommit)},
+      {"spheres", world.particles.size()},
+      {"box_m", {p.geometry.length, st.h0, p.geometry.width}},
+      {"d50_m", p.geometry.d50},
+      {"roughness_Rn", p.roughness},
+      {"groove_type", p.groove_type},
+      {"groove",
+       {{"height_m", p.geometry.bottom.height},
+        {"spacing_m", p.geometry.bottom.spacing},
+        {"inclination_deg", p.geometry.bottom.inclination * kRadToDeg}}},
+      {"normal_stress_kPa", p.normal_stress / 1e3},
+      {"e0", st.e0},
+      {"h0_m", st.h0},
+      {"lateral_stress_ratio_start", ratio_or_null(st.lateral_stress_ratio)},
+      {"out_of_plane_stress_ratio_start", ratio_or_null(st.out_of_plane_stress_ratio)},
+      {"compaction", compaction_summary(st.compaction, st.from_saved_specimen, p.packing)},
+      {"phi_w_max_deg", r.peak_friction * kRadToDeg},
+      {"u_x_at_peak_mm", 1e3 * r.displacement_at_peak},
+      {"phi_w_max_window_mm", 1e3 * r.peak_window},
+      {"phi_w_max_raw_deg", r.raw_peak_friction * kRadToDeg},
+      {"phi_w_res_deg", r.residual_friction * kRadToDeg},
+      {"phi_w_res_range_deg", {r.residual_min * kRadToDeg, r.residual_max * kRadToDeg}},
+      {"residual_from_mm", 1e3 * r.residual_from},
+      {"eps_v_dilation_final_pct", 100.0 * r.final_volumetric_strain},
+      {"leaked", st.leaked_shear},
+      {"leaked_preparation", st.leaked_preparation},
+      {"shear_velocity_m_per_s", p.velocity},
+      {"inertial_number", st.inertial_sum / records},
+      {"sigma_n_max_relative_error", st.max_sigma_n_error},
+      {"sigma_n_mean_relative_error", st.sigma_n_error_sum / records},
+      {"time_step_s", world.time_step()},
+      {"time_step_fraction_of_critical", world.time_step() / world.critical_time_step()},
+      {"preparation_steps", st.step0},
+      {"shear_steps", world.step_count() - st.step0},
+      {"preparation_wall_s", st.preparation_wall_s},
+      {"shear_wall_s", st.shear_wall_s},
+      {"sphere_order_sorts", st.order.sorts},
+      {"final_displacement_mm", 1e3 * p.displacement},
+      {"state_hash", hash},
+      // Of this process's shear (a resumed run counts from its resume).
+      {"particle_steps_per_s", static_cast<double>(m.shearing.process_steps) *
+                                   static_cast<double>(world.particles.size()) /
+                                   std::max(1e-9, m.shearing.process_seconds)},
+  };
+  dir.write_json("summary.json", summary);
+  std::filesystem::remove_all(dir.file("checkpoint"));  // finished: nothing left to resume
+  if (lab_.options.plots) dir.log(run_plot_script("wall_shear.py", "'" + dir.path() + "'"));
+  dir.log(
+      fmt::format("φw,max = {:.1f}° at u_x = {:.2f} mm, φw,res = {:.1f}° (u_x ≥ {:.1f} mm), εv = {:+.2f} %, "
+                  "{} grains leaked; results in {}/",
+                  r.peak_friction * kRadToDeg, 1e3 * r.displacement_at_peak, r.residual_friction * kRadToDeg,
+                  1e3 * r.residual_from, 100.0 * r.final_volumetric_strain, st.leaked_shear, dir.path()));
+}
+
+ShearBox wall_shear_box(Config& config) { return make_box(read_params(config)); }
+
+std::string run_wall_shear(Config& config, bool check_only, const LabTestOptions& options) {
+  if (check_only) {
+    const WallShearParams p = read_params(config);
+    if (p.packing) make_box(p);  // a packing's fit in the box (and its overlaps) is refused by `check` too
+    return p.run.output;
+  }
+  LabTestOptions fresh = options;
+  fresh.reuse_specimen = false;
+  return WallShearTest(config, fresh).run();
+}
+
+std::string resume_wall_shear(Config& config, const std::string& run_dir, const LabTestOptions& options,
+                              const std::vector<std::string>& assignments) {
+  LabTestOptions again = options;
   again.reuse_specimen = true;  // without a checkpoint, shear again from the saved specimen
-  return execute(p, dir, again, true);
+  return WallShearTest(config, again, run_dir, assignments).run();
 }
 
 }  // namespace sandwall

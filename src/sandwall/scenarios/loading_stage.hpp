@@ -1,0 +1,61 @@
+// The one record/progress/checkpoint loop of a test's loading (lab_test.hpp, stage
+// "shear"): the World stepped under the controllers the test installed until its
+// loading measure (ε1 of the triaxial test, u_x of the wall shear) reaches its final
+// value —
+//   a record at the top of the loop whenever one is due (and at the end): the
+//     series row from the forces of the step before, the progress line;
+//   before every step, the test's upkeep (grains that left, the spheres' order):
+//     anything that rebuilds the contact table comes before a step, so that a record
+//     reads the forces of the step before it;
+//   a checkpoint between steps every `checkpoint_steps` of the stage and every
+//     `checkpoint_minutes` of wall time, and at a stop request, which then ends the
+//     run with Interrupted: resuming re-enters the loop at its top, exactly there.
+#pragma once
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "sandwall/io/run_directory.hpp"
+#include "sandwall/scenarios/lab_test.hpp"
+#include "sandwall/world/world.hpp"
+
+namespace sandwall {
+
+// What the loop asks of a test's loading.
+class LoadingStage {
+ public:
+  virtual ~LoadingStage() = default;
+
+  virtual double measure() const = 0;           // the loading measure now (ε1 -, u_x m)
+  virtual double final_measure() const = 0;     // where the stage ends
+  virtual double measure_per_step() const = 0;  // its rate, for the ETA
+  virtual bool record_due(double measure) const = 0;
+  // Writes the record at `measure` (series row, outputs) and schedules the next;
+  // returns the progress numbers of the line.
+  virtual std::string record(double measure) = 0;
+  // Before the step after `stage_steps` steps of the stage.
+  virtual void before_step(std::uint64_t stage_steps) = 0;
+  // The stage's own state for a checkpoint, `wall_s` its wall time so far.
+  virtual nlohmann::json checkpoint_state(double wall_s) const = 0;
+  // Where the stage is, for the message of a stop ("u_x = 3.420 mm").
+  virtual std::string describe(double measure) const = 0;
+};
+
+struct LoadingSchedule {
+  std::uint64_t step0 = 0;  // the World step at which the stage began
+  std::uint64_t checkpoint_steps = 200'000;
+  double checkpoint_minutes = 10.0;
+  double wall_before = 0.0;  // s of the stage's wall time in the processes before a resume
+};
+
+struct LoadingResult {
+  double wall_s = 0.0;              // s, of the whole stage, the processes before a resume included
+  std::uint64_t process_steps = 0;  // steps by this process
+  double process_seconds = 0.0;     // s, of this process
+};
+
+LoadingResult run_loading(LabRun& run, World& world, LoadingStage& stage, CsvSeries& series,
+                          const LoadingSchedule& schedule);
+
+}  // namespace sandwall
