@@ -1,7 +1,5 @@
-// The automatic time step (docs/model.md "Time integration"): the critical step of
-// every sphere as a mass on the springs of its contacts, √(m_i / Σ K_n) for
-// translation and √(I_i / Σ (K_s·l² + K_r)) for rotation, the smallest over all
-// spheres; before any contact exists, the P-wave estimate min R·√(ρ/E_c).
+#include "sandwall/dynamics/time_step.hpp"
+
 #include <fmt/core.h>
 
 #include <algorithm>
@@ -10,11 +8,14 @@
 #include <string>
 
 #include "sandwall/core/error.hpp"
-#include "sandwall/world/world.hpp"
 
 namespace sandwall {
 
-double World::estimate_critical_time_step() {
+double estimate_critical_time_step(const World& world) {
+  const ParticleStore& particles = world.particles;
+  const PairTable& pairs = world.pairs;
+  const WallContactTable& wall_contacts = world.wall_contacts;
+  const WorldSettings& settings = world.settings;
   const std::size_t n = particles.size();
   std::vector<double> translational(n, 0.0), rotational(n, 0.0);
   const auto add = [&](std::size_t i, const ContactResponse& r, double arm, double radius_product, double beta) {
@@ -33,8 +34,8 @@ double World::estimate_critical_time_step() {
           "step {}: spheres {} and {} overlap by {:.3f} of the smaller radius (limit {}) at ({:.4g}, {:.4g}, {:.4g}) "
           "m: the contacts no longer hold the grains apart — the time step ({:.3g} s) is too large, a wall moves "
           "too fast, or grains are jammed against a rigid wall edge (time.max_overlap_fraction sets the limit)",
-          steps_, particles.id[a], particles.id[b], overlap / std::min(ra, rb), settings.max_overlap_fraction, xa.x,
-          xa.y, xa.z, dt_));
+          world.step_count(), particles.id[a], particles.id[b], overlap / std::min(ra, rb),
+          settings.max_overlap_fraction, xa.x, xa.y, xa.z, world.time_step()));
     }
     ContactKinematics k;
     k.overlap = overlap;
@@ -53,7 +54,7 @@ double World::estimate_critical_time_step() {
           add(a, r, ra, k.radius_product, beta);
           add(b, r, rb, k.radius_product, beta);
         },
-        pair_law(particles.material[a], particles.material[b]));
+        world.pair_law(particles.material[a], particles.material[b]));
   }
   for (std::size_t c = 0; c < wall_contacts.candidate_count(); ++c) {
     const std::uint32_t s = wall_contacts.sphere[c];
@@ -68,8 +69,8 @@ double World::estimate_critical_time_step() {
             "step {}: sphere {} overlaps wall '{}' by {:.3f} of its radius (limit {}) at ({:.4g}, {:.4g}, {:.4g}) m: "
             "the time step ({:.3g} s) is too large, the wall moves too fast, or the grain is jammed against it "
             "(time.max_overlap_fraction sets the limit)",
-            steps_, particles.id[s], walls[wall_contacts.wall[c]].name, overlap / r, settings.max_overlap_fraction, x.x,
-            x.y, x.z, dt_));
+            world.step_count(), particles.id[s], world.walls[wall_contacts.wall[c]].name, overlap / r,
+            settings.max_overlap_fraction, x.x, x.y, x.z, world.time_step()));
       }
       translational[s] += kn;
       rotational[s] += kn * particles.radius[s] * particles.radius[s];
@@ -87,12 +88,11 @@ double World::estimate_critical_time_step() {
   if (!any_contact) {
     // No contact yet: the time a P-wave needs to cross the smallest sphere.
     for (std::size_t i = 0; i < n; ++i) {
-      const Material& m = materials[particles.material[i]];
+      const Material& m = world.materials[particles.material[i]];
       dt = std::min(dt, particles.radius[i] * std::sqrt(m.density / m.contact_modulus));
     }
   }
   if (!std::isfinite(dt)) dt = 1e-6;  // an empty world: any step will do
-  critical_dt_ = dt;
   return dt;
 }
 

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <string>
 
+#include "sandwall/dynamics/time_step.hpp"
 #include "sandwall/io/packing_file.hpp"
 #include "sandwall/world/world.hpp"
 
@@ -64,7 +65,7 @@ BenchResult run_throughput_bench(const BenchOptions& options) {
   r.contacts = world.contact_count();
   r.neighbor_pairs = world.pairs.size();
   r.rebuilds = world.rebuild_count() - rebuilds_before;
-  r.time_step_fraction = world.time_step() / world.estimate_critical_time_step();
+  r.time_step_fraction = world.time_step() / estimate_critical_time_step(world);
   r.state_hash = world.state_hash();
   r.peak_resident_bytes = peak_resident_bytes();
   return r;

@@ -14,6 +14,7 @@
 #include "sandwall/core/error.hpp"
 #include "sandwall/core/parallel.hpp"
 #include "sandwall/dynamics/integrator.hpp"
+#include "sandwall/dynamics/time_step.hpp"
 #include "sandwall/particles/spatial_order.hpp"
 
 #ifdef _OPENMP
@@ -226,7 +227,8 @@ void World::update_time_step() {
     // stiffness ΣK is at most √(2ΣK/m) (Gershgorin), and leapfrog is stable for
     // ω·dt < 2, so dt < √2·√(m/ΣK) always holds the grains together; beyond it a
     // blow-up may follow (the automatic step uses a safety factor ≤ 1 instead).
-    const double bound = std::sqrt(2.0) * estimate_critical_time_step();
+    critical_dt_ = estimate_critical_time_step(*this);
+    const double bound = std::sqrt(2.0) * critical_dt_;
     if (dt_ > bound)
       throw NumericalError(
           fmt::format("step {}: the fixed time step {:.3g} s exceeds the stability bound "
@@ -235,7 +237,8 @@ void World::update_time_step() {
                       steps_, dt_, bound));
     return;
   }
-  dt_ = settings.time_step_safety * estimate_critical_time_step();
+  critical_dt_ = estimate_critical_time_step(*this);
+  dt_ = settings.time_step_safety * critical_dt_;
 }
 
 void World::step() {

@@ -115,10 +115,6 @@ class World {
   std::uint64_t rebuild_count() const { return rebuilds_; }
   double skin() const { return skin_; }  // m, in use
 
-  // Re-estimates the critical time step from the current contacts (docs/model.md
-  // "Time integration") and returns it.
-  double estimate_critical_time_step();
-
   // Sphere–sphere contacts with positive overlap.
   std::size_t contact_count() const { return pairs.touching_count(); }
   double kinetic_energy() const;  // J, translational + rotational
