@@ -21,7 +21,7 @@ inline Material table1(double friction_deg = 18.0, bool rolling = true) {
 
 inline double sphere_mass(double r, double density = 2600.0) { return density * 4.0 / 3.0 * M_PI * r * r * r; }
 
-// Linear law normal stiffnesses (docs/model.md): sphere pair K_n = 2·E_c·R*, wall K_n with k = 2.
+// Linear law normal stiffnesses (docs/physics.md): sphere pair K_n = 2·E_c·R*, wall K_n with k = 2.
 inline double pair_stiffness(double ra, double rb, double e = 300e6) { return 2.0 * e * ra * rb / (ra + rb); }
 inline double wall_stiffness(double r, double e = 300e6) { return 4.0 / 3.0 * e * r; }
 

@@ -72,7 +72,7 @@ def cns_shear(test, stiffness, displacement, inertial_number, record_every=1e-5,
         return area * (sigma0 + stiffness * dh)
 
     def controller(w):
-        # The test's servo rule (docs/model.md "Servo control") towards the CNS target,
+        # The test's servo rule (docs/physics.md "Servo control") towards the CNS target,
         # and the box's motion along x.
         wall = w.wall(TOP)
         dt = w.time_step

@@ -156,6 +156,8 @@ void bind_world(py::module_& m) {
       .def_readwrite("rolling", &Material::rolling)
       .def_readwrite("rolling_stiffness", &Material::rolling_stiffness, "-, β")
       .def_readwrite("rolling_limit", &Material::rolling_limit, "-, η")
+      .def_readwrite("rolling_limit_radius", &Material::rolling_limit_radius,
+                     "the lever of η: RollingLimitRadius.mean, (R_A+R_B)/2, or .min, min(R_A, R_B)")
       .def_readwrite("twisting", &Material::twisting)
       .def_readwrite("twisting_stiffness", &Material::twisting_stiffness, "-, β_tw")
       .def_readwrite("twisting_limit", &Material::twisting_limit, "-, η_tw")
@@ -166,7 +168,7 @@ void bind_world(py::module_& m) {
       .def_readwrite("friction_angle", &WallSurface::friction_angle, "rad, μ_w")
       .def_readwrite("rolling", &WallSurface::rolling)
       .def_readwrite("radius_ratio", &WallSurface::radius_ratio,
-                     "-, k: the wall acts as a sphere of radius k·R (k = 2: K_n = 4/3·E_c·R; docs/model.md)")
+                     "-, k: the wall acts as a sphere of radius k·R (k = 2: K_n = 4/3·E_c·R; docs/physics.md)")
       .def_readwrite("infinite_radius", &WallSurface::infinite_radius, "a flat half-space (k = ∞)");
 
   py::class_<Wall>(m, "Wall", "A rigid wall, not yet in a World (add it with World.add_wall)")
@@ -256,7 +258,6 @@ void bind_world(py::module_& m) {
       .def_readwrite("time_step_safety", &WorldSettings::time_step_safety, "-, of the critical step")
       .def_readwrite("time_step_interval", &WorldSettings::time_step_interval, "steps between estimates")
       .def_readwrite("skin", &WorldSettings::skin, "m; 0: 0.1 × the mean radius")
-      .def_readwrite("rolling_limit_radius", &WorldSettings::rolling_limit_radius)
       .def_readwrite("threads", &WorldSettings::threads, "0: OpenMP's default")
       .def_readwrite("max_overlap_fraction", &WorldSettings::max_overlap_fraction);
 

@@ -195,31 +195,23 @@ bool wait_for_preparation(const std::string& dir, const std::function<bool(const
   return false;
 }
 
-}  // namespace
-
-// A long preparation is not lost either (the paper's box prepares for hours): stopped
-// in each of its phases — the growth, the settling at μ_c, the settling at the test
-// friction — and resumed each time, the run ends with the bits of one never stopped.
-TEST(Resume, StoppedPreparationResumesBitForBit) {
-  std::vector<std::string> run = wall_shear_from("");
-  run.resize(run.size() - 2);  // no specimen.load: prepare one
-  // A tighter settling: phases long enough to be caught (the reference has it too).
-  run.insert(run.end(), {"--set", "shear.displacement=0.05e-3", "--set", "shear.residual_from=0", "--set",
-                         "specimen.unbalanced_force=0.002"});
-  const std::string ref_dir = temp_path("resume_preparation_reference");
+// Runs `run` in `dir` (checkpoints every 100 steps), stopping it in each of `phases` of
+// its preparation — "growth", "compaction" (the settling at μ_c), "normal" (the
+// settling at the test friction) — and resuming it each time, to the end; `ref_dir`
+// holds the same run never stopped. The two must end with the same series and state hash.
+void expect_stopped_preparation_resumes(const std::vector<std::string>& run, const std::string& ref_dir,
+                                        const std::string& dir, const std::vector<std::string>& phases) {
   std::filesystem::remove_all(ref_dir);
   ASSERT_EQ(wait_exit(start_run(ref_dir, run)), 0);
-
-  const std::string dir = temp_path("resume_preparation");
   std::filesystem::remove_all(dir);
   std::vector<std::string> often = run;
   often.insert(often.end(), {"--set", "checkpoint.every_minutes=0.0005"});  // every 100 steps
   pid_t pid = start_run(dir, often);
-  for (const std::string phase : {"growth", "compaction", "normal"}) {
+  for (const std::string& phase : phases) {
     ASSERT_TRUE(wait_for_preparation(dir, [&](const nlohmann::json& j) { return j.value("phase", "") == phase; }))
         << "no checkpoint in the phase " << phase;
-    // The settling at σn lasts a few hundred steps, less than an interrupt may take to
-    // be noticed: that phase is killed outright, the others stopped with Ctrl-C.
+    // The settling at the test stress lasts a few hundred steps, less than an interrupt
+    // may take to be noticed: that phase is killed outright, the others stopped with Ctrl-C.
     const bool kill_outright = phase == "normal";
     kill(pid, kill_outright ? SIGKILL : SIGINT);
     ASSERT_EQ(wait_exit(pid), kill_outright ? -SIGKILL : 130) << phase;
@@ -229,10 +221,44 @@ TEST(Resume, StoppedPreparationResumesBitForBit) {
   }
   ASSERT_EQ(wait_exit(pid), 0);
   EXPECT_EQ(read_all(dir + "/series.csv"), read_all(ref_dir + "/series.csv"));
-  EXPECT_EQ(nlohmann::json::parse(read_all(dir + "/summary.json"))["state_hash"],
-            nlohmann::json::parse(read_all(ref_dir + "/summary.json"))["state_hash"]);
+  const auto a = nlohmann::json::parse(read_all(ref_dir + "/summary.json"));
+  const auto b = nlohmann::json::parse(read_all(dir + "/summary.json"));
+  EXPECT_EQ(b["state_hash"], a["state_hash"]);
+  EXPECT_EQ(b["compaction"], a["compaction"]);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/checkpoint"));  // finished: nothing left to resume
+}
+
+}  // namespace
+
+// A long preparation is not lost either (the paper's box prepares for hours): stopped
+// in each of its phases and resumed each time, the run ends with the bits of one
+// never stopped.
+TEST(Resume, StoppedPreparationResumesBitForBit) {
+  std::vector<std::string> run = wall_shear_from("");
+  run.resize(run.size() - 2);  // no specimen.load: prepare one
+  // A tighter settling: phases long enough to be caught (the reference has it too).
+  run.insert(run.end(), {"--set", "shear.displacement=0.05e-3", "--set", "shear.residual_from=0", "--set",
+                         "specimen.unbalanced_force=0.002"});
+  const std::string dir = temp_path("resume_preparation");
+  expect_stopped_preparation_resumes(run, temp_path("resume_preparation_reference"), dir,
+                                     {"growth", "compaction", "normal"});
   const std::string log = read_all(dir + "/log.txt");
   EXPECT_NE(log.find("resumed the preparation (normal load)"), std::string::npos) << log;
+}
+
+// The triaxial cell prepares through the same checkpoints: stopped in its growth and in
+// its settling at μ_c. Its isotropic settling at σc meets the criterion at the first
+// check (100 steps: the cell compacted at σc is at rest already, measured), so no
+// checkpoint of that phase is ever written to stop at; the wall shear test above
+// covers the resume of that phase.
+TEST(Resume, StoppedTriaxialPreparationResumesBitForBit) {
+  std::vector<std::string> run = kQuickTriaxial;
+  run.insert(run.end(), {"--set", "triaxial.final_axial_strain=0.005", "--set", "specimen.unbalanced_force=0.002"});
+  const std::string dir = temp_path("resume_triaxial_preparation");
+  expect_stopped_preparation_resumes(run, temp_path("resume_triaxial_preparation_reference"), dir,
+                                     {"growth", "compaction"});
+  const std::string log = read_all(dir + "/log.txt");
+  EXPECT_NE(log.find("resumed the preparation (compaction, μ_c = 0.000°)"), std::string::npos) << log;
 }
 
 // With a μ_c search the checkpoint carries the finished trials: stopped in its third

@@ -7,7 +7,9 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 
+#include "sandwall/core/error.hpp"
 #include "test_support.hpp"
 
 using namespace sandwall;
@@ -64,8 +66,9 @@ struct HeldPair {
     world.settings.threads = 1;
     world.settings.local_damping = 0.0;
     world.settings.time_step = 1e-7;
-    world.settings.rolling_limit_radius = lever;
-    world.add_material(m);
+    Material with_lever = m;
+    with_lever.rolling_limit_radius = lever;
+    world.add_material(with_lever);
     world.add_sphere({0, 0, 0}, ra);
     world.add_sphere({ra + rb - overlap, 0, 0}, rb);
     world.prepare();
@@ -129,4 +132,22 @@ TEST(RollingLimit, MinRadiusOptionUsesTheSmallerSphere) {
     const double arm = lever == RollingLimitRadius::mean ? 0.5 * (ra + rb) : rb;
     EXPECT_NEAR(norm(h.rolling_moment), 0.4 * arm * pair.normal_force(), 1e-12 * arm * pair.normal_force());
   }
+}
+
+// The lever is the law's (a material's): a pair of materials that disagree on it has
+// no law, and says so before the first step.
+TEST(RollingLimit, MaterialsWithDifferentLeversAreRefused) {
+  Material mean = table1(), min = table1();
+  mean.name = "mean";
+  min.name = "min";
+  min.rolling_limit_radius = RollingLimitRadius::min;
+  try {
+    make_pair_law(mean, min);
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'mean' and 'min' limit the rolling moment with different levers"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_NO_THROW(make_pair_law(min, min));
 }

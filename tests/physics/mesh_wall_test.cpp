@@ -1,4 +1,4 @@
-// The sphere–mesh rule (docs/model.md): on a flat region tiled by many triangles a
+// The sphere–mesh rule (docs/physics.md): on a flat region tiled by many triangles a
 // sphere feels exactly the force of one plane — over a face, a shared edge or a
 // shared vertex, and while sliding across them; in a V-groove it gets two contacts,
 // on a ridge one.

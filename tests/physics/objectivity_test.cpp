@@ -1,4 +1,4 @@
-// Objectivity of the incremental history (docs/model.md): a touching pair carried
+// Objectivity of the incremental history (docs/physics.md): a touching pair carried
 // through a rigid rotation keeps |F_s| and |M_r|, both stay tangent to the contact,
 // and they turn with the pair.
 #include <gtest/gtest.h>

@@ -3,7 +3,7 @@
 // symmetric, diagonal, isotropic stress equal to the closed form
 //   σ = F·[(n−1)·a + 2R − U_w]·n² / V,
 // F the contact force, a the centre spacing, U_w the wall overlap (the contact
-// point lies mid-overlap, docs/model.md), and the boundary traction F·n²/A on each wall.
+// point lies mid-overlap, docs/physics.md), and the boundary traction F·n²/A on each wall.
 #include <gtest/gtest.h>
 
 #include "sandwall/analysis/stress_tensor.hpp"

@@ -96,7 +96,7 @@ CubeSpecimen small_specimen() {
   GrainSettings g;
   g.distribution = GrainSizeDistribution::linear(2.5e-3, 7.5e-3);
   g.count = 343;
-  MaterialSettings m;
+  Material m;
   WorldSettings w;
   w.threads = 2;
   return CubeSpecimen::place(g, m, w, PlacementSettings{}, 0.55, 11);

@@ -113,3 +113,56 @@ TEST(WorldState, AnAbsurdArraySizeIsRefusedBeforeAllocating) {
   const std::string error = load_error(bytes);
   EXPECT_NE(error.find("an array of 67108864 entries in a file of"), std::string::npos) << error;
 }
+
+namespace {
+
+// The World that wrote tests/data/world_state_v2.bin (format version 2, before the
+// rolling lever moved from the World's settings into the material): the 130 spheres
+// of packing_5000.txt inside a 3 mm cube, gravity, five fixed walls and a top wall
+// moving down at 0.5 m/s, the lever min(R_A, R_B); saved after 300 steps.
+World version2_world(RollingLimitRadius lever) {
+  const double side = 3.0e-3;
+  World w;
+  w.settings.threads = 1;
+  w.settings.gravity = {0, -9.81, 0};
+  Material sand = table1();
+  sand.rolling_limit_radius = lever;
+  w.add_material(sand);
+  w.add_wall(make_plane_wall("floor", {0, 0, 0}, {0, 1, 0}));
+  w.add_wall(make_plane_wall("x-", {0, 0, 0}, {1, 0, 0}));
+  w.add_wall(make_plane_wall("x+", {side, side, side}, {-1, 0, 0}));
+  w.add_wall(make_plane_wall("z-", {0, 0, 0}, {0, 0, 1}));
+  w.add_wall(make_plane_wall("z+", {side, side, side}, {0, 0, -1}));
+  Wall top = make_plane_wall("top", {side, side, side}, {0, -1, 0});
+  top.velocity = {0, -0.5, 0};
+  w.add_wall(top);
+  return w;
+}
+
+}  // namespace
+
+// A version 2 file written by the build before the lever moved continues with the
+// lever this World's material was configured with, and gives the bits that build
+// gave: 200 more steps ended at state hash 1899180d9ac0893f there. Loaded with the
+// other lever it continues otherwise (the lever acts within these 200 steps, so the
+// check can fail). Its materials save again as version 3 with the lever.
+TEST(WorldState, AVersion2FileLoadsWithTheConfiguredLever) {
+  const std::string fixture = std::string(SANDWALL_SOURCE_DIR) + "/tests/data/world_state_v2.bin";
+  World w = version2_world(RollingLimitRadius::min);
+  EXPECT_EQ(w.load_state(fixture), "version 2 fixture");
+  EXPECT_EQ(w.step_count(), 300u);
+  EXPECT_EQ(w.materials[0].rolling_limit_radius, RollingLimitRadius::min);
+  w.run(200);
+  EXPECT_EQ(w.state_hash(), 0x1899180d9ac0893full);
+
+  World mean = version2_world(RollingLimitRadius::mean);
+  mean.load_state(fixture);
+  mean.run(200);
+  EXPECT_NE(mean.state_hash(), 0x1899180d9ac0893full);
+
+  const std::string resaved = temp_path("resaved_v3.state");
+  w.save_state(resaved);
+  World fresh = version2_world(RollingLimitRadius::mean);
+  fresh.load_state(resaved);  // version 3: the file's lever, not the configured one
+  EXPECT_EQ(fresh.materials[0].rolling_limit_radius, RollingLimitRadius::min);
+}

@@ -1,4 +1,4 @@
-// Averages over a cell of the specimen (docs/model.md "Micro-to-macro", paper eqs. 8–9):
+// Averages over a cell of the specimen (docs/physics.md "Micro-to-macro", paper eqs. 8–9):
 // a sphere belongs to the cell when its centre lies in it;
 //   u, ω      mean displacement and accumulated rotation of its spheres;
 //   e         V/V_s − 1 with V_s = Σ volume(sphere ∩ cell), exact, over every sphere

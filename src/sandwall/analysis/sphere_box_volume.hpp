@@ -1,5 +1,5 @@
 // The volume of a sphere inside an axis-aligned box — the solid volume of an
-// averaging cell, V_s = Σ volume(sphere ∩ cell), for its void ratio (docs/model.md
+// averaging cell, V_s = Σ volume(sphere ∩ cell), for its void ratio (docs/physics.md
 // "Micro-to-macro"). Computed as ∫ A(z) dz over the sphere's slices, where A is the
 // area of a disk inside a rectangle in closed form (quadrant areas by inclusion–
 // exclusion); the integral is split where a slice's circle meets a rectangle side

@@ -1,5 +1,5 @@
 // Average stress of the granular assembly from its contact forces (paper eq. 8,
-// docs/model.md "Micro-to-macro"), compression positive:
+// docs/physics.md "Micro-to-macro"), compression positive:
 //   σ_ij = −(1/V)·Σ_p Σ_c (x_c − x_p)_i·f^c_j,
 // summed here over every sphere and its sphere and wall contacts. For a sphere pair the
 // two terms combine to (1/V)·d_i·F_j with d = x_B − x_A and F the force on B.

@@ -2,7 +2,7 @@
 // once per contact per step and handed to every slot of the contact law
 // (shared kinematics, small law slots). "A" is the first body (always a
 // sphere), "B" the second (a sphere, or a wall standing in as a sphere of radius k·R,
-// docs/model.md "Sphere–wall contact"). Everything a slot needs about the radii is
+// docs/physics.md "Sphere–wall contact"). Everything a slot needs about the radii is
 // precomputed here so that the slots never see the wall/sphere distinction.
 // Each type is generic over its number type R and vector type V: (double, Vec3) for
 // one contact, (LaneReal, Vec3Lanes) for kLanes contacts side by side

@@ -16,6 +16,7 @@ struct PairParameters {
   bool rolling;
   double rolling_stiffness;
   double rolling_limit;
+  RollingLimitRadius rolling_limit_radius;
   bool twisting;
   double twisting_stiffness;
   double twisting_limit;
@@ -48,6 +49,7 @@ Law fill(const PairParameters& p) {
   if constexpr (std::is_same_v<typename Law::RollingSlot, LinearRolling>) {
     law.rolling.stiffness_coefficient = p.rolling_stiffness;
     law.rolling.limit_coefficient = p.rolling_limit;
+    law.rolling.lever_radius = p.rolling_limit_radius;
   }
   if constexpr (std::is_same_v<typename Law::TwistingSlot, LinearTwisting>) {
     law.twisting.stiffness_coefficient = p.twisting_stiffness;
@@ -77,6 +79,9 @@ AnyContactLaw make_pair_law(const Material& a, const Material& b) {
   if (a.normal_model != b.normal_model)
     throw InputError("materials '" + a.name + "' and '" + b.name +
                      "' use different normal contact models; a pair must share one");
+  if (a.rolling_limit_radius != b.rolling_limit_radius)
+    throw InputError("materials '" + a.name + "' and '" + b.name +
+                     "' limit the rolling moment with different levers; a pair must share one");
   PairParameters p{};
   p.normal_model = a.normal_model;
   p.contact_modulus = 2.0 * a.contact_modulus * b.contact_modulus / (a.contact_modulus + b.contact_modulus);
@@ -85,6 +90,7 @@ AnyContactLaw make_pair_law(const Material& a, const Material& b) {
   p.rolling = a.rolling && b.rolling;
   p.rolling_stiffness = 0.5 * (a.rolling_stiffness + b.rolling_stiffness);
   p.rolling_limit = 0.5 * (a.rolling_limit + b.rolling_limit);
+  p.rolling_limit_radius = a.rolling_limit_radius;
   p.twisting = a.twisting && b.twisting;
   p.twisting_stiffness = 0.5 * (a.twisting_stiffness + b.twisting_stiffness);
   p.twisting_limit = 0.5 * (a.twisting_limit + b.twisting_limit);
@@ -101,6 +107,7 @@ AnyContactLaw make_wall_law(const Material& m, const WallSurface& wall) {
   p.rolling = m.rolling && wall.rolling;
   p.rolling_stiffness = m.rolling_stiffness;
   p.rolling_limit = m.rolling_limit;
+  p.rolling_limit_radius = m.rolling_limit_radius;
   p.twisting = m.twisting && wall.rolling;
   p.twisting_stiffness = m.twisting_stiffness;
   p.twisting_limit = m.twisting_limit;

@@ -17,10 +17,6 @@ constexpr double from_degrees(double deg) { return deg * std::numbers::pi / 180.
 
 enum class NormalModel { linear, hertz_mindlin };
 
-// Which lever arm limits the rolling moment (docs/model.md): the paper's mean radius
-// (R_A+R_B)/2 by default, or YADE's min(R_A, R_B).
-enum class RollingLimitRadius { mean, min };
-
 // Defaults are the paper's Table 1.
 struct Material {
   std::string name = "sand";
@@ -29,15 +25,16 @@ struct Material {
   double stiffness_ratio = 0.3;                // -, ν_c = K_s/K_n (Poisson's ratio for Hertz–Mindlin)
   double friction_angle = from_degrees(18.0);  // rad, μ
   bool rolling = true;
-  double rolling_stiffness = 0.7;  // -, β
-  double rolling_limit = 0.4;      // -, η
+  double rolling_stiffness = 0.7;                                      // -, β
+  double rolling_limit = 0.4;                                          // -, η
+  RollingLimitRadius rolling_limit_radius = RollingLimitRadius::mean;  // the lever of η (eq. 6)
   bool twisting = false;
   double twisting_stiffness = 0.0;  // -, β_tw
   double twisting_limit = 0.0;      // -, η_tw
   NormalModel normal_model = NormalModel::linear;
 };
 
-// How a rigid wall touches spheres (docs/model.md "Sphere–wall contact"): the wall
+// How a rigid wall touches spheres (docs/physics.md "Sphere–wall contact"): the wall
 // stands in for a sphere of radius k·R; k = 2 is YADE's facet convention.
 struct WallSurface {
   double friction_angle = from_degrees(18.0);  // rad, μ_w (paper: μ_sw = μ)
@@ -49,7 +46,7 @@ struct WallSurface {
 // The law between spheres of materials a and b. Mixing rules for unlike materials:
 // E_c harmonic mean, ν_c, β, η arithmetic means, friction the smaller angle; rolling
 // and twisting only when both materials have them. Different normal models cannot be
-// mixed (InputError).
+// mixed (InputError), nor different rolling levers.
 AnyContactLaw make_pair_law(const Material& a, const Material& b);
 
 // The law between a sphere of material m and a wall surface: the sphere's stiffness

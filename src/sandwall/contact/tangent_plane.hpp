@@ -3,7 +3,7 @@
 // their stored values were tangent to the contact plane of the previous step. When
 // the pair moves rigidly the plane rotates, and the stored vectors must rotate with
 // it, or a rigid rotation would create or destroy force (objectivity).
-// docs/model.md: rotate by the change of the normal (axis n_prev × n), then about n by
+// docs/physics.md: rotate by the change of the normal (axis n_prev × n), then about n by
 // the mean spin ½(ω_A + ω_B)·n·dt. Both rotations are exact rotations (lengths are
 // kept to round-off) built without trigonometric calls.
 #pragma once

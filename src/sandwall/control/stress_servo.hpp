@@ -1,5 +1,5 @@
 // StressServo: holds a target normal stress on a plane wall by moving it along its
-// normal (docs/model.md "Quasi-static control"): each step the wall moves by
+// normal (docs/physics.md "Quasi-static control"): each step the wall moves by
 //   Δ = g·(F_measured − F_target)/K_wall,
 // away from the sand when the measured force exceeds the target, K_wall = Σ K_n of the
 // wall's current contacts, |Δ| ≤ v_max·dt. With no contact the wall approaches the sand

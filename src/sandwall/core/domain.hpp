@@ -1,4 +1,4 @@
-// Domain: the simulation box and which of its axes are periodic (docs/model.md "Frame and units";
+// Domain: the simulation box and which of its axes are periodic (docs/physics.md "Frame and units";
 // the shear specimen is periodic in z). Along a periodic axis positions are wrapped
 // into [lower, upper) whenever neighbours are rebuilt, and a pair's separation uses
 // the image shift recorded with it; along a non-periodic axis the box is only a

@@ -1,5 +1,5 @@
 // Leapfrog integration with Cundall's local non-viscous damping (paper eq. 7,
-// docs/model.md "Damping" and "Time integration"). Velocities live at half steps.
+// docs/physics.md "Damping" and "Time integration"). Velocities live at half steps.
 #pragma once
 
 #include <vector>

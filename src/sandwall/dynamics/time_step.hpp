@@ -1,4 +1,4 @@
-// The critical time step (docs/model.md "Time integration"): every sphere as a mass
+// The critical time step (docs/physics.md "Time integration"): every sphere as a mass
 // on the springs of its contacts, √(m_i / Σ K_n) for translation and
 // √(I_i / Σ (K_s·l² + K_r)) for rotation, the smallest over all spheres; before any
 // contact exists, the P-wave estimate min R·√(ρ/E_c).

@@ -30,7 +30,7 @@ struct ParticleStore {
   std::vector<std::uint32_t> id;        // order in which the sphere was added (stable across reordering)
 
   // Reporting state.
-  std::vector<Vec3> rotation;           // rad, accumulated ∫ω dt (docs/model.md "Particles")
+  std::vector<Vec3> rotation;           // rad, accumulated ∫ω dt (docs/physics.md "Particles")
   std::vector<Vec3> displacement;       // m, ∫v dt since the stage started (unwrapped)
   std::vector<Quaternion> orientation;  // output only
 

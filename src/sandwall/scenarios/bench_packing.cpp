@@ -17,8 +17,8 @@ Packing compact_tile(std::size_t m, std::uint64_t seed, const ProgressReport& pr
   GrainSettings grains;
   grains.distribution = GrainSizeDistribution::linear(0.29e-3, 0.87e-3);
   grains.count = m;
-  MaterialSettings material;  // Table 1
-  material.material.friction_angle = 0.0;
+  Material material;  // Table 1
+  material.friction_angle = 0.0;
   WorldSettings settings;
   // The grid route: the benchmark packings (and their cached files) stay as they were.
   PlacementSettings grid;

@@ -10,16 +10,19 @@
 
 namespace sandwall {
 
-MaterialSettings read_material(Config& c) {
-  MaterialSettings s;
-  Material& m = s.material;
+Material read_material(Config& c, WorldSettings& world) {
+  Material m;
+  // Table 1, each default written once (contact/material.hpp); μ in the degrees the
+  // configuration gives (18°: converting back would print 18.000000000000004).
+  const Material d;
+  const WorldSettings world_defaults;
   const std::string model = c.choice("material.contact_model", "linear", {"linear", "hertz_mindlin"});
   m.normal_model = model == "linear" ? NormalModel::linear : NormalModel::hertz_mindlin;
   // From a light grain to mass scaling by 10⁴ (quasi-static runs sped up); beyond,
   // a specimen never settles and the run ends late, blaming max_steps.
-  m.density = c.real("material.density", 2600.0, Bounds::closed(10.0, 1e8), "kg/m³");
-  m.contact_modulus = c.real("material.contact_modulus", 300e6, Bounds::positive(), "Pa, E_c");
-  m.stiffness_ratio = c.real("material.stiffness_ratio", 0.3, Bounds::closed(1e-6, 1.0), "ν_c = K_s/K_n");
+  m.density = c.real("material.density", d.density, Bounds::closed(10.0, 1e8), "kg/m³");
+  m.contact_modulus = c.real("material.contact_modulus", d.contact_modulus, Bounds::positive(), "Pa, E_c");
+  m.stiffness_ratio = c.real("material.stiffness_ratio", d.stiffness_ratio, Bounds::closed(1e-6, 1.0), "ν_c = K_s/K_n");
   // In the Hertz–Mindlin law it is the grains' Poisson ratio: E/(1 − ν²) and
   // G = E/(2(1 + ν)) (docs/engine.md "Contact law") need ν < 0.5 to stay physical.
   if (m.normal_model == NormalModel::hertz_mindlin && m.stiffness_ratio >= 0.5)
@@ -28,11 +31,11 @@ MaterialSettings read_material(Config& c) {
                        "({:.4g} here)",
                        m.stiffness_ratio));
   m.friction_angle = from_degrees(c.real("material.friction_angle_deg", 18.0, Bounds::half_open(0.0, 90.0), "degrees"));
-  m.rolling = c.boolean("material.rolling", true);
-  m.rolling_stiffness = c.real("material.rolling_stiffness", 0.7, Bounds::non_negative(), "β");
-  m.rolling_limit = c.real("material.rolling_limit", 0.4, Bounds::non_negative(), "η");
-  m.twisting = c.boolean("material.twisting", false);
-  m.twisting_stiffness = c.real("material.twisting_stiffness", 0.0, Bounds::non_negative(), "β_tw");
+  m.rolling = c.boolean("material.rolling", d.rolling);
+  m.rolling_stiffness = c.real("material.rolling_stiffness", d.rolling_stiffness, Bounds::non_negative(), "β");
+  m.rolling_limit = c.real("material.rolling_limit", d.rolling_limit, Bounds::non_negative(), "η");
+  m.twisting = c.boolean("material.twisting", d.twisting);
+  m.twisting_stiffness = c.real("material.twisting_stiffness", d.twisting_stiffness, Bounds::non_negative(), "β_tw");
   // YADE's CohFrictMat twists elastically without limit unless etaTwist ≥ 0 is set
   // (docs/yade.md): η_tw = ∞ here.
   if (c.boolean("material.twisting_unlimited", false)) {
@@ -40,20 +43,19 @@ MaterialSettings read_material(Config& c) {
       c.fail("material.twisting_limit", "give a limit η_tw or material.twisting_unlimited = true, not both");
     m.twisting_limit = std::numeric_limits<double>::infinity();
   } else {
-    m.twisting_limit = c.real("material.twisting_limit", 0.0, Bounds::non_negative(), "η_tw");
+    m.twisting_limit = c.real("material.twisting_limit", d.twisting_limit, Bounds::non_negative(), "η_tw");
   }
   if (m.twisting && !m.rolling) c.fail("material.twisting", "twisting resistance needs material.rolling = true");
-  s.local_damping = c.real("material.local_damping", 0.08, Bounds::half_open(0.0, 1.0), "α_d");
+  world.local_damping =
+      c.real("material.local_damping", world_defaults.local_damping, Bounds::half_open(0.0, 1.0), "α_d");
   const std::string lever = c.choice("material.rolling_limit_radius", "mean", {"mean", "min"});
-  s.rolling_limit_radius = lever == "mean" ? RollingLimitRadius::mean : RollingLimitRadius::min;
-  return s;
+  m.rolling_limit_radius = lever == "mean" ? RollingLimitRadius::mean : RollingLimitRadius::min;
+  return m;
 }
 
-void configure_world(World& w, const WorldSettings& settings, const MaterialSettings& material) {
+void configure_world(World& w, const WorldSettings& settings, const Material& material) {
   w.settings = settings;
-  w.settings.local_damping = material.local_damping;
-  w.settings.rolling_limit_radius = material.rolling_limit_radius;
-  w.add_material(material.material);
+  w.add_material(material);
 }
 
 GrainSettings read_grains(Config& c, double default_d_min, double default_d_max, std::int64_t default_count) {
@@ -150,7 +152,7 @@ WallSurface read_wall_surface(Config& c, const std::string& prefix, double frict
   w.friction_angle =
       from_degrees(c.real(prefix + "friction_deg", friction_deg, Bounds::half_open(0.0, 90.0), "degrees, " + what));
   w.rolling = c.boolean(prefix + "rolling", rolling);
-  // The wall stands in for a sphere of radius k·R (docs/model.md "Sphere–wall contact").
+  // The wall stands in for a sphere of radius k·R (docs/physics.md "Sphere–wall contact").
   const std::string stiffness = c.choice(prefix + "stiffness", "facet", {"facet", "box", "half_space"});
   w.infinite_radius = stiffness == "half_space";
   w.radius_ratio = stiffness == "box" ? 1.0 : 2.0;

@@ -19,12 +19,6 @@
 
 namespace sandwall {
 
-struct MaterialSettings {
-  Material material;
-  double local_damping = 0.08;
-  RollingLimitRadius rolling_limit_radius = RollingLimitRadius::mean;
-};
-
 struct GrainSettings {
   GrainSizeDistribution distribution = GrainSizeDistribution::linear(0.25e-3, 0.75e-3);
   std::size_t count = 0;
@@ -37,10 +31,13 @@ struct RunSettings {
   double progress_interval = 10.0;  // s of wall time between progress lines in a log
 };
 
-MaterialSettings read_material(Config& c);
-// A test's World before its walls and grains: the settings, with the material's
-// local damping and rolling lever, and the material.
-void configure_world(World& w, const WorldSettings& settings, const MaterialSettings& material);
+// The [material] section: the grains' Material (the contact law's parameters, the
+// rolling lever among them), and the local damping α_d into `world`: Table 1 lists it
+// with the material, but it acts in the integrator, on each sphere's resultant
+// (docs/physics.md "Damping"), so it is a World setting.
+Material read_material(Config& c, WorldSettings& world);
+// A test's World before its walls and grains: its settings and its one material.
+void configure_world(World& w, const WorldSettings& settings, const Material& material);
 // default_count 0: grains.count is optional and 0 when absent.
 GrainSettings read_grains(Config& c, double default_d_min, double default_d_max, std::int64_t default_count);
 // The [specimen] preparation keys, with the scenario's defaults; `stress` is the

@@ -55,6 +55,13 @@ struct CompactionResult {
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CompactionTrial, friction_deg, void_ratio, steps)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CompactionResult, void_ratio, friction_deg, iterations, trials)
 
+// Where a stopped compaction continues (preparation_checkpoint.hpp): the phase
+// ("growth", or the settling that follows it) and the World step that phase began at.
+struct PreparationResume {
+  std::string phase;
+  std::uint64_t phase_start = 0;
+};
+
 // Progress of a long stage: (stage name, a line of numbers).
 using ProgressReport = std::function<void(const std::string&, const std::string&)>;
 

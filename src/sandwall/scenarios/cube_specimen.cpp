@@ -27,9 +27,9 @@ void close_cube(World& w, const Vec3& lower, const Vec3& upper, const WallSurfac
 
 }  // namespace
 
-CubeSpecimen CubeSpecimen::place(const GrainSettings& grains, const MaterialSettings& material,
-                                 const WorldSettings& settings, const PlacementSettings& placement,
-                                 double estimated_void_ratio, std::uint64_t seed, const WallSurface& walls) {
+CubeSpecimen CubeSpecimen::place(const GrainSettings& grains, const Material& material, const WorldSettings& settings,
+                                 const PlacementSettings& placement, double estimated_void_ratio, std::uint64_t seed,
+                                 const WallSurface& walls) {
   CubeSpecimen s;
   World& w = s.world;
   configure_world(w, settings, material);
@@ -79,7 +79,7 @@ CubeSpecimen CubeSpecimen::place(const GrainSettings& grains, const MaterialSett
   return s;
 }
 
-CubeSpecimen CubeSpecimen::from_packing(const PackingSpecimen& packing, const MaterialSettings& material,
+CubeSpecimen CubeSpecimen::from_packing(const PackingSpecimen& packing, const Material& material,
                                         const WorldSettings& settings, const WallSurface& walls) {
   const Packing& p = packing.packing;
   const char* face[3][2] = {{"x-", "x+"}, {"y-", "y+"}, {"z-", "z+"}};
@@ -147,10 +147,11 @@ StressServo CubeSpecimen::servo(std::size_t wall, double stress, double gain, do
 }
 
 std::uint64_t CubeSpecimen::settle(const CompactionParams& p, const std::string& stage, const ProgressReport& progress,
-                                   std::optional<std::uint64_t> end_after) {
+                                   std::optional<std::uint64_t> phase_start, std::optional<std::uint64_t> end_after) {
   world.controllers.clear();
   for (std::size_t wall = 0; wall < 6; ++wall)
     world.controllers.push_back(servo(wall, p.stress, p.servo_gain, p.wall_max_speed));
+  const std::uint64_t start = phase_start.value_or(world.step_count());
   SettlingHooks hooks;
   hooks.stress_error = [&] {
     double worst = 0.0;
@@ -159,31 +160,43 @@ std::uint64_t CubeSpecimen::settle(const CompactionParams& p, const std::string&
   };
   hooks.void_ratio = [&] { return void_ratio(); };
   hooks.error_name = "worst wall stress error";
-  const std::uint64_t steps = settle_under_servos(world, p, stage, progress, world.step_count(), end_after, hooks);
+  // A checkpoint only where the settling goes on: its resume steps on from here.
+  if (preparation_check) hooks.going_on = [&] { preparation_check(stage, start); };
+  const std::uint64_t steps = settle_under_servos(world, p, stage, progress, start, end_after, hooks);
   world.controllers.clear();
   for (Wall& w : world.walls) w.velocity = {};
   return steps;
 }
 
-std::uint64_t CubeSpecimen::compact(const CompactionParams& p, double friction, const ProgressReport& progress) {
+std::uint64_t CubeSpecimen::compact(const CompactionParams& p, double friction, const ProgressReport& progress,
+                                    const PreparationResume* resume) {
   world.materials[0].friction_angle = friction;
   world.update_materials();
   const double test_damping = world.settings.local_damping;
   if (p.local_damping) world.settings.local_damping = *p.local_damping;
   const std::string stage = fmt::format("compaction (μ_c = {:.2f}°)", friction * 180.0 / std::numbers::pi);
-  std::uint64_t steps = 0;
+  // A compaction stopped after its growth: the grains have their size.
+  if (resume && resume->phase != "growth") growth.done = true;
   if (!growth.done) {
     world.controllers.clear();
     for (std::size_t wall = 0; wall < 6; ++wall)
       world.controllers.push_back(servo(wall, p.stress, p.servo_gain, p.wall_max_speed));
-    steps = grow_grains(world, growth, growth_steps, 100, [&](std::uint64_t done) {
-      if (progress && done % 5000 == 0)
-        progress(stage, fmt::format("growing: radii {:.3f}·R  steps={}", growth.factor_at(done, growth_steps), done));
-    });
+    const std::uint64_t growth_start = resume ? resume->phase_start : world.step_count();
+    grow_grains(
+        world, growth, growth_steps, 100,
+        [&](std::uint64_t done) {
+          if (preparation_check) preparation_check("growth", growth_start);
+          if (progress && done % 5000 == 0)
+            progress(stage,
+                     fmt::format("growing: radii {:.3f}·R  steps={}", growth.factor_at(done, growth_steps), done));
+        },
+        world.step_count() - growth_start);
   }
-  steps += settle(p, stage, progress, p.compaction_steps);
+  settle(p, stage, progress,
+         resume && resume->phase != "growth" ? std::optional<std::uint64_t>(resume->phase_start) : std::nullopt,
+         p.compaction_steps);
   world.settings.local_damping = test_damping;
-  return steps;
+  return world.step_count();  // a compaction starts from the placed cube, at step 0
 }
 
 CompactionResult prepare_specimen(const std::function<CubeSpecimen()>& make, const CompactionParams& p,

@@ -36,20 +36,23 @@ class CubeSpecimen {
   // reduced size in the cube they are estimated to fill at `estimated_void_ratio`,
   // to grow there in compact(); PlacementMethod::grid on a cubic grid (spacing
   // 1.05·d_max).
-  static CubeSpecimen place(const GrainSettings& grains, const MaterialSettings& material,
-                            const WorldSettings& settings, const PlacementSettings& placement,
-                            double estimated_void_ratio, std::uint64_t seed,
+  static CubeSpecimen place(const GrainSettings& grains, const Material& material, const WorldSettings& settings,
+                            const PlacementSettings& placement, double estimated_void_ratio, std::uint64_t seed,
                             const WallSurface& walls = kSmoothCubeWalls);
   // The grains of a packing, its box closed by the six walls; an InputError naming
   // the line of a grain that reaches through a wall or into another grain by more
   // than the allowed overlap.
-  static CubeSpecimen from_packing(const PackingSpecimen& packing, const MaterialSettings& material,
+  static CubeSpecimen from_packing(const PackingSpecimen& packing, const Material& material,
                                    const WorldSettings& settings, const WallSurface& walls = kSmoothCubeWalls);
 
   World world;
   double solid_volume = 0.0;  // m³
   GrainGrowth growth;         // the grains' growth still to come in compact()
   std::uint64_t growth_steps = PlacementSettings{}.growth_steps;
+  // Called every 100 steps of the growth (phase "growth") and of a settling (its
+  // progress name) with the step that phase began at: where the preparation's
+  // checkpoints are written (preparation_checkpoint.hpp). None: no checkpoints.
+  std::function<void(const std::string& phase, std::uint64_t phase_start)> preparation_check;
 
   Vec3 lower_corner() const;  // m, where the x-, y- and z- walls are
   Vec3 size() const;          // m, current box lengths
@@ -66,12 +69,16 @@ class CubeSpecimen {
   StressServo servo(std::size_t wall, double stress, double gain, double max_speed) const;
 
   // Compacts this specimen once with friction `friction` (rad) until settled; returns
-  // the steps taken (NumericalError-free; an InputError if it never settles).
-  std::uint64_t compact(const CompactionParams& p, double friction, const ProgressReport& progress);
+  // the World's step count, the steps since it was placed (an InputError if it never
+  // settles). `resume`: the World is a checkpoint of this compaction, which continues
+  // where it stopped.
+  std::uint64_t compact(const CompactionParams& p, double friction, const ProgressReport& progress,
+                        const PreparationResume* resume = nullptr);
   // Servo-controlled settling at the current friction; returns the steps taken.
-  // `end_after`: the settling ends after this many steps, settled or not (default: it
-  // must settle).
+  // `phase_start`: the step a stopped settling began at (default: now). `end_after`:
+  // the settling ends after this many steps, settled or not (default: it must settle).
   std::uint64_t settle(const CompactionParams& p, const std::string& stage, const ProgressReport& progress,
+                       std::optional<std::uint64_t> phase_start = std::nullopt,
                        std::optional<std::uint64_t> end_after = std::nullopt);
 };
 

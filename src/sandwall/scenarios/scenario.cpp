@@ -44,8 +44,8 @@ std::string resume_scenario(const std::string& run_dir, bool progress, bool plot
   if (name == "triaxial") {
     if (!assignments.empty())
       throw InputError(
-          "resume --set: a triaxial test's preparation is not checkpointed; nothing can be set on its "
-          "resume");
+          "resume --set: a triaxial test resumes as it was configured (the cap specimen.compaction_steps may be "
+          "set on a wall shear test's resume, whose settling at μ_c runs for hours at the paper's size)");
     return resume_triaxial(config, run_dir, {progress, plots, true, false});
   }
   return resume_wall_shear(config, run_dir, {progress, plots, true, false}, assignments);

@@ -98,9 +98,8 @@ constexpr double kFixedGrowthMargin = 0.03;
 
 }  // namespace
 
-ShearBox ShearBox::place(const ShearBoxGeometry& geometry, const GrainSettings& grains,
-                         const MaterialSettings& material, const WorldSettings& settings,
-                         const PlacementSettings& placement, std::uint64_t seed) {
+ShearBox ShearBox::place(const ShearBoxGeometry& geometry, const GrainSettings& grains, const Material& material,
+                         const WorldSettings& settings, const PlacementSettings& placement, std::uint64_t seed) {
   ShearBox s;
   s.geometry = geometry;
   ShearBoxGeometry& g = s.geometry;
@@ -174,7 +173,7 @@ ShearBox ShearBox::place(const ShearBoxGeometry& geometry, const GrainSettings& 
 }
 
 ShearBox ShearBox::from_packing(const ShearBoxGeometry& geometry, const PackingSpecimen& packing,
-                                const MaterialSettings& material, const WorldSettings& settings) {
+                                const Material& material, const WorldSettings& settings) {
   ShearBox s;
   s.geometry = geometry;
   ShearBoxGeometry& g = s.geometry;

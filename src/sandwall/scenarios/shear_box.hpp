@@ -53,13 +53,6 @@ struct ShearBoxGeometry {
   bool gap_open_during_preparation = false;
 };
 
-// Where a stopped preparation continues: the phase ("growth", or the settling that
-// follows it) and the World step at which that phase began.
-struct PreparationResume {
-  std::string phase;
-  std::uint64_t phase_start = 0;
-};
-
 class ShearBox {
  public:
   // Draws grains (seeded) until their volume fills the box at the estimated void
@@ -68,7 +61,7 @@ class ShearBox {
   // With PlacementMethod::growth the grains start at random places at a reduced size
   // in the volume they are estimated to fill and grow there in compact();
   // with PlacementMethod::grid they start on the old grid above the gap.
-  static ShearBox place(const ShearBoxGeometry& geometry, const GrainSettings& grains, const MaterialSettings& material,
+  static ShearBox place(const ShearBoxGeometry& geometry, const GrainSettings& grains, const Material& material,
                         const WorldSettings& settings, const PlacementSettings& placement, std::uint64_t seed);
   // The grains of a packing in the box: the geometry's length and width are the
   // packing's box (set by the caller), its grains above the groove profile — as
@@ -76,7 +69,7 @@ class ShearBox {
   // top of its box. An InputError names the line of a grain that reaches through the
   // profile, a side wall or another grain by more than the allowed overlap.
   static ShearBox from_packing(const ShearBoxGeometry& geometry, const PackingSpecimen& packing,
-                               const MaterialSettings& material, const WorldSettings& settings);
+                               const Material& material, const WorldSettings& settings);
 
   World world;
   ShearBoxGeometry geometry;

@@ -32,7 +32,6 @@ BenchResult run_throughput_bench(const BenchOptions& options) {
   const Packing packing = read_packing(options.packing);
   World world;
   world.settings.time_step = 2.3e-7;
-  world.settings.local_damping = 0.08;
   world.settings.threads = options.threads;
   world.settings.simd_lanes = options.simd_lanes;
   Material sand;  // Table 1, μ = 18°, rolling resistance on

@@ -23,6 +23,7 @@
 #include "sandwall/scenarios/cube_specimen.hpp"
 #include "sandwall/scenarios/loading_stage.hpp"
 #include "sandwall/scenarios/memory_estimate.hpp"
+#include "sandwall/scenarios/preparation_checkpoint.hpp"
 #include "sandwall/scenarios/saved_state.hpp"
 #include "sandwall/scenarios/sphere_order.hpp"
 
@@ -36,7 +37,7 @@ constexpr double kServoWarning = 0.05;
 // Everything the triaxial test reads from its configuration, defaults written once.
 struct TriaxialParams {
   RunSettings run;
-  MaterialSettings material;
+  Material material;
   GrainSettings grains;
   WorldSettings world;
   CompactionParams compaction;
@@ -68,7 +69,7 @@ TriaxialParams read_params(Config& c) {
   c.choice("scenario", "triaxial", {"triaxial"});
   const std::string stem = std::filesystem::path(c.name()).stem().string();
   p.run = read_run(c, "runs/" + (stem.empty() ? std::string("triaxial") : stem));
-  p.material = read_material(c);
+  p.material = read_material(c, p.world);
   p.packing = read_packing_specimen(c, false);
   if (p.packing) {
     check_memory(c, "specimen.packing", static_cast<double>(p.packing->packing.centres.size()), 0.0);
@@ -82,8 +83,7 @@ TriaxialParams read_params(Config& c) {
   p.confining_stress = c.real("triaxial.confining_stress", 200e3, Bounds::positive(), "Pa");
   // The cell's walls: smooth and without rolling resistance by default (paper §3).
   p.wall_surface = read_wall_surface(c, "triaxial.wall_", 0.0, false, "the cell's six walls");
-  p.compaction =
-      read_compaction(c, p.confining_stress, p.material.material.friction_angle, CompactionParams{}, !p.packing);
+  p.compaction = read_compaction(c, p.confining_stress, p.material.friction_angle, CompactionParams{}, !p.packing);
   if (!p.packing) {
     p.placement = read_placement(c, false);
     p.specimen_file = c.text("specimen.load", "");
@@ -99,9 +99,9 @@ TriaxialParams read_params(Config& c) {
   if (has_rate) {
     p.strain_rate = c.real("triaxial.axial_strain_rate", 0.1, Bounds::positive(), "1/s");
   } else {
-    // I = ε̇·d50·√(ρ/p) at p = σc (docs/model.md "Quasi-static control").
+    // I = ε̇·d50·√(ρ/p) at p = σc (docs/physics.md "Quasi-static control").
     const double inertial = c.real("triaxial.inertial_number", 1e-4, Bounds::positive(), "-");
-    p.strain_rate = inertial / (d50 * std::sqrt(p.material.material.density / p.confining_stress));
+    p.strain_rate = inertial / (d50 * std::sqrt(p.material.density / p.confining_stress));
   }
   p.final_strain = c.real("triaxial.final_axial_strain", 0.10, Bounds{0.0, 0.5, true, false}, "-");
   p.record_strain = c.real("triaxial.record_strain", 1e-4, Bounds::positive(), "-");
@@ -191,7 +191,7 @@ class Compression : public LoadingStage {
     const double s3 = 0.5 * (sx + sz);
     const double mean = (s1 + 2.0 * s3) / 3.0;
     const double dilation = specimen_.volume() / st_.v0 - 1.0;  // εv, dilation positive
-    const double inertial = p_.strain_rate * d50_ * std::sqrt(p_.material.material.density / std::max(mean, 1e-30));
+    const double inertial = p_.strain_rate * d50_ * std::sqrt(p_.material.density / std::max(mean, 1e-30));
     if (world.step_count() > st_.step0) {
       const double error = std::abs(s3 / p_.confining_stress - 1.0);
       if (error > kServoWarning && st_.max_sigma3_error <= kServoWarning)
@@ -241,8 +241,33 @@ struct TriaxialTest::Impl {
   std::optional<CsvSeries> series;
   bool resumed = false;  // from a checkpoint of the shear
   bool loaded = false;   // a saved specimen: prepared already
+  bool placed = false;   // `specimen` is a fresh placement, not compacted yet
   std::chrono::steady_clock::time_point prepare_start;
-  double compacted_s = 0.0;  // s of wall time to the end of the compaction
+  PreparationCheckpoints preparation;
+  std::optional<nlohmann::json> resumed_preparation;  // of the preparation being resumed, until it starts
+  double compacted_s = 0.0;                           // s of wall time to the end of the compaction
+
+  // The cell's part of a preparation checkpoint.
+  void preparation_check(const std::string& stage, std::uint64_t phase_start) {
+    preparation.check(specimen.world, stage, phase_start,
+                      {{"compaction", st.compaction}, {"order", st.order}, {"solid_volume", specimen.solid_volume}});
+  }
+
+  // A cell to compact, its preparation checkpointed.
+  void fresh_cube() {
+    specimen = make_cube(p);
+    specimen.preparation_check = [this](const std::string& stage, std::uint64_t start) {
+      preparation_check(stage, start);
+    };
+  }
+
+  // The cell of the preparation's checkpoint, as it was.
+  void restore_preparation(const RunDirectory& dir) {
+    const nlohmann::json& j = preparation.resumed();
+    fresh_cube();
+    check_resumed_state(dir.path(), "the checkpoint", load_checkpoint_state(dir, j, specimen.world), p.state_note);
+    specimen.solid_volume = j.at("solid_volume");
+  }
 
   LabRun open(Config& config, const LabTestOptions& options, const std::optional<std::string>& resume_dir);
 };
@@ -256,7 +281,10 @@ LabRun TriaxialTest::Impl::open(Config& config, const LabTestOptions& options,
   if (p.packing) make_cube(p);
   LabRun lab(open_run_directory(config, p.run.output, options.overwrite, resume_dir), options, p.run.progress_interval,
              p.state_note);
-  if (const std::optional<nlohmann::json> j = resume_dir ? read_checkpoint(lab.dir) : std::nullopt) {
+  std::optional<nlohmann::json> j = resume_dir ? read_checkpoint(lab.dir) : std::nullopt;
+  // A checkpoint of the preparation resumes the preparation; one of the shear, the shear.
+  if (j && j->value("stage", std::string("shear")) == "preparation") impl.resumed_preparation.swap(j);
+  if (j) {
     impl.st = j->get<ShearState>();
     impl.specimen = make_cube(p);
     check_resumed_state(lab.dir.path(), "the checkpoint", load_checkpoint_state(lab.dir, *j, impl.specimen.world),
@@ -277,7 +305,13 @@ TriaxialTest::TriaxialTest(Config& config, const LabTestOptions& options, const 
 TriaxialTest::TriaxialTest(std::unique_ptr<Impl> impl, Config& config, const LabTestOptions& options,
                            const std::optional<std::string>& resume_dir)
     : LabTest(impl->open(config, options, resume_dir)), impl_(std::move(impl)) {
-  if (impl_->resumed) resume_at("shear");
+  // The preparation's checkpoints write through the test's own LabRun.
+  impl_->preparation.start(lab_, impl_->p.checkpoint_minutes, std::move(impl_->resumed_preparation));
+  const std::string phase = impl_->preparation.resumed_phase();
+  if (impl_->resumed)
+    resume_at("shear");
+  else if (!phase.empty())
+    resume_at(phase == "normal" ? "consolidate" : "compact");
 }
 
 TriaxialTest::~TriaxialTest() = default;
@@ -310,7 +344,8 @@ void TriaxialTest::place() {
     dir.log(fmt::format("preparing {} grains ({}, d = {:.3g}–{:.3g} m) at σc = {:.0f} kPa", p.grains.count,
                         p.grains.distribution.describe(), p.grains.distribution.d_min(), p.grains.distribution.d_max(),
                         p.confining_stress / 1e3));
-    m.specimen = make_cube(p);
+    m.fresh_cube();
+    m.placed = true;
   }
 }
 
@@ -318,9 +353,20 @@ void TriaxialTest::compact() {
   Impl& m = *impl_;
   const TriaxialParams& p = m.p;
   if (m.loaded || p.packing) return;  // prepared already, or a packing: consolidated as it is
-  m.st.compaction = prepare_specimen([&] { return make_cube(p); }, p.compaction, m.specimen, lab_.report(), true);
+  const ProgressReport report = lab_.report();
+  // The first trial compacts the cell `place` put there (a caller may have changed
+  // it since); every later one a fresh placement.
+  const bool placed = m.placed;
+  m.placed = false;
+  m.st.compaction = m.preparation.search(p.compaction, report, placed,
+                                         {[&] { m.fresh_cube(); }, [&] { m.restore_preparation(lab_.dir); },
+                                          [&](double friction_deg, const PreparationResume* at) {
+                                            const std::uint64_t steps = m.specimen.compact(
+                                                p.compaction, from_degrees(friction_deg), report, at);
+                                            return std::make_pair(m.specimen.void_ratio(), steps);
+                                          }});
   lab_.progress.end_line();
-  m.compacted_s = seconds_since(m.prepare_start);
+  m.compacted_s = m.preparation.wall_s();
   lab_.dir.log(compaction_log_line(m.st.compaction, p.compaction, m.specimen.world.step_count(), m.compacted_s,
                                    unbalanced_force_ratio(m.specimen.world)));
 }
@@ -341,20 +387,30 @@ void TriaxialTest::consolidate() {
     m.st.preparation_wall_s = seconds_since(m.prepare_start);
     m.st.compaction.void_ratio = m.specimen.void_ratio();
   } else {
-    // The test friction, settled again at σc. The spheres first put in the order of
-    // where they now are: the settling then leaves every force fresh for the first record.
+    const std::optional<std::uint64_t> isotropic_start = m.preparation.resumed_settling(m.st.compaction, m.st.order);
+    if (isotropic_start) {
+      m.restore_preparation(dir);
+      dir.log(fmt::format("resumed the preparation (isotropic) at step {}", m.specimen.world.step_count()));
+    } else {
+      // The test friction, settled again at σc. The spheres first put in the order of
+      // where they now are: the settling then leaves every force fresh for the first record.
+      m.st.order.sort(m.specimen.world);
+      m.specimen.world.materials[0].friction_angle = p.material.friction_angle;
+      m.specimen.world.update_materials();
+    }
     World& world = m.specimen.world;
-    m.st.order.sort(world);
-    world.materials[0].friction_angle = p.material.material.friction_angle;
-    world.update_materials();
-    const std::uint64_t isotropic_steps = m.specimen.settle(p.compaction, "isotropic", lab_.report());
+    m.preparation.search_done();
+    const std::uint64_t isotropic_steps = m.specimen.settle(p.compaction, "isotropic", lab_.report(), isotropic_start);
     lab_.progress.end_line();
-    m.st.preparation_wall_s = seconds_since(m.prepare_start);
+    m.specimen.preparation_check = nullptr;
+    m.st.preparation_wall_s = m.preparation.wall_s();
     dir.log(fmt::format("isotropic: settled at σc in {} steps, {:.1f} s; preparation {} steps, {:.1f} s",
                         isotropic_steps, m.st.preparation_wall_s - m.compacted_s, world.step_count(),
                         m.st.preparation_wall_s));
   }
   m.specimen.world.save_state(dir.file("specimen.state"), p.state_note);
+  // The saved specimen supersedes the preparation's checkpoint.
+  std::filesystem::remove_all(dir.file("checkpoint"));
 }
 
 void TriaxialTest::shear() {

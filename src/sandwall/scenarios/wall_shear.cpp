@@ -24,6 +24,7 @@
 #include "sandwall/scenarios/common_config.hpp"
 #include "sandwall/scenarios/loading_stage.hpp"
 #include "sandwall/scenarios/memory_estimate.hpp"
+#include "sandwall/scenarios/preparation_checkpoint.hpp"
 #include "sandwall/scenarios/run_outputs.hpp"
 #include "sandwall/scenarios/saved_state.hpp"
 #include "sandwall/scenarios/shear_box.hpp"
@@ -41,7 +42,7 @@ constexpr std::uint64_t kLeakCheckSteps = 100;
 // Everything the wall shear test reads from its configuration, defaults written once.
 struct WallShearParams {
   RunSettings run;
-  MaterialSettings material;
+  Material material;
   GrainSettings grains;
   WorldSettings world;
   CompactionParams compaction;
@@ -81,7 +82,7 @@ WallShearParams read_params(Config& c) {
   c.choice("scenario", "wall_shear", {"wall_shear"});
   const std::string stem = std::filesystem::path(c.name()).stem().string();
   p.run = read_run(c, "runs/" + (stem.empty() ? std::string("wall_shear") : stem));
-  p.material = read_material(c);
+  p.material = read_material(c, p.world);
   p.packing = read_packing_specimen(c, true);
   if (!p.packing) p.grains = read_grains(c, 0.25e-3, 0.75e-3, 0);
   read_time(c, p.world);
@@ -151,7 +152,7 @@ WallShearParams read_params(Config& c) {
   CompactionParams box_defaults;
   box_defaults.wall_max_speed = 1.0;
   box_defaults.max_steps = 5'000'000;
-  p.compaction = read_compaction(c, p.normal_stress, p.material.material.friction_angle, box_defaults, !p.packing);
+  p.compaction = read_compaction(c, p.normal_stress, p.material.friction_angle, box_defaults, !p.packing);
   if (!p.packing) {
     p.placement = read_placement(c, true);
     p.specimen_file = c.text("specimen.load", "");
@@ -169,9 +170,9 @@ WallShearParams read_params(Config& c) {
     p.velocity = c.real("shear.velocity", 0.01, Bounds::positive(), "m/s");
   } else {
     // I = γ̇·d50·√(ρ/σn) with γ̇ = v/h, the box velocity over the specimen height
-    // (docs/model.md "Quasi-static control"; h from box.height_d50).
+    // (docs/physics.md "Quasi-static control"; h from box.height_d50).
     const double inertial = c.real("shear.inertial_number", 1e-4, Bounds::positive(), "-, γ̇ = v/h");
-    p.velocity = inertial * g.height / (d50 * std::sqrt(p.material.material.density / p.normal_stress));
+    p.velocity = inertial * g.height / (d50 * std::sqrt(p.material.density / p.normal_stress));
   }
   p.displacement = c.real("shear.displacement", defaults.displacement, Bounds::positive(), "m, final u_x");
   g.travel = p.displacement;
@@ -287,7 +288,7 @@ class Shearing : public LoadingStage {
     const double h = box_.height();
     const double ev = (h - st_.h0) / st_.h0;
     const double inertial =
-        p_.velocity / h * p_.geometry.d50 * std::sqrt(p_.material.material.density / std::max(sigma_n, 1e-30));
+        p_.velocity / h * p_.geometry.d50 * std::sqrt(p_.material.density / std::max(sigma_n, 1e-30));
     if (world.step_count() > st_.step0) {
       const double error = std::abs(sigma_n / p_.normal_stress - 1.0);
       if (error > kServoWarning && st_.max_sigma_n_error <= kServoWarning)
@@ -387,49 +388,22 @@ struct WallShearTest::Impl {
   ShearBox box;
   ShearState st;
   std::optional<CsvSeries> series;
-  std::optional<nlohmann::json> checkpoint;   // of the shear being resumed
-  std::optional<nlohmann::json> preparation;  // of the preparation being resumed
-  bool loaded = false;                        // a saved specimen: prepared already
-  bool placed = false;                        // `box` is a fresh placement, not compacted yet
+  std::optional<nlohmann::json> checkpoint;           // of the shear being resumed
+  std::optional<nlohmann::json> resumed_preparation;  // of the preparation being resumed, until it starts
+  bool loaded = false;                                // a saved specimen: prepared already
+  bool placed = false;                                // `box` is a fresh placement, not compacted yet
   std::chrono::steady_clock::time_point process_start = std::chrono::steady_clock::now();
-  // The preparation's checkpoints: every checkpoint.every_minutes and at a stop
-  // request, the World with the phase it is in, the search's finished trials and the
-  // wall time so far.
-  double wall_before = 0.0;  // s of preparation in the processes before a resume
-  std::vector<CompactionTrial> finished;
-  bool searching = true;
-  double friction_now = 0.0;  // degrees, μ_c of the compaction under way
-  std::chrono::steady_clock::time_point last_checkpoint = std::chrono::steady_clock::now();
+  PreparationCheckpoints preparation;
   double compacted_s = 0.0;
   LoadingResult shearing;
 
-  std::string resumed_phase() const {
-    return preparation ? preparation->at("phase").get<std::string>() : std::string();
-  }
-
+  // The box's part of a preparation checkpoint.
   void preparation_check(const std::string& stage, std::uint64_t phase_start) {
-    const bool stop = interrupt_signal() != 0;
-    const auto now = std::chrono::steady_clock::now();
-    if (!stop && std::chrono::duration<double>(now - last_checkpoint).count() < 60.0 * p.checkpoint_minutes) return;
-    nlohmann::json driver = {{"stage", "preparation"},
-                             {"phase", stage == "growth" ? "growth"
-                                       : searching       ? "compaction"
-                                                         : "normal"},
-                             {"phase_start", phase_start},
-                             {"friction_deg", friction_now},
-                             {"trials", finished},
-                             {"compaction", st.compaction},
-                             {"order", st.order},
-                             {"leaked", box.leaked},
-                             {"solid_volume", box.solid_volume},
-                             {"preparation_wall_s", wall_before + seconds_since(process_start)}};
-    write_checkpoint(lab->dir, box.world, driver, 0, p.state_note);
-    last_checkpoint = now;
-    if (stop)
-      throw Interrupted(
-          fmt::format("interrupted during the preparation ({}, step {}); checkpoint written — "
-                      "continue with `sandwall resume {}`",
-                      stage, box.world.step_count(), lab->dir.path()));
+    preparation.check(box.world, stage, phase_start,
+                      {{"compaction", st.compaction},
+                       {"order", st.order},
+                       {"leaked", box.leaked},
+                       {"solid_volume", box.solid_volume}});
   }
 
   // A box to compact, its preparation checkpointed.
@@ -440,11 +414,12 @@ struct WallShearTest::Impl {
 
   // The box of the preparation's checkpoint, as it was.
   void restore_preparation() {
+    const nlohmann::json& j = preparation.resumed();
     box = make_box(p);
-    check_resumed_state(lab->dir.path(), "the checkpoint", load_checkpoint_state(lab->dir, *preparation, box.world),
+    check_resumed_state(lab->dir.path(), "the checkpoint", load_checkpoint_state(lab->dir, j, box.world),
                         p.resumed_note);
-    box.leaked = preparation->at("leaked").get<std::size_t>();
-    box.solid_volume = preparation->at("solid_volume");
+    box.leaked = j.at("leaked").get<std::size_t>();
+    box.solid_volume = j.at("solid_volume");
     box.preparation_check = [this](const std::string& stage, std::uint64_t start) { preparation_check(stage, start); };
   }
 
@@ -489,11 +464,7 @@ LabRun WallShearTest::Impl::open(Config& config, const LabTestOptions& options,
   // A checkpoint of the preparation (a long one: the paper's box takes hours) resumes
   // the preparation; one of the shear, the shear.
   if (m.checkpoint && m.checkpoint->value("stage", std::string("shear")) == "preparation")
-    m.preparation.swap(m.checkpoint);
-  if (m.preparation) {
-    m.wall_before = m.preparation->at("preparation_wall_s").get<double>();
-    m.finished = m.preparation->at("trials").get<std::vector<CompactionTrial>>();
-  }
+    m.resumed_preparation.swap(m.checkpoint);
   if (m.checkpoint) {
     m.st = m.checkpoint->get<ShearState>();
     m.box = make_box(p);
@@ -515,10 +486,13 @@ WallShearTest::WallShearTest(std::unique_ptr<Impl> impl, Config& config, const L
                              const std::optional<std::string>& resume_dir, const std::vector<std::string>& assignments)
     : LabTest(impl->open(config, options, resume_dir, assignments)), impl_(std::move(impl)) {
   impl_->lab = &lab_;
+  // The preparation's checkpoints write through the test's own LabRun.
+  impl_->preparation.start(lab_, impl_->p.checkpoint_minutes, std::move(impl_->resumed_preparation));
+  const std::string phase = impl_->preparation.resumed_phase();
   if (impl_->checkpoint)
     resume_at("shear");
-  else if (impl_->preparation)
-    resume_at(impl_->resumed_phase() == "normal" ? "consolidate" : "compact");
+  else if (!phase.empty())
+    resume_at(phase == "normal" ? "consolidate" : "compact");
 }
 
 WallShearTest::~WallShearTest() = default;
@@ -573,37 +547,20 @@ void WallShearTest::compact() {
   Impl& m = *impl_;
   const WallShearParams& p = m.p;
   if (m.loaded || p.packing) return;  // prepared already, or a packing: consolidated as it is
-  const std::string resumed_phase = m.resumed_phase();
-  bool resumed = false;
   const ProgressReport report = lab_.report();
-  m.st.compaction = search_compaction_friction(
-      p.compaction,
-      [&](double friction_deg) {
-        // A trial the stopped run finished: its result, as the search had it.
-        for (const CompactionTrial& t : m.finished)
-          if (t.friction_deg == friction_deg) return std::make_pair(t.void_ratio, t.steps);
-        m.friction_now = friction_deg;
-        std::uint64_t steps = 0;
-        if (m.preparation && !resumed && friction_deg == m.preparation->at("friction_deg").get<double>()) {
-          m.restore_preparation();
-          resumed = true;
-          lab_.dir.log(fmt::format("resumed the preparation ({}, μ_c = {:.3f}°) at step {}", resumed_phase,
-                                   friction_deg, m.box.world.step_count()));
-          const PreparationResume at{resumed_phase, m.preparation->at("phase_start").get<std::uint64_t>()};
-          steps = m.box.compact(p.compaction, from_degrees(friction_deg), report, &at);
-        } else {
-          // The first trial compacts the box `place` put there (a caller may have
-          // changed it since); every later one a fresh placement.
-          if (!m.placed) m.fresh_box();
-          m.placed = false;
-          steps = m.box.compact(p.compaction, from_degrees(friction_deg), report);
-        }
-        m.finished.push_back({friction_deg, m.box.void_ratio(), steps});
-        return std::make_pair(m.box.void_ratio(), steps);
-      },
-      report);
+  // The first trial compacts the box `place` put there (a caller may have changed it
+  // since); every later one a fresh placement.
+  const bool placed = m.placed;
+  m.placed = false;
+  m.st.compaction = m.preparation.search(p.compaction, report, placed,
+                                         {[&] { m.fresh_box(); }, [&] { m.restore_preparation(); },
+                                          [&](double friction_deg, const PreparationResume* at) {
+                                            const std::uint64_t steps =
+                                                m.box.compact(p.compaction, from_degrees(friction_deg), report, at);
+                                            return std::make_pair(m.box.void_ratio(), steps);
+                                          }});
   lab_.progress.end_line();
-  m.compacted_s = m.wall_before + seconds_since(m.process_start);
+  m.compacted_s = m.preparation.wall_s();
   lab_.dir.log(compaction_log_line(m.st.compaction, p.compaction, m.box.world.step_count(), m.compacted_s,
                                    unbalanced_force_ratio(m.box.world)));
 }
@@ -629,24 +586,21 @@ void WallShearTest::consolidate() {
     write_specimen_meta(dir, m.box, m.st);
     return;
   }
-  std::optional<std::uint64_t> normal_start;
-  if (m.resumed_phase() == "normal") {
+  const std::optional<std::uint64_t> normal_start = m.preparation.resumed_settling(m.st.compaction, m.st.order);
+  if (normal_start) {
     m.restore_preparation();
-    m.st.compaction = m.preparation->at("compaction").get<CompactionResult>();
-    m.st.order = m.preparation->at("order").get<SphereOrder>();
-    normal_start = m.preparation->at("phase_start").get<std::uint64_t>();
     dir.log(fmt::format("resumed the preparation (normal load) at step {}", m.box.world.step_count()));
   } else {
     // The test friction, settled again at σn. The spheres first put in the order of
     // where they now are: the settling then leaves every force fresh for the first record.
     m.st.order.sort(m.box.world);
-    m.box.world.materials[0].friction_angle = p.material.material.friction_angle;
+    m.box.world.materials[0].friction_angle = p.material.friction_angle;
     m.box.world.update_materials();
   }
-  m.searching = false;
+  m.preparation.search_done();
   const std::uint64_t normal_steps = m.box.settle(p.compaction, "normal load", report, normal_start);
   lab_.progress.end_line();
-  m.st.preparation_wall_s = m.wall_before + seconds_since(m.process_start);
+  m.st.preparation_wall_s = m.preparation.wall_s();
   dir.log(fmt::format("normal load: settled at σn in {} steps, {:.1f} s; preparation {} steps, {:.1f} s", normal_steps,
                       m.st.preparation_wall_s - m.compacted_s, m.box.world.step_count(), m.st.preparation_wall_s));
   m.box.preparation_check = nullptr;
@@ -680,11 +634,12 @@ void WallShearTest::shear() {
   }
   const auto ratio_text = [](double r) { return r != 0.0 ? fmt::format("{:.2f}", r) : std::string("n/a"); };
   lab_.dir.log(
-      fmt::format("specimen: {} grains, e0 = {:.4f}, h0 = {:.3f} mm, σxx/σyy = {}, σzz/σyy = {}, R_n = {:.2f} "
+      fmt::format("specimen: {} grains{}, e0 = {:.4f}, h0 = {:.3f} mm, σxx/σyy = {}, σzz/σyy = {}, R_n = {:.2f} "
                   "(h_g = {:.3g} m, s_g = {:.3g} m, α_g = {:.1f}°), {} grains left the box during preparation",
-                  world.particles.size(), st.e0, 1e3 * st.h0, ratio_text(st.lateral_stress_ratio),
-                  ratio_text(st.out_of_plane_stress_ratio), p.roughness, p.geometry.bottom.height,
-                  p.geometry.bottom.spacing, p.geometry.bottom.inclination * kRadToDeg, st.leaked_preparation));
+                  world.particles.size(), m.checkpoint ? " in the box now (resumed shear)" : "", st.e0, 1e3 * st.h0,
+                  ratio_text(st.lateral_stress_ratio), ratio_text(st.out_of_plane_stress_ratio), p.roughness,
+                  p.geometry.bottom.height, p.geometry.bottom.spacing, p.geometry.bottom.inclination * kRadToDeg,
+                  st.leaked_preparation));
 
   world.controllers.clear();
   world.controllers.push_back(box.top_servo(p.normal_stress, p.servo_gain, p.servo_max_speed));

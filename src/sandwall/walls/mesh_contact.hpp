@@ -1,4 +1,4 @@
-// The sphere–mesh contact rule (docs/model.md "Sphere–wall contact"): a sphere gets one
+// The sphere–mesh contact rule (docs/physics.md "Sphere–wall contact"): a sphere gets one
 // contact per distinct contact feature of a mesh. Each nearby triangle proposes its
 // closest point, classified as lying on the face, on one of its edges or on one of
 // its corners; proposals are then reduced:

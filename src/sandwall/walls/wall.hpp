@@ -1,4 +1,4 @@
-// Wall: a rigid, kinematic boundary of infinite mass (docs/model.md "Sphere–wall
+// Wall: a rigid, kinematic boundary of infinite mass (docs/physics.md "Sphere–wall
 // contact"). Its shape is fixed in its own frame; the wall moves by a translation
 // whose rate is prescribed (`velocity`) or set each step by a controller. After every
 // step the wall holds the resultant force and moment the spheres exert on it.

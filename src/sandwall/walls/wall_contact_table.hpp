@@ -1,7 +1,7 @@
 // WallContactTable: the persistent sphere–wall contact table, keyed by
 // (sphere, wall, feature). A candidate is a (sphere, wall) pair found in reach at the
 // last rebuild; it owns a fixed number of contact slots (one for a plane, up to
-// kMeshSlots for a mesh, docs/model.md: one contact per distinct feature). A slot holds
+// kMeshSlots for a mesh, docs/physics.md: one contact per distinct feature). A slot holds
 // the feature it is attached to and that contact's history. Candidates are sorted by
 // (sphere, wall), so gathering per sphere and reducing per wall in candidate order
 // is deterministic.

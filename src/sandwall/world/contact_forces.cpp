@@ -15,15 +15,6 @@
 namespace sandwall {
 namespace {
 
-struct LeverRule {
-  RollingLimitRadius radius;
-  template <class R>
-  SANDWALL_LANE_INLINE R lever(const R& ra, const R& rb) const {
-    using std::min;
-    return radius == RollingLimitRadius::mean ? R(0.5 * (ra + rb)) : R(min(ra, rb));
-  }
-};
-
 using HistoryLanes = BasicContactHistory<LaneReal, Vec3Lanes>;
 
 SANDWALL_LANE_INLINE HistoryLanes load_history_lanes(const HistoryColumns& c, std::size_t p) {
@@ -36,13 +27,13 @@ struct PairForces {
   V force_on_second, torque_on_first, torque_on_second;
 };
 
-// A touching sphere–sphere contact (docs/model.md "Sphere–sphere contact"): kinematics,
+// A touching sphere–sphere contact (docs/physics.md "Sphere–sphere contact"): kinematics,
 // law, and the torques on both spheres. `d` = x_B(image) − x_A, |d|² = dist2. Generic
 // over one contact (double, Vec3) or kLanes contacts (LaneReal, Vec3Lanes).
 template <class Law, class R, class V>
 SANDWALL_LANE_INLINE PairForces<V> touching_pair(const Law& law, const V& pa, const V& d, const R& dist2, const R& ra,
                                                  const R& rb, const V& va, const V& vb, const V& wa, const V& wb,
-                                                 BasicContactHistory<R, V>& h, LeverRule rule, double dt) {
+                                                 BasicContactHistory<R, V>& h, double dt) {
   using std::sqrt;
   const R reach = ra + rb;
   const R dist = sqrt(dist2);
@@ -59,7 +50,7 @@ SANDWALL_LANE_INLINE PairForces<V> touching_pair(const Law& law, const V& pa, co
   k.mean_normal_spin = 0.5 * dot(wa + wb, k.normal);
   k.effective_radius = ra * rb / reach;
   k.radius_product = ra * rb;
-  k.rolling_lever = rule.lever(ra, rb);
+  k.rolling_lever = Law::RollingSlot::lever(law.rolling, ra, rb);
 
   const BasicContactResponse<R, V> r = law.apply(k, h, dt);
   const V n_cross_f = cross(k.normal, r.force_on_b);
@@ -69,15 +60,14 @@ SANDWALL_LANE_INLINE PairForces<V> touching_pair(const Law& law, const V& pa, co
 
 // One sphere–sphere row of the pair table.
 template <class Law>
-inline void pair_contact(const Law& law, std::size_t p, PairTable& t, const ParticleStore& s, LeverRule rule,
-                         double dt) {
+inline void pair_contact(const Law& law, std::size_t p, PairTable& t, const ParticleStore& s, double dt) {
   const std::uint32_t a = t.first[p], b = t.second[p];
   const Vec3 d = s.position[b] + t.shift(p) - s.position[a];
   const double ra = s.radius[a], rb = s.radius[b];
   const double dist2 = norm2(d);
   const double reach = ra + rb;
   if (dist2 >= reach * reach) {
-    // Separated: no force, and the history is deleted (docs/model.md).
+    // Separated: no force, and the history is deleted (docs/physics.md).
     if (t.touching[p]) {
       t.touching[p] = 0;
       t.history.set(p, ContactHistory{});
@@ -90,7 +80,7 @@ inline void pair_contact(const Law& law, std::size_t p, PairTable& t, const Part
   t.touching[p] = 1;
   ContactHistory h = t.history.get(p);
   const PairForces<Vec3> f = touching_pair(law, s.position[a], d, dist2, ra, rb, s.velocity[a], s.velocity[b],
-                                           s.angular_velocity[a], s.angular_velocity[b], h, rule, dt);
+                                           s.angular_velocity[a], s.angular_velocity[b], h, dt);
   t.history.set(p, h);
   t.force_on_second[p] = f.force_on_second;
   t.torque_on_first[p] = f.torque_on_first;
@@ -103,8 +93,7 @@ inline void pair_contact(const Law& law, std::size_t p, PairTable& t, const Part
 // before and after is left as it is, exactly as pair_contact leaves it, and their
 // force rows are rewritten with the zeros they hold.
 template <class Law>
-inline void pair_contacts_lanes(const Law& law, std::size_t p, PairTable& t, const ParticleStore& s, LeverRule rule,
-                                double dt) {
+inline void pair_contacts_lanes(const Law& law, std::size_t p, PairTable& t, const ParticleStore& s, double dt) {
   const std::uint32_t* a = t.first.data() + p;
   const std::uint32_t* b = t.second.data() + p;
   const Vec3Lanes pa = gather_lanes(s.position, a);
@@ -125,7 +114,7 @@ inline void pair_contacts_lanes(const Law& law, std::size_t p, PairTable& t, con
   PairForces<Vec3Lanes> f;
   if (stdx::any_of(touching))
     f = touching_pair(law, pa, d, dist2, ra, rb, gather_lanes(s.velocity, a), gather_lanes(s.velocity, b),
-                      gather_lanes(s.angular_velocity, a), gather_lanes(s.angular_velocity, b), h, rule, dt);
+                      gather_lanes(s.angular_velocity, a), gather_lanes(s.angular_velocity, b), h, dt);
   const Vec3Lanes zero{};
   const auto store = [&](const Vec3Lanes& v, Vec3Columns& column) __attribute__((always_inline)) {
     const Vec3Lanes value = select(touching, v, zero);
@@ -145,23 +134,23 @@ inline void pair_contacts_lanes(const Law& law, std::size_t p, PairTable& t, con
   store_rows(select(touching, f.torque_on_second, zero), t.torque_on_second.data() + p);
 }
 
-// The wall stands in as a sphere of radius k·R (docs/model.md "Sphere–wall contact").
+// The wall stands in as a sphere of radius k·R (docs/physics.md "Sphere–wall contact").
 struct WallRadii {
   double effective_radius, radius_product, rolling_lever;
 };
-inline WallRadii wall_radii(double r, const WallSurface& w, LeverRule rule) {
+template <class Law>
+inline WallRadii wall_radii(const Law& law, double r, const WallSurface& w) {
   if (w.infinite_radius) return {r, r * r, r};
   const double rw = w.radius_ratio * r;
-  return {r * rw / (r + rw), r * rw, rule.lever(r, rw)};
+  return {r * rw / (r + rw), r * rw, Law::RollingSlot::lever(law.rolling, r, rw)};
 }
 
 // One contact of sphere `s` with a wall at `closest` (world frame); writes slot `slot`.
 template <class Law>
 inline void wall_contact(const Law& law, std::size_t slot, WallContactTable& t, const ParticleStore& ps,
-                         std::uint32_t s, const Wall& wall, const Vec3& normal, double distance, LeverRule rule,
-                         double dt) {
+                         std::uint32_t s, const Wall& wall, const Vec3& normal, double distance, double dt) {
   const double r = ps.radius[s];
-  const WallRadii radii = wall_radii(r, wall.surface, rule);
+  const WallRadii radii = wall_radii(law, r, wall.surface);
   ContactKinematics k;
   k.normal = normal;  // from the sphere (A) towards the wall (B)
   k.overlap = r - distance;
@@ -204,7 +193,6 @@ constexpr double kHistoryTransferCosine = 0.95;
 }  // namespace
 
 void World::compute_pair_forces(std::size_t begin, std::size_t end) {
-  const LeverRule rule{settings.rolling_limit_radius};
   const double dt = dt_;
   if (uniform_pair_law_) {
     std::visit(
@@ -213,20 +201,19 @@ void World::compute_pair_forces(std::size_t begin, std::size_t end) {
           // (core/lanes.hpp), so where a range starts does not matter.
           std::size_t p = begin;
           if (settings.simd_lanes)
-            for (; p + kLanes <= end; p += kLanes) pair_contacts_lanes(law, p, pairs, particles, rule, dt);
-          for (; p < end; ++p) pair_contact(law, p, pairs, particles, rule, dt);
+            for (; p + kLanes <= end; p += kLanes) pair_contacts_lanes(law, p, pairs, particles, dt);
+          for (; p < end; ++p) pair_contact(law, p, pairs, particles, dt);
         },
         pair_laws_[0]);
     return;
   }
   for (std::size_t p = begin; p < end; ++p) {
     const AnyContactLaw& any = pair_law(particles.material[pairs.first[p]], particles.material[pairs.second[p]]);
-    std::visit([&](const auto& law) { pair_contact(law, p, pairs, particles, rule, dt); }, any);
+    std::visit([&](const auto& law) { pair_contact(law, p, pairs, particles, dt); }, any);
   }
 }
 
 std::size_t World::compute_wall_forces(std::size_t begin, std::size_t end) {
-  const LeverRule rule{settings.rolling_limit_radius};
   const double dt = dt_;
   WallContactTable& t = wall_contacts;
   std::size_t overflow = kNoOverflow;
@@ -252,9 +239,8 @@ std::size_t World::compute_wall_forces(std::size_t begin, std::size_t end) {
       }
       if (t.feature[slot0] == kNoFeature) t.history[slot0] = ContactHistory{};
       t.feature[slot0] = 0;
-      std::visit(
-          [&](const auto& law) { wall_contact(law, slot0, t, particles, s, wall, -plane->normal, height, rule, dt); },
-          any);
+      std::visit([&](const auto& law) { wall_contact(law, slot0, t, particles, s, wall, -plane->normal, height, dt); },
+                 any);
       continue;
     }
     const auto& mesh = std::get<MeshShape>(wall.shape).mesh;
@@ -307,9 +293,7 @@ std::size_t World::compute_wall_forces(std::size_t begin, std::size_t end) {
       t.feature[slot] = found[i].feature;
       t.history[slot] = source[i] >= 0 ? old_history[source[i]] : ContactHistory{};
       std::visit(
-          [&](const auto& law) {
-            wall_contact(law, slot, t, particles, s, wall, normals[i], found[i].distance, rule, dt);
-          },
+          [&](const auto& law) { wall_contact(law, slot, t, particles, s, wall, normals[i], found[i].distance, dt); },
           any);
     }
   }

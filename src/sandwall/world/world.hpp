@@ -32,14 +32,15 @@
 namespace sandwall {
 
 struct WorldSettings {
-  Vec3 gravity{};                 // m/s²
-  double local_damping = 0.08;    // -, α_d of paper eq. (7)
+  Vec3 gravity{};  // m/s²
+  // -, α_d of paper eq. (7). Table 1 lists it with the material, but it is the
+  // integrator's: it damps each sphere's resultant force and moment, not a contact.
+  double local_damping = 0.08;
   double time_step = 0.0;         // s; 0 selects the automatic estimate
   double time_step_safety = 0.5;  // -, dt = safety × critical step (automatic mode)
   int time_step_interval = 100;   // steps between automatic re-estimates
   double skin = 0.0;              // m, Verlet skin; 0 selects 0.1 × the mean radius
-  RollingLimitRadius rolling_limit_radius = RollingLimitRadius::mean;
-  int threads = 0;  // 0: OpenMP's default
+  int threads = 0;                // 0: OpenMP's default
   // Blow-up guard, checked with every time-step estimate: an overlap beyond this
   // fraction of the smaller radius stops the run. Mean quasi-static overlaps are
   // below 1 %, but with the soft contacts of Table 1 (E_c = 300 MPa) a small grain in

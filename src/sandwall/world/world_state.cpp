@@ -6,8 +6,9 @@
 // that wrote the state, docs/configuration.md "Loading a saved state"), and at the
 // end a 64-bit FNV-1a checksum of every byte after the magic: a damaged file is
 // refused instead of resumed. Only padding-free types are written as raw bytes, so
-// identical states give identical files. Version 1 files (no note, no checksum) are
-// still read.
+// identical states give identical files. Version 3 adds each material's rolling lever
+// (Material::rolling_limit_radius), which was a World setting before. Version 1 and 2
+// files (no note and no checksum; no lever) are still read.
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -28,7 +29,7 @@ namespace sandwall {
 namespace {
 
 constexpr char kMagic[16] = "SANDWALL-STATE";
-constexpr std::uint32_t kVersion = 2;
+constexpr std::uint32_t kVersion = 3;
 constexpr std::uint32_t kOldestVersion = 1;
 constexpr std::uint64_t kNoteLimit = 1u << 20;  // bytes of the setup note
 
@@ -253,7 +254,7 @@ void wall_fields(IO& io, W& wall) {
 
 // Materials hold a name; everything else is plain data written field by field.
 template <class IO, class M>
-void material_fields(IO& io, M& m) {
+void material_fields(IO& io, M& m, std::uint32_t version) {
   io.text(m.name);
   io.value(m.density);
   io.value(m.contact_modulus);
@@ -266,6 +267,7 @@ void material_fields(IO& io, M& m) {
   io.value(m.twisting_stiffness);
   io.value(m.twisting_limit);
   io.value(m.normal_model);
+  if (version >= 3) io.value(m.rolling_limit_radius);
 }
 
 }  // namespace
@@ -303,7 +305,7 @@ void World::save_state(const std::string& path, const std::string& note) const {
     w.value(kVersion);
     w.text(note);
     w.value<std::uint64_t>(materials.size());
-    for (Material m : materials) material_fields(w, m);
+    for (Material m : materials) material_fields(w, m, kVersion);
     w.value<std::uint64_t>(walls.size());
     for (const Wall& wall : walls) wall_fields(w, const_cast<Wall&>(wall));  // the writer only reads
     const_cast<World*>(this)->state_fields(w);                               // the writer only reads
@@ -338,6 +340,9 @@ void World::check_loaded_state(const std::string& path) const {
   for (const Material& m : materials)
     if (m.normal_model != NormalModel::linear && m.normal_model != NormalModel::hertz_mindlin)
       fail("a material of an unknown contact model");
+  for (const Material& m : materials)
+    if (m.rolling_limit_radius != RollingLimitRadius::mean && m.rolling_limit_radius != RollingLimitRadius::min)
+      fail("a material of an unknown rolling lever");
   if (!is_finite(domain.lower) || !is_finite(domain.upper)) fail("a domain that is not finite");
   const ParticleStore& p = particles;
   const std::size_t n = p.size();
@@ -426,8 +431,15 @@ std::string World::load_state(const std::string& path) {
   r.value(count);
   if (count > std::numeric_limits<std::uint16_t>::max())  // material indices are 16-bit
     throw InputError(path + ": corrupt state file (" + std::to_string(count) + " materials)");
+  // A file before version 3 does not hold the rolling lever: it was the World's
+  // setting then, and the configuration that wrote the file is the one loading it
+  // (resume checks), so each material keeps the lever this World was configured with.
+  const std::vector<Material> configured = materials;
   materials.assign(count, Material{});
-  for (Material& m : materials) material_fields(r, m);
+  for (std::size_t k = 0; k < materials.size(); ++k) {
+    if (version < 3 && k < configured.size()) materials[k].rolling_limit_radius = configured[k].rolling_limit_radius;
+    material_fields(r, materials[k], version);
+  }
   r.value(count);
   if (count != walls.size())
     throw InputError(path + ": the state holds " + std::to_string(count) + " walls, this setup has " +

@@ -5,7 +5,7 @@
 //
 // How to add a contact model (say a new normal law):
 //   1. Write the slot beside its kind (laws/normal.hpp): a struct with its `Params`
-//      (SI, the defaults of docs/model.md) and a static `respond` generic over one
+//      (SI, the defaults of docs/physics.md) and a static `respond` generic over one
 //      contact (double, Vec3) and kLanes contacts (LaneReal, Vec3Lanes) — the same
 //      arithmetic both ways, no branch on data (use `select`), citing its equation.
 //      A tangential, rolling or twisting slot has `update(params, kinematics, normal,

@@ -30,7 +30,7 @@ struct LinearNormal {
   }
 };
 
-// Hertz–Mindlin (paper §3 comparison law, docs/model.md): F_n = 4/3·E*·√R*·U^{3/2},
+// Hertz–Mindlin (paper §3 comparison law, docs/physics.md): F_n = 4/3·E*·√R*·U^{3/2},
 // tangent normal stiffness 2·E*·√(R*·U), tangential stiffness 8·G*·√(R*·U).
 struct HertzMindlinNormal {
   struct Params {

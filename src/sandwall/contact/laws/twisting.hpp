@@ -1,5 +1,5 @@
 // Twisting slot: an elastic-plastic moment about the normal resisting relative spin.
-// Off by default (docs/model.md); when on it is the rolling law applied to the normal
+// Off by default (docs/physics.md); when on it is the rolling law applied to the normal
 // component of the relative spin, with its own coefficients β_tw, η_tw (η_tw = ∞:
 // elastic without limit, as YADE's CohFrictMat by default).
 #pragma once
