@@ -17,9 +17,35 @@ namespace {
 
 using HistoryLanes = BasicContactHistory<LaneReal, Vec3Lanes>;
 
+// A slot without history (NoTangential, NoRolling, NoTwisting) never changes its
+// column, which stays zero from the rebuild on: the force pass neither reads nor
+// writes it (8–24 bytes a pair each way) and reads zeros in its place.
+template <class Law>
 SANDWALL_LANE_INLINE HistoryLanes load_history_lanes(const HistoryColumns& c, std::size_t p) {
-  return {load_lanes(c.shear_force, p), load_lanes(c.rolling_moment, p), load_lanes(c.twisting_moment.data(), p),
-          load_lanes(c.previous_normal, p)};
+  HistoryLanes h{};
+  if constexpr (Law::TangentialSlot::has_history) h.shear_force = load_lanes(c.shear_force, p);
+  if constexpr (Law::RollingSlot::has_history) h.rolling_moment = load_lanes(c.rolling_moment, p);
+  if constexpr (Law::TwistingSlot::has_history) h.twisting_moment = load_lanes(c.twisting_moment.data(), p);
+  h.previous_normal = load_lanes(c.previous_normal, p);
+  return h;
+}
+
+template <class Law>
+ContactHistory load_history(const HistoryColumns& c, std::size_t p) {
+  ContactHistory h{};
+  if constexpr (Law::TangentialSlot::has_history) h.shear_force = c.shear_force.get(p);
+  if constexpr (Law::RollingSlot::has_history) h.rolling_moment = c.rolling_moment.get(p);
+  if constexpr (Law::TwistingSlot::has_history) h.twisting_moment = c.twisting_moment[p];
+  h.previous_normal = c.previous_normal.get(p);
+  return h;
+}
+
+template <class Law>
+void store_history(HistoryColumns& c, std::size_t p, const ContactHistory& h) {
+  if constexpr (Law::TangentialSlot::has_history) c.shear_force.set(p, h.shear_force);
+  if constexpr (Law::RollingSlot::has_history) c.rolling_moment.set(p, h.rolling_moment);
+  if constexpr (Law::TwistingSlot::has_history) c.twisting_moment[p] = h.twisting_moment;
+  c.previous_normal.set(p, h.previous_normal);
 }
 
 template <class V>
@@ -78,10 +104,10 @@ inline void pair_contact(const Law& law, std::size_t p, PairTable& t, const Part
     return;
   }
   t.touching[p] = 1;
-  ContactHistory h = t.history.get(p);
+  ContactHistory h = load_history<Law>(t.history, p);
   const PairForces<Vec3> f = touching_pair(law, s.position[a], d, dist2, ra, rb, s.velocity[a], s.velocity[b],
                                            s.angular_velocity[a], s.angular_velocity[b], h, dt);
-  t.history.set(p, h);
+  store_history<Law>(t.history, p, h);
   t.force_on_second[p] = f.force_on_second;
   t.torque_on_first[p] = f.torque_on_first;
   t.torque_on_second[p] = f.torque_on_second;
@@ -110,7 +136,7 @@ inline void pair_contacts_lanes(const Law& law, std::size_t p, PairTable& t, con
   if (stdx::none_of(written)) return;
   for (std::size_t i = 0; i < kLanes; ++i) t.touching[p + i] = touching[i] ? 1 : 0;
 
-  HistoryLanes h = load_history_lanes(t.history, p);
+  HistoryLanes h = load_history_lanes<Law>(t.history, p);
   PairForces<Vec3Lanes> f;
   if (stdx::any_of(touching))
     f = touching_pair(law, pa, d, dist2, ra, rb, gather_lanes(s.velocity, a), gather_lanes(s.velocity, b),
@@ -122,11 +148,12 @@ inline void pair_contacts_lanes(const Law& law, std::size_t p, PairTable& t, con
     stdx::where(written, value.y).copy_to(column.y.data() + p, stdx::element_aligned);
     stdx::where(written, value.z).copy_to(column.z.data() + p, stdx::element_aligned);
   };
-  store(h.shear_force, t.history.shear_force);
-  store(h.rolling_moment, t.history.rolling_moment);
+  if constexpr (Law::TangentialSlot::has_history) store(h.shear_force, t.history.shear_force);
+  if constexpr (Law::RollingSlot::has_history) store(h.rolling_moment, t.history.rolling_moment);
   store(h.previous_normal, t.history.previous_normal);
-  stdx::where(written, select(touching, h.twisting_moment, LaneReal(0.0)))
-      .copy_to(t.history.twisting_moment.data() + p, stdx::element_aligned);
+  if constexpr (Law::TwistingSlot::has_history)
+    stdx::where(written, select(touching, h.twisting_moment, LaneReal(0.0)))
+        .copy_to(t.history.twisting_moment.data() + p, stdx::element_aligned);
   // The force rows: all kLanes written, since a row apart before and after already
   // holds the zeros written here.
   store_rows(select(touching, f.force_on_second, zero), t.force_on_second.data() + p);
