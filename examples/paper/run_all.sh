@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Every wall shear experiment of the paper at its size (100 × 20 × 5 mm, ~80,000
 # grains, I = 1e-4): Table 2 / Fig. 8 (R_n series), the loose specimen (Fig. 7B), the
-# pressure series (Fig. 9) and the groove types (Figs. 26–27). Each run takes many
+# pressure series (Fig. 9), the groove types (Figs. 26–27) and the 2D run of Fig. 4A
+# (one layer of grains, I = 1e-3 like the 3D run it is compared with). Each run takes many
 # hours on a small machine (docs/validation.md §3 gives the measured cost); a sweep
 # runs as many at once as there are cores, and running this script again continues
 # where it stopped (finished variants are kept, stopped ones resume from their last
@@ -17,3 +18,4 @@ $sandwall sweep examples/paper/wall_shear_dense.toml --vary shear.normal_stress=
   --output runs/paper/normal_stress
 $sandwall sweep examples/paper/wall_shear_groove_type.toml --vary wall.groove_type=2,3,4,5 \
   --output runs/paper/groove_types
+$sandwall run examples/paper/wall_shear_2d.toml --output runs/paper/2d_Rn1_I1e-3

@@ -12,6 +12,7 @@
 
 #include "sandwall/core/error.hpp"
 #include "sandwall/io/config.hpp"
+#include "sandwall/scenarios/run_state.hpp"
 #include "sandwall/scenarios/scenario.hpp"
 #include "test_support.hpp"
 
@@ -198,4 +199,46 @@ TEST(WallShear, CompactionStepsEndTheSettlingAtMuC) {
   // The normal-load settling that follows met the criterion, so the test ran from it.
   EXPECT_GT(capped.summary["preparation_steps"].get<double>(), 12000.0);
   EXPECT_EQ(capped.summary["preparation_steps"].get<double>(), capped.series.front().at("step"));
+}
+
+// The 2D mode (box.dimensions = 2, Fig. 4A): one layer of grains in the same box.
+// Every grain stays on the layer's mid-plane and turns about z only, through the
+// preparation and the shear (read from the last snapshot's state, bit for bit); the
+// void ratio is the layer's 2D one; a flat wall slides at the wall friction, and a
+// rough one shears the sand itself.
+TEST(WallShear, TwoDimensionalLayerStaysInItsPlane) {
+  const std::vector<std::string> layer = {"box.dimensions=2", "box.width_d50=1", "output.vtk_interval=0"};
+  std::vector<std::string> flat_layer = layer;
+  flat_layer.push_back("wall.roughness=0.01");
+  const ShearRun rough = run_small("wall_shear_2d", layer), flat = run_small("wall_shear_2d_flat", flat_layer);
+  const RunState end = load_run_state(temp_path("wall_shear_2d"), "end");
+  EXPECT_EQ(end.periodic[2], false);
+  const ParticleStore& p = end.world.particles;
+  ASSERT_GT(p.size(), 150u);
+  const double mid_plane = 0.5 * 0.5e-3;  // D/2, D = 1 d50 = 0.5 mm
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    ASSERT_EQ(p.position[i].z, mid_plane) << "sphere " << i;
+    ASSERT_EQ(p.velocity[i].z, 0.0) << "sphere " << i;
+    ASSERT_EQ(p.angular_velocity[i].x, 0.0) << "sphere " << i;
+    ASSERT_EQ(p.angular_velocity[i].y, 0.0) << "sphere " << i;
+  }
+  EXPECT_EQ(rough.summary["spheres"].get<double>(), static_cast<double>(p.size()));
+  // Dense layers of discs: measured e0 = 0.234 (rough) and 0.225 (flat), an area
+  // fraction of 0.81–0.82, near random close packing of discs (≈ 0.83); the 3D e0
+  // of these grains is ≈ 0.59 in this box.
+  for (const ShearRun* r : {&rough, &flat}) {
+    EXPECT_GT(r->summary["e0"].get<double>(), 0.15);
+    EXPECT_LT(r->summary["e0"].get<double>(), 0.30);
+  }
+  // The flat wall: the layer slides at μ_w = 18° (measured residual 18.3°, peak 18.8°)
+  // with σn held on the layer's area l·D (measured within 0.2 %; the 3D test's bounds).
+  EXPECT_NEAR(flat.summary["phi_w_res_deg"].get<double>(), 18.0, 2.0);
+  EXPECT_LT(flat.summary["sigma_n_mean_relative_error"].get<double>(), 0.03);
+  EXPECT_LT(flat.summary["sigma_n_max_relative_error"].get<double>(), 0.10);
+  // The rough wall: a peak of the sand's (measured 55.4° at 0.86 mm, residual 40.3°).
+  // In this box 24 grains long the layer sheds its load in bursts that the servo does
+  // not follow (σn off by 7 % on average, and once nearly unloaded): the oscillation
+  // of 2D runs that Fig. 4A shows, so σn is not bounded here.
+  EXPECT_GT(rough.summary["phi_w_max_deg"].get<double>(), 40.0);
+  EXPECT_GT(rough.summary["phi_w_max_deg"].get<double>() - rough.summary["phi_w_res_deg"].get<double>(), 5.0);
 }

@@ -1,6 +1,7 @@
 // Random placement: no two spheres overlap (across periodic faces too), every sphere
-// lies inside the box and clear of the obstacle, the same seed gives the same
-// places, and a box too small for the spheres is an input error, not a hang.
+// lies inside the box and clear of the obstacle, a flat box gives one layer, the same
+// seed gives the same places, and a box too small for the spheres is an input error,
+// not a hang.
 #include "sandwall/particles/random_placement.hpp"
 
 #include <gtest/gtest.h>
@@ -48,6 +49,27 @@ TEST(RandomPlacement, NoOverlapInsideTheBoxAndClearOfTheObstacle) {
     }
   }
   EXPECT_GT(solid / (side * side * side), 0.25) << "a dense enough start for the test to mean something";
+}
+
+TEST(RandomPlacement, AFlatAxisGivesOneLayerWithoutOverlap) {
+  // The 2D mode's layer: centres on z = 0.5, discs that do not overlap in the plane,
+  // at an area fraction random sequential addition reaches easily (jamming ≈ 0.55).
+  const std::vector<double> r = radii(1500, 5);
+  const double side = 110.0;  // area fraction 0.42
+  const PlacementBox box{{0, 0, 0.5}, {side, side, 0.5}, {false, false, false}, {}};
+  Random random(11);
+  const std::vector<Vec3> c = place_randomly(r, box, random, "test");
+  double area = 0.0;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    area += std::numbers::pi * r[i] * r[i];
+    ASSERT_EQ(c[i].z, 0.5);
+    EXPECT_GE(c[i].x, r[i]);
+    EXPECT_LE(c[i].x, side - r[i]);
+    EXPECT_GE(c[i].y, r[i]);
+    EXPECT_LE(c[i].y, side - r[i]);
+    for (std::size_t j = 0; j < i; ++j) ASSERT_GE(norm(c[j] - c[i]), r[i] + r[j]) << i << " overlaps " << j;
+  }
+  EXPECT_GT(area / (side * side), 0.35) << "a dense enough layer for the test to mean something";
 }
 
 TEST(RandomPlacement, SameSeedSamePlaces) {

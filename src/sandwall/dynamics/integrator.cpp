@@ -41,9 +41,19 @@ struct SphereStep {
 };
 
 template <class R, class V>
-SANDWALL_LANE_INLINE void advance(SphereStep<R, V>& s, double dt, double local_damping) {
+SANDWALL_LANE_INLINE void advance(SphereStep<R, V>& s, double dt, double local_damping, bool planar) {
   V f = s.force;
   V t = s.torque;
+  if (planar) {
+    // The constraint takes up what would move the sphere out of its plane; the
+    // velocities are zeroed too, so that a sphere that started with them stays in it.
+    f.z = R(0.0);
+    t.x = R(0.0);
+    t.y = R(0.0);
+    s.velocity.z = R(0.0);
+    s.angular_velocity.x = R(0.0);
+    s.angular_velocity.y = R(0.0);
+  }
   if (local_damping > 0.0) {
     f = damped(f, s.velocity, R(0.5 * dt * s.inverse_mass), local_damping);
     t = damped(t, s.angular_velocity, R(0.5 * dt * s.inverse_inertia), local_damping);
@@ -63,12 +73,12 @@ SANDWALL_LANE_INLINE void store_rows(const Vec3Lanes& v, std::vector<Vec3>& a, s
   store_rows(v, a.data() + i);
 }
 
-SANDWALL_LANE_INLINE void integrate_one(ParticleStore& s, std::size_t i, double dt, double local_damping,
+SANDWALL_LANE_INLINE void integrate_one(ParticleStore& s, std::size_t i, double dt, double local_damping, bool planar,
                                         const std::vector<Vec3>& reference, IntegrationResult& c) {
   SphereStep<double, Vec3> x{s.force[i],        s.torque[i],         s.velocity[i], s.angular_velocity[i],
                              s.position[i],     s.displacement[i],   s.rotation[i], s.orientation[i],
                              s.inverse_mass[i], s.inverse_inertia[i]};
-  advance(x, dt, local_damping);
+  advance(x, dt, local_damping, planar);
   s.velocity[i] = x.velocity;
   s.angular_velocity[i] = x.angular_velocity;
   s.position[i] = x.position;
@@ -82,7 +92,7 @@ SANDWALL_LANE_INLINE void integrate_one(ParticleStore& s, std::size_t i, double 
   c.max_drift2 = std::max(c.max_drift2, drift2);
 }
 
-SANDWALL_LANE_INLINE void integrate_lanes(ParticleStore& s, std::size_t i, double dt, double local_damping,
+SANDWALL_LANE_INLINE void integrate_lanes(ParticleStore& s, std::size_t i, double dt, double local_damping, bool planar,
                                           const std::vector<Vec3>& reference, IntegrationResult& c) {
   const Quaternion* q = s.orientation.data() + i;
   SphereStep<LaneReal, Vec3Lanes> x{
@@ -98,7 +108,7 @@ SANDWALL_LANE_INLINE void integrate_lanes(ParticleStore& s, std::size_t i, doubl
         LaneReal([&](auto k) { return q[k].v.z; })}},
       load_lanes(s.inverse_mass.data(), i),
       load_lanes(s.inverse_inertia.data(), i)};
-  advance(x, dt, local_damping);
+  advance(x, dt, local_damping, planar);
   store_rows(x.velocity, s.velocity, i);
   store_rows(x.angular_velocity, s.angular_velocity, i);
   store_rows(x.position, s.position, i);
@@ -120,13 +130,13 @@ SANDWALL_LANE_INLINE void integrate_lanes(ParticleStore& s, std::size_t i, doubl
 }  // namespace
 
 void integrate_spheres(ParticleStore& s, std::size_t begin, std::size_t end, double dt, double local_damping,
-                       const std::vector<Vec3>& reference, bool simd_lanes, IntegrationResult& checks) {
+                       bool planar, const std::vector<Vec3>& reference, bool simd_lanes, IntegrationResult& checks) {
   // Whole lane blocks, then the remainder one by one: each sphere gets the same bits
   // either way, and the checks (max, min) do not depend on order.
   std::size_t i = begin;
   if (simd_lanes)
-    for (; i + kLanes <= end; i += kLanes) integrate_lanes(s, i, dt, local_damping, reference, checks);
-  for (; i < end; ++i) integrate_one(s, i, dt, local_damping, reference, checks);
+    for (; i + kLanes <= end; i += kLanes) integrate_lanes(s, i, dt, local_damping, planar, reference, checks);
+  for (; i < end; ++i) integrate_one(s, i, dt, local_damping, planar, reference, checks);
 }
 
 void merge(IntegrationResult& into, const IntegrationResult& part) {

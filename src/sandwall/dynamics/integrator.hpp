@@ -21,10 +21,12 @@ struct IntegrationResult {
 // positions at the last neighbour rebuild), the first sphere whose state is not
 // finite, and the first that moved more than half its radius in this one step — no
 // physical motion does that at a stable time step, so it is the mark of a blow-up.
+// `planar`: plane motion (WorldSettings::planar) — F_z, T_x and T_y are dropped and
+// v_z, ω_x and ω_y held at zero, so a sphere stays in its x–y plane.
 // `simd_lanes`: kLanes spheres at a time (core/lanes.hpp), else one by one; the same
 // bits either way. Ranges may be advanced by different threads at once.
 void integrate_spheres(ParticleStore& s, std::size_t begin, std::size_t end, double dt, double local_damping,
-                       const std::vector<Vec3>& reference, bool simd_lanes, IntegrationResult& checks);
+                       bool planar, const std::vector<Vec3>& reference, bool simd_lanes, IntegrationResult& checks);
 
 // Folds the checks of one range into those of all: max and min, so in any order.
 void merge(IntegrationResult& into, const IntegrationResult& part);

@@ -19,7 +19,7 @@ class PlacementGrid {
     for (int k = 0; k < 3; ++k) {
       const double length = box.upper[k] - box.lower[k];
       cells_[k] = std::max(1, static_cast<int>(std::floor(length / cell_size)));
-      size_[k] = length / cells_[k];
+      size_[k] = length > 0.0 ? length / cells_[k] : 1.0;  // a flat axis: one cell
     }
     members_.resize(static_cast<std::size_t>(cells_[0]) * cells_[1] * cells_[2]);
   }
@@ -95,7 +95,7 @@ std::vector<Vec3> place_randomly(const std::vector<double>& radius, const Placem
     const double r = radius[s];
     Vec3 lo = box.lower, hi = box.upper;
     for (int k = 0; k < 3; ++k)
-      if (!box.periodic[k]) {
+      if (!box.periodic[k] && box.upper[k] > box.lower[k]) {
         lo[k] += r;
         hi[k] -= r;
       }

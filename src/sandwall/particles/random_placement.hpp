@@ -23,7 +23,8 @@ struct PlacementBox {
   Vec3 lower;  // m
   Vec3 upper;  // m
   // Along a periodic axis a sphere may cross the box's faces (it is imaged); along
-  // the others its centre stays a radius inside them.
+  // the others its centre stays a radius inside them — except along a flat axis
+  // (lower = upper, not periodic), on which every centre lies: one layer of spheres.
   std::array<bool, 3> periodic{false, false, false};
   // m, the distance of a point from an obstacle inside the box (e.g. a groove
   // profile), negative inside it; empty: none. A sphere needs clearance ≥ its radius.

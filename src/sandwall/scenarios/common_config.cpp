@@ -126,8 +126,8 @@ CompactionParams read_compaction(Config& c, double stress, double test_friction,
   return k;
 }
 
-PlacementSettings read_placement(Config& c, bool shear_box) {
-  PlacementSettings s;
+PlacementSettings read_placement(Config& c, bool shear_box, const PlacementSettings& defaults) {
+  PlacementSettings s = defaults;
   const std::string method = c.choice("specimen.placement", "growth", {"growth", "grid"});
   s.method = method == "growth" ? PlacementMethod::growth : PlacementMethod::grid;
   s.solid_fraction = c.real("specimen.placement_solid_fraction", s.solid_fraction, Bounds::closed(0.01, 0.35),

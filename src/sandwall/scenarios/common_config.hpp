@@ -47,8 +47,9 @@ CompactionParams read_compaction(Config& c, double stress, double test_friction,
                                  bool compacts = true);
 // specimen.placement, specimen.placement_solid_fraction, specimen.growth_steps.
 // `shear_box`: the growth keys of the shear box's top wall (`specimen.growth_top_wall`,
-// `specimen.growth_void_ratio`) are read; elsewhere they are refused.
-PlacementSettings read_placement(Config& c, bool shear_box);
+// `specimen.growth_void_ratio`) are read; elsewhere they are refused. `defaults`: the
+// values a key takes when it is absent.
+PlacementSettings read_placement(Config& c, bool shear_box, const PlacementSettings& defaults = {});
 // A wall's surface from `<prefix>friction_deg`, `<prefix>rolling` and
 // `<prefix>stiffness` ("facet", the default: the wall as a sphere of 2R, K_n =
 // 4/3·E_c·R, YADE's facets; "box": of R, K_n = E_c·R, YADE's Box bodies;

@@ -5,8 +5,9 @@
 
 namespace sandwall {
 
-double placement_radius_factor(const PlacementSettings& placement, double estimated_void_ratio) {
-  return std::min(1.0, std::cbrt(placement.solid_fraction * (1.0 + estimated_void_ratio)));
+double placement_radius_factor(const PlacementSettings& placement, double estimated_void_ratio, int dimensions) {
+  const double fill = placement.solid_fraction * (1.0 + estimated_void_ratio);
+  return std::min(1.0, dimensions == 2 ? std::sqrt(fill) : std::cbrt(fill));
 }
 
 std::uint64_t grow_grains(World& world, GrainGrowth& growth, std::uint64_t steps, std::uint64_t check_every,

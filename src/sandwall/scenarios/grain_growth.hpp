@@ -36,8 +36,9 @@ struct PlacementSettings {
 };
 
 // f: the size at which grains of total volume V_s placed in V_s·(1 + e_est) fill
-// the solid fraction φ_p, (φ_p·(1 + e_est))^(1/3), at most 1.
-double placement_radius_factor(const PlacementSettings& placement, double estimated_void_ratio);
+// the solid fraction φ_p, (φ_p·(1 + e_est))^(1/3), at most 1; for a layer of grains
+// (dimensions = 2) areas instead of volumes, (φ_p·(1 + e_est))^(1/2).
+double placement_radius_factor(const PlacementSettings& placement, double estimated_void_ratio, int dimensions = 3);
 
 // Grains placed at a fraction of their size and the radii they grow to.
 struct GrainGrowth {

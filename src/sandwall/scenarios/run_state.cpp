@@ -56,7 +56,7 @@ RunState load_run_state(const std::string& run_dir, const std::string& label) {
   } else {
     ShearBox box = wall_shear_box(config);
     load(box.world);
-    r.periodic = {false, false, true};
+    r.periodic = {false, false, !box.geometry.planar};  // a 2D layer has no images along z
     r.lower = {box.left_edge(), 0.0, 0.0};
     r.upper = r.lower + Vec3{box.geometry.length, box.top(), box.geometry.width};
     r.d50 = box.geometry.d50;

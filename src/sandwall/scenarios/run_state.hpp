@@ -16,7 +16,7 @@ struct RunState {
   std::string scenario;  // "wall_shear" or "triaxial"
   // m, the specimen's box in the World's frame: the cube's walls; the shear box's
   // from its left wall where it now stands, the valley floor and the periodic width
-  // up to its top wall.
+  // (the layer's thickness in the 2D mode) up to its top wall.
   Vec3 lower, upper;
   std::array<bool, 3> periodic{false, false, false};
   double d50 = 0.0;  // m, the shear box's size unit (0 for the triaxial cube)

@@ -15,6 +15,10 @@ namespace {
 
 double sphere_volume(double r) { return 4.0 / 3.0 * std::numbers::pi * r * r * r; }
 
+double solid_of_grain(const ShearBoxGeometry& g, double r) {
+  return g.planar ? std::numbers::pi * r * r * g.width : sphere_volume(r);
+}
+
 double mean_radius(const std::vector<double>& radii) {
   double sum = 0.0;
   for (double r : radii) sum += r;
@@ -88,7 +92,7 @@ void close_box(World& w, const ShearBoxGeometry& g, double y_top, double reach, 
   if (!g.gap_open_during_preparation)
     for (std::size_t wall : {ShearBoxWall::left, ShearBoxWall::right}) w.walls[wall].translation.y = -y0;
   w.add_wall(make_plane_wall("top", {0.5 * g.length, y_top, 0.5 * g.width}, {0, -1, 0}, g.box_surface));
-  w.domain = {{profile.x_start, 0.0, 0.0}, {profile.x_start + profile.length, y1, g.width}, {false, false, true}};
+  w.domain = {{profile.x_start, 0.0, 0.0}, {profile.x_start + profile.length, y1, g.width}, {false, false, !g.planar}};
   w.sort_spatially();
 }
 
@@ -110,7 +114,9 @@ ShearBox ShearBox::place(const ShearBoxGeometry& geometry, const GrainSettings& 
   const double spacing = 1.05 * d_max;
   const auto nx = static_cast<std::size_t>(std::floor(g.length / spacing));
   const auto nz = static_cast<std::size_t>(std::floor(g.width / spacing));
-  if (nz < 1)
+  if (g.planar && placement.method != PlacementMethod::growth)
+    throw InputError("box.dimensions = 2: the layer of grains is placed by growth (specimen.placement = \"growth\")");
+  if (nz < 1 && !g.planar)
     throw InputError(
         fmt::format("box.width_d50: the periodic width {:.4g} m is narrower than one grid cell "
                     "(1.05·d_max = {:.4g} m) of these grains",
@@ -135,7 +141,7 @@ ShearBox ShearBox::place(const ShearBoxGeometry& geometry, const GrainSettings& 
   double solid = 0.0;
   while (grains.count > 0 ? radii.size() < grains.count : solid < target_solid) {
     radii.push_back(0.5 * grains.distribution.sample_diameter(random));
-    solid += sphere_volume(radii.back());
+    solid += solid_of_grain(g, radii.back());
   }
   s.solid_volume = solid;
 
@@ -147,12 +153,14 @@ ShearBox ShearBox::place(const ShearBoxGeometry& geometry, const GrainSettings& 
     // would overfill the volume and push the wall up once the servo takes over.
     const double e_growth = placement.growth_void_ratio.value_or(
         g.estimated_void_ratio + (placement.growth_top_wall_fixed ? kFixedGrowthMargin : 0.0));
-    const double f = placement_radius_factor(placement, e_growth);
+    const double f = placement_radius_factor(placement, e_growth, g.planar ? 2 : 3);
     y_top = (solid * (1.0 + e_growth) / g.width + profile.area_below(0.0, g.length)) / g.length;
     y_top = std::max(y_top, profile.height + 2.0 * d_max);
     std::vector<double> reduced(radii.size());
     for (std::size_t i = 0; i < radii.size(); ++i) reduced[i] = f * radii[i];
-    PlacementBox room{{0.0, 0.0, 0.0}, {g.length, y_top, g.width}, {false, false, true}, {}};
+    // In the 2D mode on the mid-plane of the layer (a flat axis of the placement).
+    const double z0 = g.planar ? 0.5 * g.width : 0.0, z1 = g.planar ? z0 : g.width;
+    PlacementBox room{{0.0, 0.0, z0}, {g.length, y_top, z1}, {false, false, !g.planar}, {}};
     room.clearance = [&profile](const Vec3& x) { return profile.clearance(x.x, x.y); };
     const std::vector<Vec3> centre =
         place_randomly(reduced, room, random, "box.height_d50 (the grains placed at random)");
@@ -177,6 +185,9 @@ ShearBox ShearBox::from_packing(const ShearBoxGeometry& geometry, const PackingS
   ShearBox s;
   s.geometry = geometry;
   ShearBoxGeometry& g = s.geometry;
+  if (g.planar)
+    throw InputError(
+        "box.dimensions = 2: a 2D specimen is grown in the box, not read from a packing (specimen.packing)");
   World& w = s.world;
   configure_world(w, settings, material);
   add_bottom_wall(w, g, packing.d_max);
@@ -259,6 +270,8 @@ double ShearBox::enclosed_volume() const {
   return geometry.width * (geometry.length * top() - geometry.bottom.area_below(x0, x1));
 }
 
+double ShearBox::grain_solid(double r) const { return solid_of_grain(geometry, r); }
+
 double ShearBox::normal_force() const { return world.walls[ShearBoxWall::top].force.y; }
 
 double ShearBox::shear_force() const {
@@ -277,7 +290,7 @@ std::size_t ShearBox::remove_leaked() {
     const double x = p.position[i].x, r = p.radius[i];
     if (x + r < x0 || x - r > x1) {
       outside[i] = 1;
-      volume_out += sphere_volume(r);
+      volume_out += grain_solid(r);
       any = true;
     }
   }

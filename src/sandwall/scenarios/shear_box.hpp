@@ -51,6 +51,11 @@ struct ShearBoxGeometry {
   // flat floors of groove types 2–4 the gap is h_g + d_max high, and an open box
   // drains through it while the top wall compacts.
   bool gap_open_during_preparation = false;
+  // The 2D mode (Fig. 4A): one layer of grains, centres on the plane z = D/2, moving
+  // in the x–y plane only (WorldSettings::planar); z is not periodic, and D is the
+  // layer's thickness for the stresses. A grain's solid is then its disc's prism,
+  // π·r²·D, so that the void ratio is the layer's 2D one (docs/engine.md "2D mode").
+  bool planar = false;
 };
 
 class ShearBox {
@@ -91,6 +96,9 @@ class ShearBox {
   // profile between the side walls (docs/engine.md "Specimen preparation").
   double enclosed_volume() const;
   double void_ratio() const { return enclosed_volume() / solid_volume - 1.0; }
+  // m³, what a grain of radius r adds to solid_volume: its volume, or in the 2D mode
+  // its disc's prism through the layer.
+  double grain_solid(double r) const;
   // Specimen height above the valley floor (h for εv).
   double height() const { return top(); }
   double normal_force() const;  // N, N: vertical force of the sand on the top wall

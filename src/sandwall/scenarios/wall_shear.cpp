@@ -93,6 +93,11 @@ WallShearParams read_params(Config& c) {
 
   ShearBoxGeometry& g = p.geometry;
   g.d50 = d50;
+  // The 2D mode of Fig. 4A: one layer of grains moving in the x–y plane.
+  g.planar = c.integer("box.dimensions", 3, 2, 3) == 2;
+  p.world.planar = g.planar;
+  if (g.planar && p.packing)
+    c.fail("box.dimensions", "a 2D specimen is grown in the box; drop specimen.packing or set box.dimensions = 3");
   if (p.packing) {
     // The box is the packing's: its length, its height (the h of γ̇ = v/h) and its
     // periodic width.
@@ -102,12 +107,14 @@ WallShearParams read_params(Config& c) {
   } else {
     g.length = d50 * c.real("box.length_d50", 200.0, Bounds::positive(), "d50 (paper: 100 mm = 200·d50)");
     g.height = d50 * c.real("box.height_d50", 40.0, Bounds::positive(), "d50 (paper: 20 mm = 40·d50)");
-    g.width = d50 * c.real("box.width_d50", 10.0, Bounds::positive(), "d50, periodic (paper: 5 mm = 10·d50)");
+    g.width = g.planar
+                  ? d50 * c.real("box.width_d50", 1.0, Bounds::positive(), "d50, the 2D layer's thickness")
+                  : d50 * c.real("box.width_d50", 10.0, Bounds::positive(), "d50, periodic (paper: 5 mm = 10·d50)");
   }
   // The neighbour grid needs three cells across a periodic width (cells of
   // 2·R_max + skin; the skin defaults to a tenth of the mean radius ≈ d50/20).
   const double min_width = 3.0 * (d_max + (p.world.skin > 0.0 ? p.world.skin : 0.05 * d50));
-  if (g.width < min_width)
+  if (!g.planar && g.width < min_width)
     c.fail(p.packing ? "specimen.packing" : "box.width_d50",
            fmt::format("the periodic width {:.4g} m is below 3 × (d_max + skin) = {:.4g} m "
                        "({:.2f}·d50) that the periodic neighbour search needs",
@@ -154,7 +161,13 @@ WallShearParams read_params(Config& c) {
   box_defaults.max_steps = 5'000'000;
   p.compaction = read_compaction(c, p.normal_stress, p.material.friction_angle, box_defaults, !p.packing);
   if (!p.packing) {
-    p.placement = read_placement(c, true);
+    // A layer of discs jams under a top wall that cannot rise as fast as a growing
+    // column pushes it: growth over 10,000 steps overlapped grains by half a radius
+    // in a 2D box 12 d50 high, 20,000 and 30,000 grew it; the paper's box is 3.3 times
+    // as high, its column pushes as much faster (docs/engine.md "2D mode").
+    PlacementSettings placement_defaults;
+    if (g.planar) placement_defaults.growth_steps = 50'000;
+    p.placement = read_placement(c, true, placement_defaults);
     p.specimen_file = c.text("specimen.load", "");
   }
   if (!p.specimen_file.empty() &&
@@ -162,7 +175,8 @@ WallShearParams read_params(Config& c) {
     c.fail("specimen.load", "'" + p.specimen_file +
                                 "' or its '.json' beside it does not exist (a specimen.state "
                                 "of an earlier wall shear run)");
-  g.estimated_void_ratio = p.compaction.target_void_ratio.value_or(0.55);
+  // A dense layer of discs packs to e ≈ 0.22 (docs/engine.md "2D mode"), spheres to 0.55.
+  g.estimated_void_ratio = p.compaction.target_void_ratio.value_or(g.planar ? 0.22 : 0.55);
 
   const bool has_v = c.has("shear.velocity"), has_i = c.has("shear.inertial_number");
   if (has_v && has_i) c.fail("shear.inertial_number", "give shear.velocity or shear.inertial_number, not both");

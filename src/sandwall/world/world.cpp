@@ -363,7 +363,7 @@ void World::advance_spheres() {
       // while the others start on their spheres (its share shrinks by what they cost).
       if (t == 0) gather_wall_forces();
       gather_sphere_forces(share.sphere_begin, share.sphere_end);
-      integrate_spheres(particles, share.sphere_begin, share.sphere_end, dt, settings.local_damping,
+      integrate_spheres(particles, share.sphere_begin, share.sphere_end, dt, settings.local_damping, settings.planar,
                         position_at_rebuild_, settings.simd_lanes, c);
       max_drift2 = c.max_drift2;
       first_invalid = c.first_invalid;

@@ -50,6 +50,11 @@ struct WorldSettings {
   // Contacts and spheres computed kLanes at a time in SIMD lanes (core/lanes.hpp);
   // false computes them one by one — the same bits, slower: a check of the lanes.
   bool simd_lanes = true;
+  // Plane motion (a 2D run with spheres, as in YADE's blocked degrees of freedom):
+  // the spheres move in the x–y plane and turn about z only — the force along z and
+  // the torques about x and y are taken up by the constraint, and those velocity
+  // components stay zero (docs/physics.md "Plane motion").
+  bool planar = false;
 };
 
 class World {
