@@ -259,7 +259,9 @@ void bind_world(py::module_& m) {
       .def_readwrite("time_step_interval", &WorldSettings::time_step_interval, "steps between estimates")
       .def_readwrite("skin", &WorldSettings::skin, "m; 0: 0.1 × the mean radius")
       .def_readwrite("threads", &WorldSettings::threads, "0: OpenMP's default")
-      .def_readwrite("max_overlap_fraction", &WorldSettings::max_overlap_fraction);
+      .def_readwrite("max_overlap_fraction", &WorldSettings::max_overlap_fraction)
+      .def_readwrite("planar", &WorldSettings::planar,
+                     "plane motion: the spheres move in the x–y plane and turn about z only (a 2D run)");
 
   py::class_<World>(m, "World", "Spheres, walls and their contacts, advanced step by step")
       .def(py::init<>())

@@ -145,3 +145,19 @@ def test_saw_tooth_and_mesh_walls_build():
     assert w.add_wall(sw.mesh_wall("plate", triangle)) == 1
     with pytest.raises(sw.InputError, match=r"\(T, 3, 3\)"):
         sw.mesh_wall("bad", np.zeros((1, 3)))
+
+
+def test_plane_motion_keeps_spheres_in_their_plane():
+    # Gravity pulls along z too; in plane motion the spheres neither fall along z nor
+    # turn about x or y, and a velocity given along z is held at zero.
+    w = two_spheres_on_a_floor()
+    w.settings.gravity = (1.0, -9.81, 3.0)
+    w.settings.planar = True
+    w.prepare()
+    w.velocity[0] = (0.0, 0.0, 0.05)
+    x0, z0 = w.position[:, 0].copy(), w.position[:, 2].copy()
+    w.run(2000)
+    assert np.array_equal(w.position[:, 2], z0)
+    assert np.all(w.velocity[:, 2] == 0.0)
+    assert np.all(w.angular_velocity[:, :2] == 0.0)
+    assert np.all(w.position[:, 0] > x0), "they still move in the plane"

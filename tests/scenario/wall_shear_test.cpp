@@ -223,22 +223,22 @@ TEST(WallShear, TwoDimensionalLayerStaysInItsPlane) {
     ASSERT_EQ(p.angular_velocity[i].y, 0.0) << "sphere " << i;
   }
   EXPECT_EQ(rough.summary["spheres"].get<double>(), static_cast<double>(p.size()));
-  // Dense layers of discs: measured e0 = 0.234 (rough) and 0.225 (flat), an area
+  // Dense layers of discs: measured e0 = 0.234 (rough) and 0.219 (flat), an area
   // fraction of 0.81–0.82, near random close packing of discs (≈ 0.83); the 3D e0
   // of these grains is ≈ 0.59 in this box.
   for (const ShearRun* r : {&rough, &flat}) {
     EXPECT_GT(r->summary["e0"].get<double>(), 0.15);
     EXPECT_LT(r->summary["e0"].get<double>(), 0.30);
   }
-  // The flat wall: the layer slides at μ_w = 18° (measured residual 18.3°, peak 18.8°)
-  // with σn held on the layer's area l·D (measured within 0.2 %; the 3D test's bounds).
+  // The flat wall: the layer slides at μ_w = 18° (measured residual 18.3°, peak 18.5°)
+  // with σn held on the layer's area l·D (measured within 0.07 %; the 3D test's bounds).
   EXPECT_NEAR(flat.summary["phi_w_res_deg"].get<double>(), 18.0, 2.0);
   EXPECT_LT(flat.summary["sigma_n_mean_relative_error"].get<double>(), 0.03);
   EXPECT_LT(flat.summary["sigma_n_max_relative_error"].get<double>(), 0.10);
-  // The rough wall: a peak of the sand's (measured 55.4° at 0.86 mm, residual 40.3°).
-  // In this box 24 grains long the layer sheds its load in bursts that the servo does
-  // not follow (σn off by 7 % on average, and once nearly unloaded): the oscillation
-  // of 2D runs that Fig. 4A shows, so σn is not bounded here.
+  // The rough wall: a peak of the sand's (measured 56.2° at 1.58 mm, 46.0° over the
+  // last millimetre). In this box 24 grains long the layer sheds its load in bursts
+  // that the servo does not follow (σn off by 5 % on average, and once nearly
+  // unloaded): the oscillation of 2D runs that Fig. 4A shows, so σn is not bounded here.
   EXPECT_GT(rough.summary["phi_w_max_deg"].get<double>(), 40.0);
   EXPECT_GT(rough.summary["phi_w_max_deg"].get<double>() - rough.summary["phi_w_res_deg"].get<double>(), 5.0);
 }

@@ -139,7 +139,8 @@ PlacementSettings read_placement(Config& c, bool shear_box, const PlacementSetti
       if (c.has(key)) c.fail(key, "applies to the wall shear box only (the cube grows under its six servo walls)");
     return s;
   }
-  s.growth_top_wall_fixed = c.choice("specimen.growth_top_wall", "servo", {"servo", "fixed"}) == "fixed";
+  s.growth_top_wall_fixed =
+      c.choice("specimen.growth_top_wall", s.growth_top_wall_fixed ? "fixed" : "servo", {"servo", "fixed"}) == "fixed";
   if (c.has("specimen.growth_void_ratio"))
     s.growth_void_ratio = c.real("specimen.growth_void_ratio", 0.6, Bounds::positive(),
                                  "-, of the volume the grains grow in (shear box, top wall fixed)");

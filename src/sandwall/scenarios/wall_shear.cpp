@@ -161,12 +161,11 @@ WallShearParams read_params(Config& c) {
   box_defaults.max_steps = 5'000'000;
   p.compaction = read_compaction(c, p.normal_stress, p.material.friction_angle, box_defaults, !p.packing);
   if (!p.packing) {
-    // A layer of discs jams under a top wall that cannot rise as fast as a growing
-    // column pushes it: growth over 10,000 steps overlapped grains by half a radius
-    // in a 2D box 12 d50 high, 20,000 and 30,000 grew it; the paper's box is 3.3 times
-    // as high, its column pushes as much faster (docs/engine.md "2D mode").
+    // A layer of discs grows between fixed walls: under the servo its columns jam and
+    // push the top wall up faster than the servo's speed limit lets it rise
+    // (docs/engine.md "2D mode").
     PlacementSettings placement_defaults;
-    if (g.planar) placement_defaults.growth_steps = 50'000;
+    placement_defaults.growth_top_wall_fixed = g.planar;
     p.placement = read_placement(c, true, placement_defaults);
     p.specimen_file = c.text("specimen.load", "");
   }
