@@ -54,3 +54,20 @@ TEST(BenchPacking, TiledPackingIsDenseAndStable) {
   // in these 2000 steps; a loosening packing rebuilds every few dozen.
   EXPECT_LE(b.rebuilds, 2u) << "no more motion than in the reference packing";
 }
+
+// The tiles divide N where they can, so that no grain is dropped from under the top
+// wall (a dropped hole left a rattler in the 10⁶ packing of version 2): 10³ … 10⁶ tile
+// exactly; a prime N falls back to the least tiling and drops its surplus.
+TEST(BenchPacking, TilesDivideTheSphereCountWhereTheyCan) {
+  EXPECT_EQ(bench_tiles_per_axis(1'000), 1u);
+  EXPECT_EQ(bench_tiles_per_axis(10'000), 2u);     // 8 tiles of 1,250
+  EXPECT_EQ(bench_tiles_per_axis(100'000), 5u);    // 125 of 800
+  EXPECT_EQ(bench_tiles_per_axis(1'000'000), 10u);  // 1,000 of 1,000 (7 would drop 188)
+  EXPECT_EQ(bench_tiles_per_axis(kTileSpheres + 1), 2u);  // prime: 8 tiles, 7 dropped
+  for (std::size_t n : {1'000u, 10'000u, 100'000u, 1'000'000u, 74'000u}) {
+    const std::size_t k = bench_tiles_per_axis(n);
+    EXPECT_EQ(n % (k * k * k), 0u) << n;
+    EXPECT_LE(n / (k * k * k), kTileSpheres) << n;
+  }
+}
+

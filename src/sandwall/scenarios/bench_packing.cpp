@@ -45,12 +45,19 @@ Packing compact_tile(std::size_t m, std::uint64_t seed, const ProgressReport& pr
 
 }  // namespace
 
+std::size_t bench_tiles_per_axis(std::size_t n) {
+  const auto least = static_cast<std::size_t>(std::ceil(std::cbrt(static_cast<double>(n) / kTileSpheres) - 1e-9));
+  for (std::size_t k = least; k <= 2 * least; ++k)
+    if (n % (k * k * k) == 0) return k;
+  return least;
+}
+
 Packing generate_bench_packing(std::size_t n, std::uint64_t seed, const ProgressReport& progress) {
   if (n < 100) throw InputError("bench --generate: at least 100 spheres, got " + std::to_string(n));
   if (n > 100'000'000) throw InputError("bench --generate: at most 1e8 spheres, got " + std::to_string(n));
-  // k tiles along each axis, each of m grains; the surplus of k³·m over n is taken
-  // from the top of the last tile, which the box's top wall then closes.
-  const auto k = static_cast<std::size_t>(std::ceil(std::cbrt(static_cast<double>(n) / kTileSpheres) - 1e-9));
+  // k tiles along each axis, each of m grains; a surplus of k³·m over n is taken
+  // from the top of the last tile.
+  const std::size_t k = bench_tiles_per_axis(n);
   const std::size_t tiles = k * k * k;
   const std::size_t m = (n + tiles - 1) / tiles;
   const Packing tile = compact_tile(m, seed, progress);

@@ -1,7 +1,7 @@
 // Benchmark packings of any size, made by the engine itself (`sandwall bench
 // --generate N`), so that throughput can be measured from 10³ to 10⁶ spheres without
 // a reference code, and written in the packing format the reference codes read
-// (shared peers/run.sh times them on the same file).
+// (bench/peers/run.sh times them on the same file).
 // A dense tile of at most kTileSpheres grains is compacted in a box of six
 // frictionless walls (μ = 0 during compaction gives the densest packing, as in the
 // paper's preparation), and tiled k × k × k times to reach N, every other tile
@@ -19,7 +19,16 @@ namespace sandwall {
 
 inline constexpr std::size_t kTileSpheres = 4000;
 // Part of the cache file name: a packing made by an older generator is not reused.
-inline constexpr int kBenchPackingVersion = 2;
+// Version 3: the tiles chosen to divide n where they can (bench_tiles_per_axis).
+inline constexpr int kBenchPackingVersion = 3;
+
+// k, the tiles along each axis for n spheres: the least k whose tiles hold at most
+// kTileSpheres, or a larger one up to twice that whose k³ divides n, so that no grain
+// is dropped. A surplus of k³·m over n is taken from the top of the last tile, and
+// the grains under that hole are free to move: the 10⁶ packing of version 2 (k = 7,
+// 188 grains dropped) had a rattler there that forced a neighbour rebuild every ~43
+// steps; with k = 10 (tiles of 1000) nothing is dropped.
+std::size_t bench_tiles_per_axis(std::size_t n);
 
 // A dense packing of exactly n spheres (seeded), in a box with its lower corner at
 // the origin.
