@@ -124,6 +124,8 @@ TEST(WallShear, ConfigurationRulesNameTheirKey) {
   rejects({"shear.velocity=0.1"}, "shear.inertial_number");
   rejects({"box.gap_dmax=-1"}, "box.gap_dmax");
   rejects({"specimen.compaction_steps=50"}, "specimen.compaction_steps");  // fewer than one settling check
+  rejects({"box.dimensions=2", "specimen.placement=\"grid\""}, "specimen.placement");  // a layer is grown
+  rejects({"box.dimensions=4"}, "box.dimensions");
 }
 
 // Over the flat floors of groove type 3 an open gap drains the box while the top wall

@@ -167,6 +167,8 @@ WallShearParams read_params(Config& c) {
     PlacementSettings placement_defaults;
     placement_defaults.growth_top_wall_fixed = g.planar;
     p.placement = read_placement(c, true, placement_defaults);
+    if (g.planar && p.placement.method != PlacementMethod::growth)
+      c.fail("specimen.placement", "box.dimensions = 2: the layer of grains is placed by growth (\"growth\")");
     p.specimen_file = c.text("specimen.load", "");
   }
   if (!p.specimen_file.empty() &&
