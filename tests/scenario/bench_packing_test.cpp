@@ -60,9 +60,9 @@ TEST(BenchPacking, TiledPackingIsDenseAndStable) {
 // exactly; a prime N falls back to the least tiling and drops its surplus.
 TEST(BenchPacking, TilesDivideTheSphereCountWhereTheyCan) {
   EXPECT_EQ(bench_tiles_per_axis(1'000), 1u);
-  EXPECT_EQ(bench_tiles_per_axis(10'000), 2u);     // 8 tiles of 1,250
-  EXPECT_EQ(bench_tiles_per_axis(100'000), 5u);    // 125 of 800
-  EXPECT_EQ(bench_tiles_per_axis(1'000'000), 10u);  // 1,000 of 1,000 (7 would drop 188)
+  EXPECT_EQ(bench_tiles_per_axis(10'000), 2u);            // 8 tiles of 1,250
+  EXPECT_EQ(bench_tiles_per_axis(100'000), 5u);           // 125 of 800
+  EXPECT_EQ(bench_tiles_per_axis(1'000'000), 10u);        // 1,000 of 1,000 (7 would drop 188)
   EXPECT_EQ(bench_tiles_per_axis(kTileSpheres + 1), 2u);  // prime: 8 tiles, 7 dropped
   for (std::size_t n : {1'000u, 10'000u, 100'000u, 1'000'000u, 74'000u}) {
     const std::size_t k = bench_tiles_per_axis(n);
@@ -70,4 +70,3 @@ TEST(BenchPacking, TilesDivideTheSphereCountWhereTheyCan) {
     EXPECT_LE(n / (k * k * k), kTileSpheres) << n;
   }
 }
-

@@ -123,7 +123,7 @@ TEST(WallShear, ConfigurationRulesNameTheirKey) {
   rejects({"shear.residual_from=3e-3"}, "shear.residual_from");
   rejects({"shear.velocity=0.1"}, "shear.inertial_number");
   rejects({"box.gap_dmax=-1"}, "box.gap_dmax");
-  rejects({"specimen.compaction_steps=50"}, "specimen.compaction_steps");  // fewer than one settling check
+  rejects({"specimen.compaction_steps=50"}, "specimen.compaction_steps");              // fewer than one settling check
   rejects({"box.dimensions=2", "specimen.placement=\"grid\""}, "specimen.placement");  // a layer is grown
   rejects({"box.dimensions=4"}, "box.dimensions");
 }
