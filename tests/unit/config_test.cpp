@@ -151,6 +151,10 @@ TEST(Config, KeysAddedLaterAtTheirOldValueAreNoDifference) {
   EXPECT_EQ(d[0].stored, "(missing)");
   // A key that is not new is a difference when it is missing.
   EXPECT_EQ(configuration_differences(before, "[wall]\nroughness = 1.0\nspacing_d50 = 2.0\n", all).size(), 1u);
+  // box.dimensions (the 2D mode) came later: a 3D run of before it resumes, a 2D one would not be it.
+  const std::string box_before = "[box]\nlength_d50 = 40.0\n";
+  EXPECT_TRUE(configuration_differences(box_before, "[box]\nlength_d50 = 40.0\ndimensions = 3\n", all).empty());
+  EXPECT_EQ(configuration_differences(box_before, "[box]\nlength_d50 = 40.0\ndimensions = 2\n", all).size(), 1u);
 }
 
 // A run's effective configuration is read again by a resume: with a target void

@@ -54,6 +54,7 @@ wall.rolling = true
 wall.stiffness = "facet"
 box.wall_rolling = true
 box.wall_stiffness = "facet"
+box.dimensions = 3
 triaxial.wall_friction_deg = 0.0
 triaxial.wall_rolling = false
 triaxial.wall_stiffness = "facet"
