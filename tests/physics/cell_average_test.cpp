@@ -133,3 +133,27 @@ TEST(CellAverage, CoupleStressOfOneRollingContact) {
   EXPECT_NEAR(c.couple_stress[0][2], -arm_b * m.z / volume, 1e-12 * std::abs(arm_b * m.z / volume));
   EXPECT_NEAR(c.couple_stress[2][2], 0.0, 1e-30);
 }
+
+// In plane motion (the 2D mode) the solid of a cell is the discs' area within it times
+// its depth: a disc wholly inside gives π r²·depth, one cut in half by a cell side
+// half of that, and the void ratio is the layer's cell area over the discs' area − 1.
+TEST(CellAverage, InPlaneMotionTheSolidIsTheDiscsPrism) {
+  World w;
+  w.settings.planar = true;
+  w.settings.threads = 1;
+  w.add_material(table1(0.0, false));
+  const double r = 1e-3, depth = 2e-3;
+  w.add_sphere({3e-3, 3e-3, 0.5 * depth}, r);  // wholly inside the cell below
+  w.add_sphere({6e-3, 3e-3, 0.5 * depth}, r);  // centre on the cell's side x = 6 mm
+  w.prepare();
+  const CellAverage c = average_cell(w, {0, 0, 0}, {6e-3, 6e-3, depth});
+  const double discs = 1.5 * kPi * r * r;
+  EXPECT_NEAR(c.solid_volume, discs * depth, 1e-12 * discs * depth);
+  EXPECT_NEAR(c.void_ratio, 36e-6 / discs - 1.0, 1e-9);
+  // The same spheres in 3D fill the cell by their volumes instead.
+  w.settings.planar = false;
+  const CellAverage spatial = average_cell(w, {0, 0, 0}, {6e-3, 6e-3, depth});
+  const double spheres = 1.5 * 4.0 / 3.0 * kPi * r * r * r;
+  EXPECT_NEAR(spatial.solid_volume, spheres, 1e-10 * spheres);  // sphere_box_volume: ~1e-12 relative
+}
+

@@ -225,6 +225,7 @@ TEST(WallShear, TwoDimensionalLayerStaysInItsPlane) {
     ASSERT_EQ(p.angular_velocity[i].y, 0.0) << "sphere " << i;
   }
   EXPECT_EQ(rough.summary["spheres"].get<double>(), static_cast<double>(p.size()));
+  EXPECT_TRUE(rough.summary["out_of_plane_stress_ratio_start"].is_null()) << "σzz is the constraint's in 2D";
   // Dense layers of discs: measured e0 = 0.234 (rough) and 0.219 (flat), an area
   // fraction of 0.81–0.82, near random close packing of discs (≈ 0.83); the 3D e0
   // of these grains is ≈ 0.59 in this box.

@@ -40,12 +40,20 @@ CellAverage average_cell(const World& world, const Vec3& lower, const Vec3& uppe
         }
     }
 
+  // In plane motion (the 2D mode) a grain's solid is its disc's prism through the
+  // cell's depth, so that the void ratio is the layer's 2D one (docs/engine.md "2D mode").
+  const bool planar = world.settings.planar;
+  const auto solid_in_cell = [&](const Vec3& x, double r) {
+    if (!planar) return sphere_box_volume(x, r, lower, upper);
+    if (x.z < lower.z || x.z >= upper.z) return 0.0;
+    return size.z * disk_rectangle_area(r, lower.x - x.x, upper.x - x.x, lower.y - x.y, upper.y - x.y);
+  };
   std::vector<std::uint32_t> members;
   const auto visit = [&](std::uint32_t i) {
     bool member = false;
     for (const Vec3& s : shifts) {
       const Vec3 x = p.position[i] + s;
-      c.solid_volume += sphere_box_volume(x, p.radius[i], lower, upper);
+      c.solid_volume += solid_in_cell(x, p.radius[i]);
       member = member || inside(x, lower, upper);
     }
     if (member) members.push_back(i);

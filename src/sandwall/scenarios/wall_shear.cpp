@@ -644,7 +644,8 @@ void WallShearTest::shear() {
     const Tensor3 stress = average_stress(world, box.enclosed_volume());
     const bool stressed = stress[1][1] != 0.0;
     st.lateral_stress_ratio = stressed ? stress[0][0] / stress[1][1] : 0.0;
-    st.out_of_plane_stress_ratio = stressed ? stress[2][2] / stress[1][1] : 0.0;
+    // In plane motion σzz is the constraint's, not the sand's: no ratio either.
+    st.out_of_plane_stress_ratio = stressed && !p.geometry.planar ? stress[2][2] / stress[1][1] : 0.0;
     m.series.emplace(lab_.dir.file("series.csv"), kSeriesHeader);
   }
   const auto ratio_text = [](double r) { return r != 0.0 ? fmt::format("{:.2f}", r) : std::string("n/a"); };
