@@ -156,4 +156,3 @@ TEST(CellAverage, InPlaneMotionTheSolidIsTheDiscsPrism) {
   const double spheres = 1.5 * 4.0 / 3.0 * kPi * r * r * r;
   EXPECT_NEAR(spatial.solid_volume, spheres, 1e-10 * spheres);  // sphere_box_volume: ~1e-12 relative
 }
-
