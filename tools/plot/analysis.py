@@ -50,9 +50,14 @@ def profiles(path, out, label):
     axes[0].set_xlabel("displacement u_x [mm]")
     axes[1].plot(col(rs, "omega_z_rad"), h)
     axes[1].set_xlabel("rotation ω_z [rad]")
-    axes[2].plot(col(rs, "void_ratio"), h)
+    e = col(rs, "void_ratio")
+    axes[2].plot(e, h)
     axes[2].set_xlabel("void ratio e [-]")
-    axes[2].set_xlim(0.3, 1.5)
+    # The wall cells' e runs off to large values; the range is the specimen's: 0.3–1.5
+    # for a 3D run, lower for a 2D layer (its discs pack to e ≈ 0.2).
+    finite = sorted(v for v in e if v == v and v < 1e300)
+    low = finite[len(finite) // 10] if finite else 0.3
+    axes[2].set_xlim(min(0.3, 0.5 * low), 1.5)
     for key, name in (("sigma11_Pa", "σ11"), ("sigma22_Pa", "σ22"), ("sigma12_Pa", "σ12"), ("sigma21_Pa", "σ21")):
         axes[3].plot(col(rs, key, 1e-3), h, label=name)
     axes[3].set_xlabel("stress [kPa]")
