@@ -14,6 +14,7 @@ option(SANDWALL_TESTS "Build the test suite" ON)
 option(SANDWALL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SANDWALL_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 option(SANDWALL_PYTHON "Build the sandwall Python module (pybind11, numpy)" ON)
+option(SANDWALL_MPI "Build the domain decomposition over MPI (mpirun -np R sandwall bench), where MPI is found" ON)
 
 find_package(OpenMP REQUIRED)
 find_package(fmt REQUIRED)
@@ -25,8 +26,21 @@ find_package(tomlplusplus REQUIRED)
 # position-independent code then, without semantic interposition, so that calls
 # inside it stay as direct (and inlinable) as in the executable.
 if(SANDWALL_SANITIZE OR SANDWALL_FUZZ)
+  set(SANDWALL_MPI OFF)     # the MPI runtime's own allocations are not ours to sanitize
   set(SANDWALL_PYTHON OFF)  # a sanitized extension would need the sanitizer preloaded into Python
 endif()
+# MPI is optional: without it (or with -DSANDWALL_MPI=OFF) the build is the
+# one-process engine, bit for bit, and `sandwall` runs as before.
+set(SANDWALL_HAVE_MPI 0)
+if(SANDWALL_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    set(SANDWALL_HAVE_MPI 1)
+  else()
+    message(STATUS "MPI not found: building without the domain decomposition")
+  endif()
+endif()
+
 if(SANDWALL_PYTHON)
   # Debian's interpreter, which Debian's numpy, pybind11 and pytest belong to, unless
   # another is named with -DPython_EXECUTABLE=...
@@ -74,6 +88,10 @@ if(SANDWALL_PYTHON)
 endif()
 target_compile_definitions(sandwall_core PRIVATE SANDWALL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(sandwall_core PUBLIC OpenMP::OpenMP_CXX fmt::fmt nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
+target_compile_definitions(sandwall_core PUBLIC SANDWALL_HAVE_MPI=${SANDWALL_HAVE_MPI})
+if(SANDWALL_HAVE_MPI)
+  target_link_libraries(sandwall_core PUBLIC MPI::MPI_CXX)
+endif()
 
 add_executable(sandwall src/sandwall/cli/main.cpp)
 target_link_libraries(sandwall PRIVATE sandwall_core CLI11::CLI11)

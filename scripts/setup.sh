@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build
   libomp-dev libfmt-dev nlohmann-json3-dev libcli11-dev libtomlplusplus-dev
-  libgtest-dev
+  libgtest-dev libopenmpi-dev openmpi-bin
   python3-matplotlib python3-numpy python3-vtk9
   python3-dev pybind11-dev python3-pytest
   clang-format clang-tidy

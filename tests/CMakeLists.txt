@@ -18,3 +18,23 @@ foreach(layer unit physics scenario cli)
     gtest_discover_tests(test_${layer} PROPERTIES LABELS ${layer} DISCOVERY_TIMEOUT 60)
   endif()
 endforeach()
+
+# The domain decomposition against one process, under the MPI launcher with 1–4
+# ranks (more ranks than cores: oversubscribed, one OpenMP thread each; and 2 ranks of
+# 2 threads). The launcher's own settings travel in its environment: root may run it
+# (the CI container), ranks may outnumber cores.
+if(SANDWALL_HAVE_MPI)
+  add_executable(test_mpi ${CMAKE_CURRENT_SOURCE_DIR}/mpi/decomposition_test.cpp)
+  target_link_libraries(test_mpi PRIVATE sandwall_core GTest::gtest)
+  set(mpi_environment OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+                      OMP_WAIT_POLICY=passive)
+  foreach(ranks 1 2 3 4)
+    add_test(NAME Decomposition.Ranks${ranks}
+             COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} $<TARGET_FILE:test_mpi>)
+    set_tests_properties(Decomposition.Ranks${ranks} PROPERTIES LABELS mpi TIMEOUT 300
+                         ENVIRONMENT "${mpi_environment};OMP_NUM_THREADS=1")
+  endforeach()
+  add_test(NAME Decomposition.Ranks2Threads2 COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:test_mpi>)
+  set_tests_properties(Decomposition.Ranks2Threads2 PROPERTIES LABELS mpi TIMEOUT 300
+                       ENVIRONMENT "${mpi_environment};OMP_NUM_THREADS=2")
+endif()

@@ -7,11 +7,14 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <string>
 
 #include "sandwall/core/error.hpp"
 #include "sandwall/core/interrupt.hpp"
 #include "sandwall/core/version.hpp"
+#include "sandwall/distributed/communicator.hpp"
+#include "sandwall/distributed/distributed_bench.hpp"
 #include "sandwall/io/config.hpp"
 #include "sandwall/io/plotting.hpp"
 #include "sandwall/scenarios/bench_packing.hpp"
@@ -56,9 +59,52 @@ int run_settle(const sandwall::SettleOptions& options) {
   return 0;
 }
 
+#if SANDWALL_HAVE_MPI
+// `mpirun -np R sandwall bench …`: rank 0 prints. An error on any rank stops every
+// rank with its message (a rank left waiting for the others would hang the run).
+int run_distributed_bench(const sandwall::Communicator& ranks, sandwall::BenchOptions bench, std::size_t generate,
+                          std::uint64_t seed, const std::string& cache) {
+  try {
+    if (generate > 0) {
+      // One rank writes the cached packing; the others read it once it is there.
+      const auto quiet = [](const std::string&, const std::string&) {};
+      const auto loud = [](const std::string& stage, const std::string& line) {
+        std::fprintf(stderr, "bench packing: %s %s\n", stage.c_str(), line.c_str());
+      };
+      if (ranks.rank() == 0) bench.packing = sandwall::cached_bench_packing(cache, generate, seed, loud);
+      ranks.barrier();
+      if (ranks.rank() != 0) bench.packing = sandwall::cached_bench_packing(cache, generate, seed, quiet);
+    }
+    const auto d = sandwall::run_distributed_bench(bench, ranks);
+    const sandwall::BenchResult& r = d.whole;
+    if (ranks.rank() == 0)
+      fmt::print(
+          "sandwall bench: N={} ranks={} threads={} steps={} wall={:.3f}s contacts={} neighbor_pairs={} rebuilds={} "
+          "dt/dt_crit={:.3f} hash={:016x} lanes={} peak_rss_bytes_per_sphere={:.0f} max_rank_spheres={} "
+          "max_ghosts={} max_ghost_bytes_per_step={} particle_steps_per_s={:.4e}\n",
+          r.spheres, ranks.size(), r.threads, r.steps, r.seconds, r.contacts, r.neighbor_pairs, r.rebuilds,
+          r.time_step_fraction, r.state_hash, bench.simd_lanes ? "on" : "off",
+          static_cast<double>(r.peak_resident_bytes) / static_cast<double>(r.spheres), d.max_rank_spheres, d.max_ghosts,
+          d.max_ghost_bytes, r.particle_steps_per_s);
+    return 0;
+  } catch (const sandwall::InputError& e) {
+    ranks.abort(std::string("error: ") + e.what(), 2);
+  } catch (const sandwall::NumericalError& e) {
+    ranks.abort(std::string("numerical failure: ") + e.what(), 3);
+  } catch (const std::exception& e) {
+    ranks.abort(std::string("error: ") + e.what(), 1);
+  }
+}
+#endif
+
 }  // namespace
 
 int main(int argc, char** argv) try {
+#if SANDWALL_HAVE_MPI
+  // Under mpirun every rank runs this program; MPI is started only then.
+  std::unique_ptr<sandwall::Communicator> ranks;
+  if (sandwall::Communicator::launched_by_mpi_launcher()) ranks = std::make_unique<sandwall::Communicator>(argc, argv);
+#endif
   CLI::App app{"sandwall: discrete element simulation of sand against structures"};
   app.require_subcommand(0, 1);
   app.set_version_flag("--version", fmt::format("sandwall {} (commit {})", sandwall::kVersion, sandwall::kCommit),
@@ -223,6 +269,15 @@ int main(int argc, char** argv) try {
       return 0;
     }
     if (settle_cmd->parsed()) return run_settle(settle);
+#if SANDWALL_HAVE_MPI
+    if (ranks && ranks->size() > 1) {
+      if (!bench_cmd->parsed())
+        throw sandwall::InputError(
+            "only `sandwall bench` runs across MPI ranks so far (docs/engine.md \"Domain decomposition\"); run "
+            "this command as one process");
+      return run_distributed_bench(*ranks, bench, bench_generate, bench_seed, bench_cache);
+    }
+#endif
     if (bench_cmd->parsed()) {
       if (bench_generate > 0) {
         bench.packing = sandwall::cached_bench_packing(

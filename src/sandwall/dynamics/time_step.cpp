@@ -8,10 +8,11 @@
 #include <string>
 
 #include "sandwall/core/error.hpp"
+#include "sandwall/world/domain_exchange.hpp"
 
 namespace sandwall {
 
-double estimate_critical_time_step(const World& world) {
+CriticalStepParts critical_time_step_parts(const World& world) {
   const ParticleStore& particles = world.particles;
   const PairTable& pairs = world.pairs;
   const WallContactTable& wall_contacts = world.wall_contacts;
@@ -76,24 +77,37 @@ double estimate_critical_time_step(const World& world) {
       rotational[s] += kn * particles.radius[s] * particles.radius[s];
     }
   }
-  double dt = std::numeric_limits<double>::infinity();
-  bool any_contact = false;
+  CriticalStepParts parts;
+  parts.contact_step = std::numeric_limits<double>::infinity();
+  parts.p_wave_step = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < n; ++i) {
     if (translational[i] > 0.0) {
-      any_contact = true;
-      dt = std::min(dt, std::sqrt(particles.mass[i] / translational[i]));
+      parts.any_contact = true;
+      parts.contact_step = std::min(parts.contact_step, std::sqrt(particles.mass[i] / translational[i]));
     }
-    if (rotational[i] > 0.0) dt = std::min(dt, std::sqrt(1.0 / (particles.inverse_inertia[i] * rotational[i])));
+    if (rotational[i] > 0.0)
+      parts.contact_step =
+          std::min(parts.contact_step, std::sqrt(1.0 / (particles.inverse_inertia[i] * rotational[i])));
+    // The time a P-wave needs to cross the sphere: the estimate before any contact.
+    const Material& m = world.materials[particles.material[i]];
+    parts.p_wave_step = std::min(parts.p_wave_step, particles.radius[i] * std::sqrt(m.density / m.contact_modulus));
   }
-  if (!any_contact) {
-    // No contact yet: the time a P-wave needs to cross the smallest sphere.
-    for (std::size_t i = 0; i < n; ++i) {
-      const Material& m = world.materials[particles.material[i]];
-      dt = std::min(dt, particles.radius[i] * std::sqrt(m.density / m.contact_modulus));
-    }
+  return parts;
+}
+
+double combine_critical_time_step(const CriticalStepParts& parts) {
+  const double dt = parts.any_contact ? parts.contact_step : std::min(parts.contact_step, parts.p_wave_step);
+  return std::isfinite(dt) ? dt : 1e-6;  // an empty world: any step will do
+}
+
+double estimate_critical_time_step(const World& world) {
+  CriticalStepParts parts = critical_time_step_parts(world);
+  if (DomainExchange* exchange = world.exchange()) {
+    parts.contact_step = exchange->min(parts.contact_step);
+    parts.any_contact = exchange->any(parts.any_contact);
+    parts.p_wave_step = exchange->min(parts.p_wave_step);
   }
-  if (!std::isfinite(dt)) dt = 1e-6;  // an empty world: any step will do
-  return dt;
+  return combine_critical_time_step(parts);
 }
 
 }  // namespace sandwall

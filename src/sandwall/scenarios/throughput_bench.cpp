@@ -9,9 +9,7 @@
 #include "sandwall/world/world.hpp"
 
 namespace sandwall {
-namespace {
 
-// Peak resident set size of this process, from Linux's /proc (0 elsewhere).
 std::size_t peak_resident_bytes() {
   std::ifstream status("/proc/self/status");
   std::string key;
@@ -26,19 +24,14 @@ std::size_t peak_resident_bytes() {
   return 0;
 }
 
-}  // namespace
-
-BenchResult run_throughput_bench(const BenchOptions& options) {
-  const Packing packing = read_packing(options.packing);
-  World world;
+void configure_bench_world(World& world, const BenchOptions& options, const Vec3& box) {
   world.settings.time_step = 2.3e-7;
   world.settings.threads = options.threads;
   world.settings.simd_lanes = options.simd_lanes;
   Material sand;  // Table 1, μ = 18°, rolling resistance on
   world.add_material(sand);
-  for (std::size_t i = 0; i < packing.centres.size(); ++i) world.add_sphere(packing.centres[i], packing.radii[i]);
   const WallSurface smooth{0.0, false, 2.0, false};
-  const Vec3 lo{}, hi = packing.box;
+  const Vec3 lo{}, hi = box;
   world.add_wall(make_plane_wall("x-", lo, {1, 0, 0}, smooth));
   world.add_wall(make_plane_wall("x+", hi, {-1, 0, 0}, smooth));
   world.add_wall(make_plane_wall("y-", lo, {0, 1, 0}, smooth));
@@ -46,6 +39,13 @@ BenchResult run_throughput_bench(const BenchOptions& options) {
   world.add_wall(make_plane_wall("z-", lo, {0, 0, 1}, smooth));
   world.add_wall(make_plane_wall("z+", hi, {0, 0, -1}, smooth));
   world.domain = {lo, hi, {false, false, false}};
+}
+
+BenchResult run_throughput_bench(const BenchOptions& options) {
+  const Packing packing = read_packing(options.packing);
+  World world;
+  configure_bench_world(world, options, packing.box);
+  for (std::size_t i = 0; i < packing.centres.size(); ++i) world.add_sphere(packing.centres[i], packing.radii[i]);
   world.sort_spatially();
   world.prepare();
   world.run(options.warmup_steps);

@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <string>
 
+#include "sandwall/core/vec3.hpp"
+
 namespace sandwall {
 
 struct BenchOptions {
@@ -32,5 +34,12 @@ struct BenchResult {
 };
 
 BenchResult run_throughput_bench(const BenchOptions& options);
+
+class World;
+// The benchmark's material, walls, domain and settings, for a packing in [0, box]:
+// shared by the one-process and the decomposed benchmark (distributed_bench.hpp).
+void configure_bench_world(World& world, const BenchOptions& options, const Vec3& box);
+// Peak resident set size of this process, from Linux's /proc (0 elsewhere).
+std::size_t peak_resident_bytes();
 
 }  // namespace sandwall

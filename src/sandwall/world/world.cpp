@@ -12,6 +12,7 @@
 
 #include "sandwall/contact/neighbor_search.hpp"
 #include "sandwall/core/error.hpp"
+#include "sandwall/core/fnv_hash.hpp"
 #include "sandwall/core/parallel.hpp"
 #include "sandwall/dynamics/integrator.hpp"
 #include "sandwall/dynamics/time_step.hpp"
@@ -60,6 +61,7 @@ void World::sort_spatially() {
 }
 
 void World::reorder_spheres(const std::vector<std::uint32_t>& order) {
+  if (exchange_) throw InputError("spheres cannot be reordered in one part of a decomposed specimen");
   particles.permute(order);
   if (!prepared_) return;
   std::vector<std::uint32_t> new_index(order.size());
@@ -75,6 +77,7 @@ void World::renumber_contacts(const std::vector<std::uint32_t>& new_index) {
 }
 
 void World::set_radii(const std::vector<double>& radius) {
+  if (exchange_) throw InputError("radii cannot yet be changed in a specimen decomposed between processes");
   double growth = 0.0, r_max = 0.0;
   for (std::size_t i = 0; i < particles.size(); ++i) {
     growth = std::max(growth, radius[i] - particles.radius[i]);
@@ -88,6 +91,7 @@ void World::set_radii(const std::vector<double>& radius) {
 }
 
 std::size_t World::remove_spheres(const std::vector<std::uint8_t>& remove) {
+  if (exchange_) throw InputError("spheres cannot yet be removed from a specimen decomposed between processes");
   std::vector<std::uint32_t> new_index(particles.size(), kRemovedSphere);
   std::vector<std::uint32_t> kept;
   for (std::uint32_t s = 0; s < particles.size(); ++s)
@@ -143,7 +147,10 @@ void World::build_laws() {
 }
 
 void World::build_wall_grids() {
-  const double r_max = particles.size() ? *std::max_element(particles.radius.begin(), particles.radius.end()) : 0.0;
+  double r_max = particles.size() ? *std::max_element(particles.radius.begin(), particles.radius.end()) : 0.0;
+  // Every part of a decomposed specimen builds the whole specimen's grids: the cells
+  // decide the order in which a sphere's triangles are found, and with it the slots.
+  if (exchange_) r_max = exchange_->max(r_max);
   wall_grid_radius_ = r_max;
   for (Wall& w : walls)
     if (auto* mesh = std::get_if<MeshShape>(&w.shape))
@@ -155,13 +162,17 @@ void World::update_materials() {
   build_laws();
 }
 
-void World::prepare() {
-  validate();
-  build_laws();
+double World::automatic_skin() const {
   const double r_mean = particles.size()
                             ? std::accumulate(particles.radius.begin(), particles.radius.end(), 0.0) / particles.size()
                             : 0.0;
-  skin_ = settings.skin > 0.0 ? settings.skin : 0.1 * r_mean;
+  return 0.1 * r_mean;
+}
+
+void World::prepare() {
+  validate();
+  build_laws();
+  skin_ = settings.skin > 0.0 ? settings.skin : automatic_skin();
   build_wall_grids();
 #ifdef _OPENMP
   if (settings.threads > 0) omp_set_num_threads(settings.threads);
@@ -177,17 +188,24 @@ void World::rebuild_neighbors() {
   // shift found now, and the displacement field (unwrapped) is untouched.
   if (domain.any_periodic())
     for (Vec3& p : particles.position) p = domain.wrapped(p);
+  // A part of a decomposed specimen: its spheres and their histories are now those
+  // of its slab and the ghosts around it.
+  if (exchange_) exchange_->redistribute(*this);
   const std::size_t n = particles.size();
   pairs.set_domain(domain);
   // This step's force pass rewrites every force row: freed before the search, they
   // leave room for its lists and cells (at 10⁶ spheres 40 % of their size) instead
   // of those adding to the whole table.
   pairs.drop_forces();
-  pairs.rebuild(find_neighbors_grid(particles.position, particles.radius, skin_, domain), n);
+  std::vector<NeighborPair> found_pairs = find_neighbors_grid(particles.position, particles.radius, skin_, domain);
+  if (exchange_)
+    std::erase_if(found_pairs, [&](const NeighborPair& p) { return !exchange_->keeps_pair(p.first, p.second); });
+  pairs.rebuild(std::move(found_pairs), n);
 
   std::vector<WallCandidate> candidates;
   std::vector<std::uint32_t> found;
   for (std::uint32_t i = 0; i < n; ++i) {
+    if (exchange_ && !exchange_->owns(i)) continue;  // a ghost's walls are its owner's
     const Vec3 x = particles.position[i];
     const double reach = particles.radius[i] + skin_;
     for (std::uint32_t w = 0; w < walls.size(); ++w) {
@@ -251,12 +269,14 @@ void World::step() {
                                                : 4.0 * max_sphere_drift2_ > skin_ * skin_);
   for (std::size_t w = 0; w < walls.size() && !rebuild; ++w)
     rebuild = 4.0 * norm2(walls[w].translation - wall_translation_at_rebuild_[w]) > skin_ * skin_;
+  if (exchange_) rebuild = exchange_->agree_rebuild(rebuild);
   if (rebuild) rebuild_neighbors();
   if (steps_ > 0 && steps_ % settings.time_step_interval == 0) update_time_step();
 
   // Stages 2, 3 and 5 for the spheres and the walls' sums; then the walls'
   // controllers and motion.
   advance_spheres();
+  if (exchange_) exchange_after_motion();
   for (auto& control : controllers) control(*this);
   for (Wall& w : walls) w.translation += dt_ * w.velocity;
   time_ += dt_;
@@ -379,6 +399,18 @@ void World::advance_spheres() {
   max_sphere_drift2_ = checks.max_drift2;
 }
 
+void World::exchange_after_motion() {
+  exchange_->update_ghosts(*this);
+  // The integration's drift counted the ghosts, moved by the part of their forces
+  // this part sees; with their owners' positions the largest drift over every part is
+  // the whole specimen's, and so is the decision to rebuild.
+  double drift2 = 0.0;
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    drift2 = std::max(drift2, norm2(particles.position[i] - position_at_rebuild_[i]));
+  max_sphere_drift2_ = exchange_->max(drift2);
+  exchange_->sum_walls(*this);
+}
+
 void World::throw_integration_failure(const IntegrationResult& r) const {
   if (r.first_invalid != static_cast<std::size_t>(-1))
     throw NumericalError(
@@ -406,25 +438,15 @@ double World::kinetic_energy() const {
   return e;
 }
 
-namespace {
-void hash_bytes(std::uint64_t& h, const void* data, std::size_t size) {
-  const auto* bytes = static_cast<const unsigned char*>(data);
-  for (std::size_t k = 0; k < size; ++k) {
-    h ^= bytes[k];
-    h *= 1099511628211ull;
-  }
-}
-}  // namespace
-
 std::uint64_t World::state_hash() const {
-  std::uint64_t h = 14695981039346656037ull;
-  hash_bytes(h, particles.position.data(), particles.position.size() * sizeof(Vec3));
-  hash_bytes(h, particles.velocity.data(), particles.velocity.size() * sizeof(Vec3));
-  hash_bytes(h, particles.angular_velocity.data(), particles.angular_velocity.size() * sizeof(Vec3));
-  hash_bytes(h, particles.rotation.data(), particles.rotation.size() * sizeof(Vec3));
+  std::uint64_t h = kFnvOffsetBasis;
+  fnv1a_bytes(h, particles.position.data(), particles.position.size() * sizeof(Vec3));
+  fnv1a_bytes(h, particles.velocity.data(), particles.velocity.size() * sizeof(Vec3));
+  fnv1a_bytes(h, particles.angular_velocity.data(), particles.angular_velocity.size() * sizeof(Vec3));
+  fnv1a_bytes(h, particles.rotation.data(), particles.rotation.size() * sizeof(Vec3));
   for (const Wall& w : walls) {
-    hash_bytes(h, &w.translation, sizeof(Vec3));
-    hash_bytes(h, &w.force, sizeof(Vec3));
+    fnv1a_bytes(h, &w.translation, sizeof(Vec3));
+    fnv1a_bytes(h, &w.force, sizeof(Vec3));
   }
   return h;
 }

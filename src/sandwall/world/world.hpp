@@ -27,6 +27,7 @@
 #include "sandwall/particles/particle_store.hpp"
 #include "sandwall/walls/wall.hpp"
 #include "sandwall/walls/wall_contact_table.hpp"
+#include "sandwall/world/domain_exchange.hpp"
 #include "sandwall/world/team_balance.hpp"
 
 namespace sandwall {
@@ -113,6 +114,9 @@ class World {
   void save_state(const std::string& path, const std::string& note = {}) const;
   std::string load_state(const std::string& path);
 
+  // m, the skin prepare() takes when settings.skin is 0: a tenth of the mean radius.
+  double automatic_skin() const;
+
   bool prepared() const { return prepared_; }
   double time() const { return time_; }  // s
   std::uint64_t step_count() const { return steps_; }
@@ -129,6 +133,14 @@ class World {
   // contact they had; the others keep their order, contacts and history. Returns the
   // number removed.
   std::size_t remove_spheres(const std::vector<std::uint8_t>& remove);
+
+  // Makes this World one part of a specimen decomposed between processes
+  // (domain_exchange.hpp); nullptr (the default) makes it the whole specimen. Set
+  // before prepare(); the exchange must outlive the World's steps.
+  void set_exchange(DomainExchange* exchange) { exchange_ = exchange; }
+  DomainExchange* exchange() const { return exchange_; }
+  // The spheres' positions at the last rebuild (the reference of the drift test).
+  const std::vector<Vec3>& positions_at_rebuild() const { return position_at_rebuild_; }
 
   // Forces the next step to rebuild neighbour lists (after positions were edited).
   void invalidate_neighbors() { rebuild_needed_ = true; }
@@ -163,6 +175,7 @@ class World {
   double radius_growth_ = 0.0;      // m, largest growth of a radius since the last rebuild (set_radii)
   double wall_grid_radius_ = 0.0;   // m, the R_max the mesh grids were built for
   TeamBalance balance_;             // the team's split of a step (advance_spheres)
+  DomainExchange* exchange_ = nullptr;
 
   void validate() const;
   // A state read from a file is consistent before anything indexes with it
@@ -190,6 +203,9 @@ class World {
   void gather_wall_forces();
   [[noreturn]] void throw_integration_failure(const IntegrationResult& checks) const;
   void update_time_step();
+  // A part of a decomposed specimen after its spheres moved: ghosts updated, the
+  // drift reduced over every part, the walls' sums taken over every part.
+  void exchange_after_motion();
   static constexpr std::size_t kNoOverflow = static_cast<std::size_t>(-1);
 };
 

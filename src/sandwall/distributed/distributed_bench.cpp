@@ -1,0 +1,58 @@
+#include "sandwall/distributed/distributed_bench.hpp"
+
+#if SANDWALL_HAVE_MPI
+
+#include <chrono>
+
+#include "sandwall/distributed/world_part.hpp"
+#include "sandwall/dynamics/time_step.hpp"
+#include "sandwall/io/packing_file.hpp"
+
+namespace sandwall {
+
+DistributedBenchResult run_distributed_bench(const BenchOptions& options, const Communicator& comm) {
+  // Every rank builds the whole specimen as one process does, then keeps its slab.
+  const Packing packing = read_packing(options.packing);
+  const std::size_t n = packing.centres.size();
+  std::unique_ptr<WorldPart> part;
+  {
+    World whole;
+    configure_bench_world(whole, options, packing.box);
+    for (std::size_t i = 0; i < n; ++i) whole.add_sphere(packing.centres[i], packing.radii[i]);
+    whole.sort_spatially();
+    part = split_world(whole, comm);
+  }
+  World& world = part->world;
+  SlabExchange& exchange = *part->exchange;
+  DistributedBenchResult result;
+  result.cuts = exchange.cuts();
+  world.prepare();
+  world.run(options.warmup_steps);
+
+  const std::uint64_t rebuilds_before = world.rebuild_count();
+  const auto start = std::chrono::steady_clock::now();
+  world.run(options.steps);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  BenchResult& r = result.whole;
+  r.spheres = n;
+  r.steps = options.steps;
+  r.threads = options.threads;
+  r.seconds = comm.max(seconds);
+  r.particle_steps_per_s = static_cast<double>(n) * static_cast<double>(r.steps) / r.seconds;
+  r.contacts = exchange.touching_pairs(world);
+  r.neighbor_pairs = exchange.neighbor_pairs(world);
+  r.rebuilds = world.rebuild_count() - rebuilds_before;
+  r.time_step_fraction = world.time_step() / estimate_critical_time_step(world);
+  r.state_hash = exchange.state_hash(world);
+  r.peak_resident_bytes = comm.sum(peak_resident_bytes());  // of all ranks together
+  const std::size_t ghosts = exchange.ghost_count();
+  result.max_ghosts = static_cast<std::size_t>(comm.max(static_cast<double>(ghosts)));
+  result.max_ghost_bytes = static_cast<std::size_t>(comm.max(static_cast<double>(exchange.ghost_bytes_sent())));
+  result.max_rank_spheres = static_cast<std::size_t>(comm.max(static_cast<double>(world.particles.size() - ghosts)));
+  return result;
+}
+
+}  // namespace sandwall
+
+#endif  // SANDWALL_HAVE_MPI

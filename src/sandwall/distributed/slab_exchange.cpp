@@ -1,0 +1,400 @@
+#include "sandwall/distributed/slab_exchange.hpp"
+
+#if SANDWALL_HAVE_MPI
+
+#include <algorithm>
+#include <cstring>
+#include <type_traits>
+
+#include "sandwall/core/error.hpp"
+#include "sandwall/core/fnv_hash.hpp"
+#include "sandwall/world/world.hpp"
+
+namespace sandwall {
+namespace {
+
+// Records travel as raw bytes between ranks of one build on one kind of machine.
+class ByteWriter {
+ public:
+  template <class T>
+  void put(const T& value) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    const auto* p = reinterpret_cast<const char*>(&value);
+    bytes.insert(bytes.end(), p, p + sizeof(T));
+  }
+  std::vector<char> bytes;
+};
+
+class ByteReader {
+ public:
+  explicit ByteReader(const std::vector<char>& bytes) : bytes_(bytes) {}
+  template <class T>
+  T get() {
+    static_assert(std::is_trivially_copyable_v<T>);
+    T value;
+    std::memcpy(&value, bytes_.data() + at_, sizeof(T));
+    at_ += sizeof(T);
+    return value;
+  }
+  bool done() const { return at_ >= bytes_.size(); }
+
+ private:
+  const std::vector<char>& bytes_;
+  std::size_t at_ = 0;
+};
+
+// Everything a sphere carries (ParticleStore's arrays), and where it belongs.
+struct SphereRecord {
+  std::uint32_t global_index, id;
+  std::int32_t owner;
+  std::uint16_t material;
+  Vec3 position, velocity, angular_velocity, force, torque, rotation, displacement;
+  Quaternion orientation;
+  double radius, mass, inverse_mass, inverse_inertia;
+};
+
+// A pair's persistent part: which spheres, and its history.
+struct PairRecord {
+  std::uint32_t first, second;  // global indices, first < second
+  std::uint8_t image, touching;
+  ContactHistory history;
+};
+
+// One slot of a sphere's wall candidate.
+struct WallSlotRecord {
+  std::uint32_t sphere, wall;  // global index of the sphere
+  std::uint32_t slot, slots;   // this slot's place among the candidate's, and their number
+  std::uint32_t feature;
+  ContactHistory history;
+};
+
+// One attached slot's share of a wall's resultants (World::gather_wall_forces).
+struct WallShareRecord {
+  std::uint32_t sphere, wall;
+  Vec3 force, moment;
+  double stiffness;
+};
+
+constexpr char kSpheres = 's', kPairs = 'p', kWallSlots = 'w';
+
+std::uint64_t key(std::uint32_t a, std::uint32_t b) { return (static_cast<std::uint64_t>(a) << 32) | b; }
+
+}  // namespace
+
+SlabExchange::SlabExchange(const Communicator& comm, SlabDecomposition slabs, std::vector<std::uint32_t> global_index)
+    : comm_(comm),
+      slabs_(std::move(slabs)),
+      global_index_(std::move(global_index)),
+      ghost_(global_index_.size(), 0),
+      send_list_(comm.size()),
+      receive_list_(comm.size()),
+      send_buffer_(comm.size()),
+      receive_buffer_(comm.size()) {
+  if (slabs_.parts() != comm.size())
+    throw InputError("the decomposition has " + std::to_string(slabs_.parts()) + " slabs for " +
+                     std::to_string(comm.size()) + " ranks");
+}
+
+std::size_t SlabExchange::ghost_count() const {
+  return static_cast<std::size_t>(std::count(ghost_.begin(), ghost_.end(), std::uint8_t{1}));
+}
+
+void SlabExchange::redistribute(World& world) {
+  const ParticleStore& p = world.particles;
+  const std::size_t n = p.size();
+  const int ranks = comm_.size();
+  double own_r_max = 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!ghost_[i]) own_r_max = std::max(own_r_max, p.radius[i]);
+  // Every partner a neighbour list can give one of a slab's spheres lies within
+  // R_i + R_j + skin ≤ 2·R_max + skin of the slab.
+  halo_ = 2.0 * comm_.max(own_r_max) + world.skin();
+
+  // Ownership by position now; ghosts hold their owners' positions, so every rank
+  // finds the same owner for a sphere.
+  std::vector<int> new_owner(n);
+  for (std::size_t i = 0; i < n; ++i) new_owner[i] = slabs_.owner(p.position[i].x);
+
+  std::vector<ByteWriter> out(ranks);
+  std::vector<int> holders;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (ghost_[i]) continue;
+    const SphereRecord r{global_index_[i], p.id[i],       new_owner[i],          p.material[i],
+                         p.position[i],    p.velocity[i], p.angular_velocity[i], p.force[i],
+                         p.torque[i],      p.rotation[i], p.displacement[i],     p.orientation[i],
+                         p.radius[i],      p.mass[i],     p.inverse_mass[i],     p.inverse_inertia[i]};
+    slabs_.holders(p.position[i].x, halo_, holders);
+    for (int d : holders) {
+      out[d].put(kSpheres);
+      out[d].put(r);
+    }
+  }
+  // A pair's history is exact on the rank owning its first sphere, which lists every
+  // pair of its spheres; it goes to the ranks that will own either sphere, the only
+  // ones that list the pair after this rebuild.
+  const PairTable& pairs = world.pairs;
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const std::uint32_t a = pairs.first[k], b = pairs.second[k];
+    if (ghost_[a]) continue;
+    const PairRecord r{global_index_[a], global_index_[b], pairs.image[k], pairs.touching[k], pairs.history.get(k)};
+    out[new_owner[a]].put(kPairs);
+    out[new_owner[a]].put(r);
+    if (new_owner[b] != new_owner[a]) {
+      out[new_owner[b]].put(kPairs);
+      out[new_owner[b]].put(r);
+    }
+  }
+  // Wall candidates are listed for a rank's own spheres only: they go with the sphere.
+  const WallContactTable& walls = world.wall_contacts;
+  for (std::size_t c = 0; c < walls.candidate_count(); ++c) {
+    const std::uint32_t s = walls.sphere[c];
+    const std::uint32_t slots = walls.slot_start[c + 1] - walls.slot_start[c];
+    for (std::uint32_t k = 0; k < slots; ++k) {
+      const std::uint32_t slot = walls.slot_start[c] + k;
+      const WallSlotRecord r{global_index_[s], walls.wall[c], k, slots, walls.feature[slot], walls.history[slot]};
+      out[new_owner[s]].put(kWallSlots);
+      out[new_owner[s]].put(r);
+    }
+  }
+
+  std::vector<std::vector<char>> send(ranks);
+  for (int d = 0; d < ranks; ++d) send[d] = std::move(out[d].bytes);
+  const std::vector<std::vector<char>> received = comm_.all_to_all(send);
+  std::vector<SphereRecord> spheres;
+  std::vector<PairRecord> pair_records;
+  std::vector<WallSlotRecord> slot_records;
+  for (const std::vector<char>& bytes : received) {
+    ByteReader in(bytes);
+    while (!in.done()) {
+      const char kind = in.get<char>();
+      if (kind == kSpheres)
+        spheres.push_back(in.get<SphereRecord>());
+      else if (kind == kPairs)
+        pair_records.push_back(in.get<PairRecord>());
+      else
+        slot_records.push_back(in.get<WallSlotRecord>());
+    }
+  }
+
+  // The new local order: the whole specimen's.
+  std::sort(spheres.begin(), spheres.end(),
+            [](const SphereRecord& x, const SphereRecord& y) { return x.global_index < y.global_index; });
+  const std::size_t m = spheres.size();
+  ParticleStore next;
+  next.position.resize(m);
+  next.velocity.resize(m);
+  next.angular_velocity.resize(m);
+  next.force.resize(m);
+  next.torque.resize(m);
+  next.radius.resize(m);
+  next.mass.resize(m);
+  next.inverse_mass.resize(m);
+  next.inverse_inertia.resize(m);
+  next.material.resize(m);
+  next.id.resize(m);
+  next.rotation.resize(m);
+  next.displacement.resize(m);
+  next.orientation.resize(m);
+  global_index_.resize(m);
+  ghost_.resize(m);
+  for (auto& list : send_list_) list.clear();
+  for (auto& list : receive_list_) list.clear();
+  const int me = comm_.rank();
+  for (std::size_t k = 0; k < m; ++k) {
+    const SphereRecord& r = spheres[k];
+    next.position[k] = r.position;
+    next.velocity[k] = r.velocity;
+    next.angular_velocity[k] = r.angular_velocity;
+    next.force[k] = r.force;
+    next.torque[k] = r.torque;
+    next.radius[k] = r.radius;
+    next.mass[k] = r.mass;
+    next.inverse_mass[k] = r.inverse_mass;
+    next.inverse_inertia[k] = r.inverse_inertia;
+    next.material[k] = r.material;
+    next.id[k] = r.id;
+    next.rotation[k] = r.rotation;
+    next.displacement[k] = r.displacement;
+    next.orientation[k] = r.orientation;
+    global_index_[k] = r.global_index;
+    ghost_[k] = r.owner != me;
+    const auto local = static_cast<std::uint32_t>(k);
+    if (ghost_[k]) {
+      receive_list_[r.owner].push_back(local);
+    } else {
+      // The ranks its old owner sent it to as a ghost: the same positions and halo
+      // give them here.
+      slabs_.holders(r.position.x, halo_, holders);
+      for (int d : holders)
+        if (d != me) send_list_[d].push_back(local);
+    }
+  }
+  world.particles = std::move(next);
+
+  const auto local_index = [&](std::uint32_t global) -> std::uint32_t {
+    const auto it = std::lower_bound(global_index_.begin(), global_index_.end(), global);
+    return it != global_index_.end() && *it == global ? static_cast<std::uint32_t>(it - global_index_.begin())
+                                                      : kRemovedSphere;
+  };
+
+  // The old pair table, in the new local indices, for the rebuild to merge with: a
+  // pair whose spheres are not both here is too far apart to be listed again.
+  struct Row {
+    std::uint64_t key;
+    const PairRecord* record;
+  };
+  std::vector<Row> rows;
+  rows.reserve(pair_records.size());
+  for (const PairRecord& r : pair_records) {
+    const std::uint32_t a = local_index(r.first), b = local_index(r.second);
+    if (a != kRemovedSphere && b != kRemovedSphere) rows.push_back({key(a, b), &r});
+  }
+  std::sort(rows.begin(), rows.end(), [](const Row& x, const Row& y) { return x.key < y.key; });
+  PairTable old;
+  old.first.resize(rows.size());
+  old.second.resize(rows.size());
+  old.image.resize(rows.size());
+  old.touching.resize(rows.size());
+  old.history.resize(rows.size());
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    old.first[k] = static_cast<std::uint32_t>(rows[k].key >> 32);
+    old.second[k] = static_cast<std::uint32_t>(rows[k].key & 0xffffffffu);
+    old.image[k] = rows[k].record->image;
+    old.touching[k] = rows[k].record->touching;
+    old.history.set(k, rows[k].record->history);
+  }
+  old.spare_column = std::move(world.pairs.spare_column);
+  world.pairs = std::move(old);
+
+  // The old wall table likewise, sorted by (sphere, wall), slots in their order.
+  std::sort(slot_records.begin(), slot_records.end(), [](const WallSlotRecord& x, const WallSlotRecord& y) {
+    return key(x.sphere, x.wall) != key(y.sphere, y.wall) ? key(x.sphere, x.wall) < key(y.sphere, y.wall)
+                                                          : x.slot < y.slot;
+  });
+  WallContactTable old_walls;
+  old_walls.slot_start.push_back(0);
+  for (const WallSlotRecord& r : slot_records) {
+    if (r.slot == 0) {
+      old_walls.sphere.push_back(local_index(r.sphere));
+      old_walls.wall.push_back(r.wall);
+      old_walls.slot_start.push_back(old_walls.slot_start.back());
+    }
+    old_walls.feature.push_back(r.feature);
+    old_walls.history.push_back(r.history);
+    ++old_walls.slot_start.back();
+  }
+  world.wall_contacts = std::move(old_walls);
+}
+
+void SlabExchange::update_ghosts(World& world) {
+  ParticleStore& p = world.particles;
+  const int ranks = comm_.size();
+  constexpr std::size_t kGhostBytes = 3 * sizeof(Vec3);
+  ghost_bytes_sent_ = 0;
+  for (int d = 0; d < ranks; ++d) {
+    std::vector<char>& buffer = send_buffer_[d];
+    buffer.resize(send_list_[d].size() * kGhostBytes);
+    char* at = buffer.data();
+    for (std::uint32_t i : send_list_[d]) {
+      for (const Vec3* v : {&p.position[i], &p.velocity[i], &p.angular_velocity[i]}) {
+        std::memcpy(at, v, sizeof(Vec3));
+        at += sizeof(Vec3);
+      }
+    }
+    ghost_bytes_sent_ += buffer.size();
+    receive_buffer_[d].resize(receive_list_[d].size() * kGhostBytes);
+  }
+  comm_.exchange(send_buffer_, receive_buffer_);
+  for (int d = 0; d < ranks; ++d) {
+    const char* at = receive_buffer_[d].data();
+    for (std::uint32_t i : receive_list_[d]) {
+      for (Vec3* v : {&p.position[i], &p.velocity[i], &p.angular_velocity[i]}) {
+        std::memcpy(v, at, sizeof(Vec3));
+        at += sizeof(Vec3);
+      }
+    }
+  }
+}
+
+void SlabExchange::sum_walls(World& world) {
+  // Every attached slot of every rank, summed in the whole specimen's candidate
+  // order, (sphere, wall), as World::gather_wall_forces sums them in one process.
+  const WallContactTable& w = world.wall_contacts;
+  ByteWriter out;
+  for (std::size_t c = 0; c < w.candidate_count(); ++c)
+    for (std::uint32_t slot = w.slot_start[c]; slot < w.slot_start[c + 1]; ++slot) {
+      if (w.feature[slot] == kNoFeature) continue;
+      out.put(WallShareRecord{global_index_[w.sphere[c]], w.wall[c], w.force_on_wall[slot], w.moment_on_wall[slot],
+                              w.normal_stiffness[slot]});
+    }
+  // Each rank's shares arrive in its candidate order, and a candidate comes from the
+  // one rank owning its sphere: merging the ranks' runs gives the whole order.
+  std::vector<WallShareRecord> shares;
+  const auto before = [](const WallShareRecord& x, const WallShareRecord& y) {
+    return key(x.sphere, x.wall) < key(y.sphere, y.wall);
+  };
+  for (const std::vector<char>& bytes : comm_.all_gather(out.bytes)) {
+    const auto run_start = static_cast<std::ptrdiff_t>(shares.size());
+    ByteReader in(bytes);
+    while (!in.done()) shares.push_back(in.get<WallShareRecord>());
+    std::inplace_merge(shares.begin(), shares.begin() + run_start, shares.end(), before);
+  }
+  for (Wall& wall : world.walls) {
+    wall.force = Vec3{};
+    wall.moment = Vec3{};
+    wall.stiffness = 0.0;
+    wall.contact_count = 0;
+  }
+  for (const WallShareRecord& s : shares) {
+    Wall& wall = world.walls[s.wall];
+    wall.force += s.force;
+    wall.moment += s.moment;
+    wall.stiffness += s.stiffness;
+    ++wall.contact_count;
+  }
+}
+
+std::uint64_t SlabExchange::state_hash(const World& world) const {
+  struct Row {
+    std::uint32_t global_index;
+    Vec3 position, velocity, angular_velocity, rotation;
+  };
+  const ParticleStore& p = world.particles;
+  ByteWriter out;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!ghost_[i]) out.put(Row{global_index_[i], p.position[i], p.velocity[i], p.angular_velocity[i], p.rotation[i]});
+  std::vector<Row> rows;
+  for (const std::vector<char>& bytes : comm_.all_gather(out.bytes)) {
+    ByteReader in(bytes);
+    while (!in.done()) rows.push_back(in.get<Row>());
+  }
+  std::sort(rows.begin(), rows.end(), [](const Row& x, const Row& y) { return x.global_index < y.global_index; });
+  // The arrays one after another, as World::state_hash() reads them.
+  std::uint64_t h = kFnvOffsetBasis;
+  for (const Row& r : rows) fnv1a_bytes(h, &r.position, sizeof(Vec3));
+  for (const Row& r : rows) fnv1a_bytes(h, &r.velocity, sizeof(Vec3));
+  for (const Row& r : rows) fnv1a_bytes(h, &r.angular_velocity, sizeof(Vec3));
+  for (const Row& r : rows) fnv1a_bytes(h, &r.rotation, sizeof(Vec3));
+  for (const Wall& w : world.walls) {
+    fnv1a_bytes(h, &w.translation, sizeof(Vec3));
+    fnv1a_bytes(h, &w.force, sizeof(Vec3));
+  }
+  return h;
+}
+
+std::uint64_t SlabExchange::neighbor_pairs(const World& world) const {
+  std::uint64_t count = 0;
+  for (std::uint32_t a : world.pairs.first) count += ghost_[a] ? 0 : 1;
+  return comm_.sum(count);
+}
+
+std::uint64_t SlabExchange::touching_pairs(const World& world) const {
+  std::uint64_t count = 0;
+  for (std::size_t k = 0; k < world.pairs.size(); ++k)
+    count += !ghost_[world.pairs.first[k]] && world.pairs.touching[k] ? 1 : 0;
+  return comm_.sum(count);
+}
+
+}  // namespace sandwall
+
+#endif  // SANDWALL_HAVE_MPI

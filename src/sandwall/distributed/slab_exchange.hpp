@@ -1,0 +1,69 @@
+// SlabExchange: the DomainExchange of a specimen cut into slabs along x over MPI ranks
+// (docs/engine.md "Domain decomposition"). Each rank's World holds the spheres of its
+// slab and the ghosts within the halo, in the order of the whole specimen's index
+// (`global_index`), so that a pair is the same pair, oriented the same way, on every
+// rank that computes it, and a sphere's sum runs over its partners in the same order
+// as in one process: the bits of the whole specimen do not depend on the number of
+// ranks. A pair with spheres on two ranks is computed on both, from the same inputs.
+//
+// At a rebuild (redistribute) every rank sends its own spheres to the ranks that will
+// own or hold them, the history of every pair whose first sphere it owns to the ranks
+// that will own either sphere, and its spheres' wall contacts to their new owners.
+// Between rebuilds the ghost lists are fixed and only the ghosts' positions and
+// velocities travel, each step. Built only with MPI (SANDWALL_HAVE_MPI).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "sandwall/distributed/communicator.hpp"
+#include "sandwall/distributed/slab_decomposition.hpp"
+#include "sandwall/world/domain_exchange.hpp"
+
+namespace sandwall {
+
+class World;
+
+class SlabExchange final : public DomainExchange {
+ public:
+  // `global_index[i]` is the whole specimen's index of the World's sphere i (those the
+  // rank owns at the start, ascending); the first rebuild adds the ghosts.
+  SlabExchange(const Communicator& comm, SlabDecomposition slabs, std::vector<std::uint32_t> global_index);
+
+  bool agree_rebuild(bool local) override { return comm_.any(local); }
+  void redistribute(World& world) override;
+  bool owns(std::uint32_t sphere) const override { return ghost_[sphere] == 0; }
+  bool keeps_pair(std::uint32_t first, std::uint32_t second) const override {
+    return ghost_[first] == 0 || ghost_[second] == 0;
+  }
+  void update_ghosts(World& world) override;
+  double max(double local) override { return comm_.max(local); }
+  double min(double local) override { return comm_.min(local); }
+  bool any(bool local) override { return comm_.any(local); }
+  void sum_walls(World& world) override;
+
+  // The whole specimen's World::state_hash(), the same on every rank.
+  std::uint64_t state_hash(const World& world) const;
+  // Over the whole specimen: each pair counted once (on the rank owning its first sphere).
+  std::uint64_t neighbor_pairs(const World& world) const;
+  std::uint64_t touching_pairs(const World& world) const;
+
+  const std::vector<std::uint32_t>& global_index() const { return global_index_; }
+  const std::vector<double>& cuts() const { return slabs_.cuts(); }  // m
+  std::size_t ghost_count() const;
+  // Bytes this rank sent in the last ghost update (positions and velocities).
+  std::size_t ghost_bytes_sent() const { return ghost_bytes_sent_; }
+
+ private:
+  const Communicator& comm_;
+  SlabDecomposition slabs_;
+  std::vector<std::uint32_t> global_index_;
+  std::vector<std::uint8_t> ghost_;
+  double halo_ = 0.0;                                     // m
+  std::vector<std::vector<std::uint32_t>> send_list_;     // by rank: own spheres it holds as ghosts
+  std::vector<std::vector<std::uint32_t>> receive_list_;  // by rank: its spheres held here
+  std::vector<std::vector<char>> send_buffer_, receive_buffer_;
+  std::size_t ghost_bytes_sent_ = 0;
+};
+
+}  // namespace sandwall

@@ -1,0 +1,41 @@
+// DomainExchange: what a World that holds one part of a larger specimen asks of the
+// other parts (docs/engine.md "Domain decomposition"). A World without one is the
+// whole specimen, as always. With one, its spheres are those it owns plus ghosts —
+// copies of other parts' spheres within reach of its own — kept in the order of the
+// whole specimen's index, so that every pair is oriented, and every sphere's sum runs,
+// as in one process: that is what keeps the bits for any number of parts.
+// The World calls, in this order:
+//   agree_rebuild    every step, with its own decision to rebuild the neighbours;
+//   redistribute     at a rebuild, after the positions are wrapped and before the
+//                    search: ownership by position, spheres and their contact
+//                    histories sent to the parts that own or need them;
+//   keeps_pair, owns while the rebuilt tables are filtered: a part lists the pairs
+//                    with at least one of its own spheres and the wall candidates of
+//                    its own spheres only;
+//   update_ghosts    after the spheres moved: the ghosts take their owners' state;
+//   max, min, any    reductions of values that order cannot change;
+//   sum_walls        the walls' resultants over every part's contacts, in the whole
+//                    specimen's candidate order.
+#pragma once
+
+#include <cstdint>
+
+namespace sandwall {
+
+class World;
+
+class DomainExchange {
+ public:
+  virtual ~DomainExchange() = default;
+  virtual bool agree_rebuild(bool local) = 0;
+  virtual void redistribute(World& world) = 0;
+  virtual bool owns(std::uint32_t sphere) const = 0;
+  virtual bool keeps_pair(std::uint32_t first, std::uint32_t second) const = 0;
+  virtual void update_ghosts(World& world) = 0;
+  virtual double max(double local) = 0;
+  virtual double min(double local) = 0;
+  virtual bool any(bool local) = 0;
+  virtual void sum_walls(World& world) = 0;
+};
+
+}  // namespace sandwall
