@@ -38,3 +38,18 @@ if(SANDWALL_HAVE_MPI)
   set_tests_properties(Decomposition.Ranks2Threads2 PROPERTIES LABELS mpi TIMEOUT 300
                        ENVIRONMENT "${mpi_environment};OMP_NUM_THREADS=2")
 endif()
+if(SANDWALL_HAVE_MPI)
+  # What does not yet run across ranks says so, on every rank, and stops them all.
+  add_test(NAME Decomposition.RunRefusesRanks
+           COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:sandwall> check
+                   ${CMAKE_SOURCE_DIR}/examples/quick/wall_shear_Rn1.toml)
+  set_tests_properties(Decomposition.RunRefusesRanks PROPERTIES LABELS mpi TIMEOUT 120
+                       ENVIRONMENT "${mpi_environment};OMP_NUM_THREADS=1"
+                       PASS_REGULAR_EXPRESSION "only `sandwall bench` runs across MPI ranks")
+  add_test(NAME Decomposition.AnErrorOnOneRankStopsAll
+           COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:sandwall> bench --packing
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data/no_such_packing.txt)
+  set_tests_properties(Decomposition.AnErrorOnOneRankStopsAll PROPERTIES LABELS mpi TIMEOUT 120
+                       ENVIRONMENT "${mpi_environment};OMP_NUM_THREADS=1"
+                       PASS_REGULAR_EXPRESSION "sandwall \\(rank [01] of 2\\): error: .*no_such_packing")
+endif()

@@ -218,6 +218,15 @@ int main(int argc, char** argv) try {
     return 2;
   }
   try {
+#if SANDWALL_HAVE_MPI
+    if (ranks && ranks->size() > 1) {
+      if (!bench_cmd->parsed())
+        throw sandwall::InputError(
+            "only `sandwall bench` runs across MPI ranks so far (docs/engine.md \"Domain decomposition\"); run "
+            "this command as one process");
+      return run_distributed_bench(*ranks, bench, bench_generate, bench_seed, bench_cache);
+    }
+#endif
     if (resume_cmd->parsed()) {
       sandwall::resume_scenario(resume_dir, !quiet, true, resume_threads, resume_overrides);
       return 0;
@@ -269,15 +278,6 @@ int main(int argc, char** argv) try {
       return 0;
     }
     if (settle_cmd->parsed()) return run_settle(settle);
-#if SANDWALL_HAVE_MPI
-    if (ranks && ranks->size() > 1) {
-      if (!bench_cmd->parsed())
-        throw sandwall::InputError(
-            "only `sandwall bench` runs across MPI ranks so far (docs/engine.md \"Domain decomposition\"); run "
-            "this command as one process");
-      return run_distributed_bench(*ranks, bench, bench_generate, bench_seed, bench_cache);
-    }
-#endif
     if (bench_cmd->parsed()) {
       if (bench_generate > 0) {
         bench.packing = sandwall::cached_bench_packing(
