@@ -104,6 +104,14 @@ int main(int argc, char** argv) try {
   // Under mpirun every rank runs this program; MPI is started only then.
   std::unique_ptr<sandwall::Communicator> ranks;
   if (sandwall::Communicator::launched_by_mpi_launcher()) ranks = std::make_unique<sandwall::Communicator>(argc, argv);
+#else
+  // Without MPI each of R processes would run the whole command by itself.
+  if (sandwall::Communicator::launcher_process_count() > 1) {
+    std::fprintf(stderr,
+                 "sandwall: error: this sandwall was built without MPI; running it on several ranks needs a build "
+                 "with MPI (docs/engine.md \"Domain decomposition\")\n");
+    return 2;
+  }
 #endif
   CLI::App app{"sandwall: discrete element simulation of sand against structures"};
   app.require_subcommand(0, 1);

@@ -18,6 +18,9 @@ class Communicator {
   // Whether this process was started by mpirun / mpiexec (their environment), so
   // that a plain `sandwall …` neither starts nor needs an MPI runtime.
   static bool launched_by_mpi_launcher();
+  // The number of processes the launcher started, where its environment says (Open
+  // MPI, MPICH); 1 otherwise.
+  static int launcher_process_count();
 
   Communicator(int& argc, char**& argv);  // MPI_Init
   ~Communicator();                        // MPI_Finalize
