@@ -81,11 +81,11 @@ int run_distributed_bench(const sandwall::Communicator& ranks, sandwall::BenchOp
       fmt::print(
           "sandwall bench: N={} ranks={} threads={} steps={} wall={:.3f}s contacts={} neighbor_pairs={} rebuilds={} "
           "dt/dt_crit={:.3f} hash={:016x} lanes={} peak_rss_bytes_per_sphere={:.0f} max_rank_spheres={} "
-          "max_ghosts={} max_ghost_bytes_per_step={} particle_steps_per_s={:.4e}\n",
+          "max_ghosts={} max_ghost_bytes_per_step={} wall_bytes_per_step={} particle_steps_per_s={:.4e}\n",
           r.spheres, ranks.size(), r.threads, r.steps, r.seconds, r.contacts, r.neighbor_pairs, r.rebuilds,
           r.time_step_fraction, r.state_hash, bench.simd_lanes ? "on" : "off",
           static_cast<double>(r.peak_resident_bytes) / static_cast<double>(r.spheres), d.max_rank_spheres, d.max_ghosts,
-          d.max_ghost_bytes, r.particle_steps_per_s);
+          d.max_ghost_bytes, d.wall_bytes, r.particle_steps_per_s);
     return 0;
   } catch (const sandwall::InputError& e) {
     ranks.abort(std::string("error: ") + e.what(), 2);

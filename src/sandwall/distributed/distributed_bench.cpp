@@ -49,6 +49,7 @@ DistributedBenchResult run_distributed_bench(const BenchOptions& options, const 
   const std::size_t ghosts = exchange.ghost_count();
   result.max_ghosts = static_cast<std::size_t>(comm.max(static_cast<double>(ghosts)));
   result.max_ghost_bytes = static_cast<std::size_t>(comm.max(static_cast<double>(exchange.ghost_bytes_sent())));
+  result.wall_bytes = exchange.wall_bytes_gathered();
   result.max_rank_spheres = static_cast<std::size_t>(comm.max(static_cast<double>(world.particles.size() - ghosts)));
   return result;
 }

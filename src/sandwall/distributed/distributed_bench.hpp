@@ -15,6 +15,7 @@ struct DistributedBenchResult {
   std::size_t max_ghosts = 0;        // on any rank, at the end
   std::size_t max_ghost_bytes = 0;   // sent by any rank in one step's ghost update
   std::size_t max_rank_spheres = 0;  // owned by any rank, at the end
+  std::size_t wall_bytes = 0;        // the walls' shares every rank received in the last step
 };
 
 // Collective: every rank calls it with the same options.

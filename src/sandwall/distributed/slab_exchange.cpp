@@ -333,7 +333,9 @@ void SlabExchange::sum_walls(World& world) {
   const auto before = [](const WallShareRecord& x, const WallShareRecord& y) {
     return key(x.sphere, x.wall) < key(y.sphere, y.wall);
   };
+  wall_bytes_gathered_ = 0;
   for (const std::vector<char>& bytes : comm_.all_gather(out.bytes)) {
+    wall_bytes_gathered_ += bytes.size();
     const auto run_start = static_cast<std::ptrdiff_t>(shares.size());
     ByteReader in(bytes);
     while (!in.done()) shares.push_back(in.get<WallShareRecord>());

@@ -53,6 +53,8 @@ class SlabExchange final : public DomainExchange {
   std::size_t ghost_count() const;
   // Bytes this rank sent in the last ghost update (positions and velocities).
   std::size_t ghost_bytes_sent() const { return ghost_bytes_sent_; }
+  // Bytes of wall shares every rank received in the last step's wall sums (all ranks').
+  std::size_t wall_bytes_gathered() const { return wall_bytes_gathered_; }
 
  private:
   const Communicator& comm_;
@@ -64,6 +66,7 @@ class SlabExchange final : public DomainExchange {
   std::vector<std::vector<std::uint32_t>> receive_list_;  // by rank: its spheres held here
   std::vector<std::vector<char>> send_buffer_, receive_buffer_;
   std::size_t ghost_bytes_sent_ = 0;
+  std::size_t wall_bytes_gathered_ = 0;
 };
 
 }  // namespace sandwall
