@@ -22,6 +22,8 @@ struct WorldPart {
 
 // Collective. Slabs of equal sphere counts; the skin is the whole World's (its
 // automatic one if settings.skin is 0), since a part's mean radius is not the whole's.
+// The controllers are copied: they must act through the World they are called with,
+// not through references into `whole`.
 std::unique_ptr<WorldPart> split_world(const World& whole, const Communicator& comm);
 
 }  // namespace sandwall
