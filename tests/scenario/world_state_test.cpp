@@ -46,6 +46,56 @@ TEST(WorldState, SaveAndLoadContinuesBitForBit) {
   EXPECT_EQ(a.rebuild_count(), b.rebuild_count());
 }
 
+// Saved while the grains grow (set_radii every 10 steps, as a specimen's preparation
+// grows them), between two neighbour rebuilds: the growth since the last rebuild is part
+// of the state, or the resumed run rebuilds on another step than the saved one would
+// (a resumed preparation of the quick triaxial cube diverged so, stopped at step 1,300).
+TEST(WorldState, SavedWhileGrainsGrowContinuesBitForBit) {
+  const auto grow = [](World& w, std::uint64_t steps) {
+    for (std::uint64_t k = 0; k < steps; ++k) {
+      if (w.step_count() % 10 == 0) {
+        std::vector<double> r = w.particles.radius;
+        for (double& x : r) x *= 1.0015;
+        w.set_radii(r);
+      }
+      w.step();
+    }
+  };
+  // Grains a little apart and at rest, no gravity, the walls still: only the growth
+  // moves the neighbour lists, as in the first steps of a preparation.
+  const auto loose = [] {
+    World w = build();
+    w.settings.gravity = {};
+    for (Wall& wall : w.walls) wall.velocity = {};
+    std::vector<double> r = w.particles.radius;
+    for (double& x : r) x *= 0.97;
+    w.set_radii(r);
+    return w;
+  };
+  World a = loose();
+  a.prepare();
+  grow(a, 300);
+  // Saved where the radii have grown since the last rebuild: right after a growth
+  // step that did not rebuild (here the growth and the drift rebuild every 10–13 steps).
+  std::uint64_t rebuilds_at_save = 0;
+  for (int tries = 0; tries < 200; ++tries) {
+    rebuilds_at_save = a.rebuild_count();
+    const bool grew = a.step_count() % 10 == 0;
+    grow(a, 1);
+    if (grew && a.rebuild_count() == rebuilds_at_save) break;
+  }
+  ASSERT_EQ(a.step_count() % 10, 1u) << "no growth step without a rebuild";
+  const std::string path = temp_path("growing.state");
+  a.save_state(path);
+  grow(a, 400);
+  EXPECT_GE(a.rebuild_count(), rebuilds_at_save + 2) << "too few rebuilds after the save to test their schedule";
+  World b = loose();
+  b.load_state(path);
+  grow(b, 400);
+  EXPECT_EQ(a.rebuild_count(), b.rebuild_count());
+  EXPECT_EQ(a.state_hash(), b.state_hash());
+}
+
 TEST(WorldState, WrongFileIsAClearError) {
   const std::string path = temp_path("not_a_state");
   write_text(path, "hello");

@@ -146,8 +146,9 @@ void World::build_laws() {
     for (const Wall& w : walls) wall_laws_.push_back(make_wall_law(materials[m], w.surface));
 }
 
-void World::build_wall_grids() {
+void World::build_wall_grids(double for_radius) {
   double r_max = particles.size() ? *std::max_element(particles.radius.begin(), particles.radius.end()) : 0.0;
+  if (for_radius >= 0.0) r_max = for_radius;
   // Every part of a decomposed specimen builds the whole specimen's grids: the cells
   // decide the order in which a sphere's triangles are found, and with it the slots.
   if (exchange_) r_max = exchange_->max(r_max);

@@ -182,10 +182,12 @@ class World {
   // (world_state.cpp); an InputError naming `path` if not.
   void check_loaded_state(const std::string& path) const;
   void build_laws();
-  void build_wall_grids();
+  // The mesh walls' grids, with cells of 2·R_max + skin: R_max of the spheres now, or
+  // `for_radius` if it is not negative (the R_max a loaded state's grids were built for).
+  void build_wall_grids(double for_radius = -1.0);
   // Visits every array and scalar of the dynamic state (save_state / load_state).
   template <class IO>
-  void state_fields(IO& io);
+  void state_fields(IO& io, std::uint32_t version);
   void rebuild_neighbors();
   // Renumbers both contact tables (new_index as in PairTable::renumber_spheres) and
   // rebuilds the neighbours.

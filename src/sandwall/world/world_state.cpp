@@ -7,8 +7,12 @@
 // end a 64-bit FNV-1a checksum of every byte after the magic: a damaged file is
 // refused instead of resumed. Only padding-free types are written as raw bytes, so
 // identical states give identical files. Version 3 adds each material's rolling lever
-// (Material::rolling_limit_radius), which was a World setting before. Version 1 and 2
-// files (no note and no checksum; no lever) are still read.
+// (Material::rolling_limit_radius), which was a World setting before. Version 4 adds
+// the growth bookkeeping: the largest growth of a radius since the last rebuild and
+// the R_max the mesh grids were built for — without them a state saved while grains
+// grow resumed with another neighbour-rebuild schedule. Version 1–3 files (no note
+// and no checksum; no lever; no growth bookkeeping: zero growth, grids for the
+// loaded radii, exact for a state saved after the growth) are still read.
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -29,7 +33,7 @@ namespace sandwall {
 namespace {
 
 constexpr char kMagic[16] = "SANDWALL-STATE";
-constexpr std::uint32_t kVersion = 3;
+constexpr std::uint32_t kVersion = 4;
 constexpr std::uint32_t kOldestVersion = 1;
 constexpr std::uint64_t kNoteLimit = 1u << 20;  // bytes of the setup note
 
@@ -273,7 +277,7 @@ void material_fields(IO& io, M& m, std::uint32_t version) {
 }  // namespace
 
 template <class IO>
-void World::state_fields(IO& io) {
+void World::state_fields(IO& io, std::uint32_t version) {
   particle_arrays(io, particles);
   pair_arrays(io, pairs);
   wall_contact_arrays(io, wall_contacts);
@@ -293,6 +297,10 @@ void World::state_fields(IO& io) {
   io.value(max_sphere_drift2_);
   io.array(position_at_rebuild_);
   io.array(wall_translation_at_rebuild_);
+  if (version >= 4) {
+    io.value(radius_growth_);
+    io.value(wall_grid_radius_);
+  }
 }
 
 void World::save_state(const std::string& path, const std::string& note) const {
@@ -308,7 +316,7 @@ void World::save_state(const std::string& path, const std::string& note) const {
     for (Material m : materials) material_fields(w, m, kVersion);
     w.value<std::uint64_t>(walls.size());
     for (const Wall& wall : walls) wall_fields(w, const_cast<Wall&>(wall));  // the writer only reads
-    const_cast<World*>(this)->state_fields(w);                               // the writer only reads
+    const_cast<World*>(this)->state_fields(w, kVersion);                     // the writer only reads
     w.checksum();
     out.flush();
     if (!out) {
@@ -445,13 +453,15 @@ std::string World::load_state(const std::string& path) {
     throw InputError(path + ": the state holds " + std::to_string(count) + " walls, this setup has " +
                      std::to_string(walls.size()) + "; load it into the configuration that wrote it");
   for (Wall& wall : walls) wall_fields(r, wall);
-  state_fields(r);
+  radius_growth_ = 0.0;
+  wall_grid_radius_ = -1.0;  // none saved: the grids of the loaded radii
+  state_fields(r, version);
   if (version >= 2) r.verify_checksum();
   check_loaded_state(path);
   pairs.set_domain(domain);
   validate();
   build_laws();
-  build_wall_grids();
+  build_wall_grids(wall_grid_radius_);
 #ifdef _OPENMP
   if (settings.threads > 0) omp_set_num_threads(settings.threads);
 #endif
