@@ -304,6 +304,7 @@ void World::state_fields(IO& io, std::uint32_t version) {
 }
 
 void World::save_state(const std::string& path, const std::string& note) const {
+  if (exchange_) throw InputError(path + ": one part of a decomposed specimen cannot yet be saved as a state file");
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
@@ -420,6 +421,7 @@ void World::check_loaded_state(const std::string& path) const {
 }
 
 std::string World::load_state(const std::string& path) {
+  if (exchange_) throw InputError(path + ": a state file cannot yet be loaded into one part of a decomposed specimen");
   std::error_code ec;
   const std::uint64_t size = std::filesystem::file_size(path, ec);
   std::ifstream in(path, std::ios::binary);
