@@ -28,15 +28,25 @@ if(SANDWALL_HAVE_MPI)
   target_link_libraries(test_mpi PRIVATE sandwall_core GTest::gtest)
   set(mpi_environment OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
                       OMP_WAIT_POLICY=passive)
+  # Each run leaves the state it saved on its rank count in one directory and resumes
+  # those the runs before it left: states saved on R ranks resume on R' ≠ R. The
+  # directory is emptied first, and the runs are ordered.
+  set(mpi_states ${CMAKE_CURRENT_BINARY_DIR}/mpi_states)
+  add_test(NAME Decomposition.ClearStates COMMAND ${CMAKE_COMMAND} -E rm -rf ${mpi_states})
+  set_tests_properties(Decomposition.ClearStates PROPERTIES LABELS mpi FIXTURES_SETUP mpi_states)
+  set(previous Decomposition.ClearStates)
   foreach(ranks 1 2 3 4)
     add_test(NAME Decomposition.Ranks${ranks}
              COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} $<TARGET_FILE:test_mpi>)
     set_tests_properties(Decomposition.Ranks${ranks} PROPERTIES LABELS mpi TIMEOUT 300
-                         ENVIRONMENT "${mpi_environment};OMP_NUM_THREADS=1")
+                         ENVIRONMENT "${mpi_environment};OMP_NUM_THREADS=1;SANDWALL_TEST_STATE_DIR=${mpi_states}"
+                         FIXTURES_REQUIRED mpi_states DEPENDS ${previous})
+    set(previous Decomposition.Ranks${ranks})
   endforeach()
   add_test(NAME Decomposition.Ranks2Threads2 COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:test_mpi>)
   set_tests_properties(Decomposition.Ranks2Threads2 PROPERTIES LABELS mpi TIMEOUT 300
-                       ENVIRONMENT "${mpi_environment};OMP_NUM_THREADS=2")
+                       ENVIRONMENT "${mpi_environment};OMP_NUM_THREADS=2;SANDWALL_TEST_STATE_DIR=${mpi_states}"
+                       FIXTURES_REQUIRED mpi_states DEPENDS ${previous})
 endif()
 if(SANDWALL_HAVE_MPI)
   # What does not yet run across ranks says so, on every rank, and stops them all.

@@ -7,7 +7,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <memory>
+#include <string>
 
 #include "sandwall/core/random.hpp"
 #include "sandwall/distributed/communicator.hpp"
@@ -52,6 +57,21 @@ World thrown_specimen() {
     right.velocity = {1e-1 * (std::abs(right.force.x) - 0.05), 0.0, 0.0};
   });
   w.sort_spatially();
+  return w;
+}
+
+// The thrown specimen, stronger gravity (2,000 m/s²), 8,000 steps in one process:
+// packed against the x− wall, ~1,500 touching pairs and ~140 wall contacts with
+// their histories, still settling (a rebuild every ~30 steps).
+World packing_setup() {
+  World w = thrown_specimen();
+  w.settings.gravity = {-2000.0, 0.0, 0.0};
+  return w;
+}
+
+World packed_specimen() {
+  World w = packing_setup();
+  w.run(8000);
   return w;
 }
 
@@ -116,6 +136,104 @@ TEST(Decomposition, WallSumsAreTheWholeSpecimensOnEveryRank) {
     EXPECT_EQ(mine, fx);
   }
   EXPECT_GT(ranks->max(std::abs(mine)), 0.0) << "no sphere reached the x− wall";
+}
+
+std::string file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// The whole specimen loaded from `path` on every rank, cut into this run's slabs,
+// stepped `steps` more: the whole state hash.
+std::uint64_t resumed_on_ranks(const std::string& path, std::uint64_t steps) {
+  World loaded = packing_setup();
+  loaded.load_state(path);
+  std::unique_ptr<WorldPart> part = split_world(loaded, *ranks);
+  part->world.run(steps);
+  return part->exchange->state_hash(part->world);
+}
+
+// Where the runs on 1–4 ranks leave their states for each other (ctest sets it;
+// the runs are ordered, the directory emptied first), or none.
+std::string state_directory() {
+  const char* dir = std::getenv("SANDWALL_TEST_STATE_DIR");
+  return dir ? dir : "";
+}
+
+// Steps from the packed specimen to the saved state, and on to the end.
+constexpr std::uint64_t kSavedAt = 1000, kResumedSteps = 1000;
+
+// The packed specimen, cut mid-run into slabs (split_world of a prepared World),
+// steps on, is put together and saved; that state file is the one process's at
+// the same step, byte for byte, and resumes — on this many ranks, on one process,
+// and on the rank counts of the runs before this one — where the uninterrupted run
+// ends.
+TEST(Decomposition, AStateSavedOnRanksIsTheOneProcessStateByteForByte) {
+  const World packed = packed_specimen();
+  const std::string dir = state_directory();
+  const std::string stem = dir.empty() ? std::string("decomposition_test") : dir + "/thrown";
+  const std::string alone_path = stem + "_alone_" + std::to_string(ranks->size()) + ".state";
+  const std::string united_path = stem + "_on_" + std::to_string(ranks->size()) + "_ranks.state";
+  std::uint64_t uninterrupted = 0;
+  if (ranks->rank() == 0) {
+    if (!dir.empty()) std::filesystem::create_directories(dir);
+    World whole = packed;
+    whole.run(kSavedAt);
+    // What the state holds is what the test checks travels: contacts with history.
+    EXPECT_GT(whole.contact_count(), 1000u);
+    EXPECT_GT(whole.wall_contacts.touching_count(), 100u);
+    whole.save_state(alone_path);
+    const std::uint64_t rebuilds = whole.rebuild_count();
+    whole.run(kResumedSteps);
+    EXPECT_GT(whole.rebuild_count(), rebuilds + 10) << "the resumed run should rebuild, and migrate spheres";
+    uninterrupted = whole.state_hash();
+  }
+  std::unique_ptr<WorldPart> part = split_world(packed, *ranks);
+  part->world.run(kSavedAt);
+  const World united = unite_world(*part);
+  EXPECT_EQ(united.state_hash(), part->exchange->state_hash(part->world));
+  if (ranks->rank() == 0) united.save_state(united_path);
+  ranks->barrier();
+  if (ranks->rank() == 0) {
+    const std::string alone = file_bytes(alone_path), whole = file_bytes(united_path);
+    EXPECT_GT(alone.size(), 100000u);
+    EXPECT_TRUE(alone == whole) << "the state put together from " << ranks->size()
+                                << " ranks is not the one process's file (" << whole.size() << " against "
+                                << alone.size() << " bytes)";
+  }
+
+  // The decomposed run goes on as it was, and the saved state resumes on this many
+  // ranks and on one process: all three end where the uninterrupted run ends.
+  part->world.run(kResumedSteps);
+  const std::uint64_t continued = part->exchange->state_hash(part->world);
+  const std::uint64_t resumed = resumed_on_ranks(united_path, kResumedSteps);
+  if (ranks->rank() == 0) {
+    World alone = packing_setup();
+    alone.load_state(united_path);
+    alone.run(kResumedSteps);
+    EXPECT_EQ(continued, uninterrupted);
+    EXPECT_EQ(resumed, uninterrupted) << "saved and resumed on " << ranks->size() << " ranks";
+    EXPECT_EQ(alone.state_hash(), uninterrupted) << "saved on " << ranks->size() << " ranks, resumed on one process";
+  }
+  ranks->barrier();
+  if (ranks->rank() == 0 && dir.empty()) std::remove(united_path.c_str());
+  if (ranks->rank() == 0) std::remove(alone_path.c_str());
+
+  // The states the runs on other rank counts saved before this one (ctest runs them
+  // in order), resumed on this one.
+  if (dir.empty()) return;
+  int resumed_counts = 0;
+  for (int saved_on = 1; saved_on <= 4; ++saved_on) {
+    if (saved_on == ranks->size()) continue;
+    const std::string path = stem + "_on_" + std::to_string(saved_on) + "_ranks.state";
+    if (!std::ifstream(path)) continue;
+    const std::uint64_t h = resumed_on_ranks(path, kResumedSteps);
+    ++resumed_counts;
+    if (ranks->rank() == 0) {
+      EXPECT_EQ(h, uninterrupted) << "saved on " << saved_on << " ranks, resumed on " << ranks->size();
+    }
+  }
+  if (ranks->rank() == 0) std::printf("resumed the states of %d other rank counts\n", resumed_counts);
 }
 
 }  // namespace

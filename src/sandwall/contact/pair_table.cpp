@@ -98,6 +98,11 @@ void PairTable::rebuild(std::vector<NeighborPair> pairs, std::size_t sphere_coun
   torque_on_first.assign(n, Vec3{});
   torque_on_second.assign(n, Vec3{});
 
+  index_spheres(sphere_count);
+}
+
+void PairTable::index_spheres(std::size_t sphere_count) {
+  const std::size_t n = size();
   first_start.assign(sphere_count + 1, 0);
   second_start.assign(sphere_count + 1, 0);
   for (std::size_t p = 0; p < n; ++p) {

@@ -66,6 +66,10 @@ struct PairTable {
   // of every pair present in both lists and zeroing the rest. The list is taken
   // and freed once copied, before the force rows are allocated.
   void rebuild(std::vector<NeighborPair> pairs, std::size_t sphere_count);
+  // Derives the gather index of rows already in place (sorted by (first, second))
+  // over `sphere_count` spheres: after a table is assembled from rows sent between
+  // the parts of a decomposed specimen.
+  void index_spheres(std::size_t sphere_count);
 
   // Renumbers the spheres of every row: new_index[s] is sphere s's new index, or
   // kRemovedSphere to drop its rows (grains that left a box). A row whose spheres

@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "sandwall/core/vec3.hpp"
 #include "sandwall/distributed/communicator.hpp"
 #include "sandwall/distributed/slab_decomposition.hpp"
 #include "sandwall/world/domain_exchange.hpp"
@@ -29,6 +30,12 @@ class SlabExchange final : public DomainExchange {
   // `global_index[i]` is the whole specimen's index of the World's sphere i (those the
   // rank owns at the start, ascending); the first rebuild adds the ghosts.
   SlabExchange(const Communicator& comm, SlabDecomposition slabs, std::vector<std::uint32_t> global_index);
+  // A part cut from a whole specimen mid-run (split_world): `global_index` are the
+  // whole's indices of the part's spheres, own and ghosts, ascending, and `place`
+  // their places at the last rebuild, which decide — as that rebuild did — who owns
+  // each and who holds it within `halo` (m).
+  SlabExchange(const Communicator& comm, SlabDecomposition slabs, std::vector<std::uint32_t> global_index,
+               const std::vector<Vec3>& place, double halo);
 
   bool agree_rebuild(bool local) override { return comm_.any(local); }
   void redistribute(World& world) override;
@@ -41,6 +48,13 @@ class SlabExchange final : public DomainExchange {
   double min(double local) override { return comm_.min(local); }
   bool any(bool local) override { return comm_.any(local); }
   void sum_walls(World& world) override;
+
+  // Collective. The whole specimen on every rank, put together from the parts'
+  // own spheres, the pairs of which they own the first sphere and their spheres'
+  // wall contacts, with every history, force row and place at the last rebuild: the
+  // World one process would hold at this step (its state file is the same, byte for
+  // byte), without an exchange.
+  World unite(const World& part) const;
 
   // The whole specimen's World::state_hash(), the same on every rank.
   std::uint64_t state_hash(const World& world) const;
@@ -67,6 +81,11 @@ class SlabExchange final : public DomainExchange {
   std::vector<std::vector<char>> send_buffer_, receive_buffer_;
   std::size_t ghost_bytes_sent_ = 0;
   std::size_t wall_bytes_gathered_ = 0;
+
+  // Ownership and ghost traffic of the part's spheres from their places at a
+  // rebuild: ghost_, and which own spheres go to which ranks, which ghosts come
+  // from where, in the local order.
+  void take_places(const std::vector<Vec3>& place);
 };
 
 }  // namespace sandwall

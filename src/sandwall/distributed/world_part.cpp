@@ -2,13 +2,108 @@
 
 #if SANDWALL_HAVE_MPI
 
+#include <algorithm>
+#include <stdexcept>
+
 #include "sandwall/core/error.hpp"
 
 namespace sandwall {
+namespace {
+
+// A prepared whole (loaded from a state file, or stepped): each part keeps its
+// spheres, own and ghosts, and the rows of the whole's tables it lists — the pairs
+// with a sphere of its own, the wall candidates of its own spheres — with every
+// history and force row, and steps on from the whole's neighbour lists.
+std::unique_ptr<WorldPart> split_prepared(const World& whole, const Communicator& comm) {
+  const ParticleStore& all = whole.particles;
+  const std::size_t n = all.size();
+  // Ownership and ghosts as the last rebuild decided them, from the places it
+  // listed the neighbours at; a World whose next step rebuilds anyway is cut by its
+  // positions now.
+  const bool placed = whole.positions_at_rebuild().size() == n;
+  const std::vector<Vec3>& place = placed ? whole.positions_at_rebuild() : all.position;
+  const double r_max = n ? *std::max_element(all.radius.begin(), all.radius.end()) : 0.0;
+  const double halo = 2.0 * r_max + whole.skin();
+  SlabDecomposition slabs = SlabDecomposition::balanced(place, comm.size());
+  const int me = comm.rank();
+  std::vector<std::uint32_t> local(n, kRemovedSphere);  // the part's index of each sphere of the whole
+  std::vector<std::uint8_t> own(n, 0);
+  std::vector<std::uint32_t> rows;
+  std::vector<int> holders;
+  for (std::uint32_t g = 0; g < n; ++g) {
+    slabs.holders(place[g].x, halo, holders);
+    if (std::find(holders.begin(), holders.end(), me) == holders.end()) continue;
+    local[g] = static_cast<std::uint32_t>(rows.size());
+    rows.push_back(g);
+    own[g] = slabs.owner(place[g].x) == me ? 1 : 0;
+  }
+  ParticleStore spheres = all;
+  spheres.permute(rows);
+  std::vector<Vec3> part_place(rows.size());
+  for (std::size_t k = 0; k < rows.size(); ++k) part_place[k] = place[rows[k]];
+
+  const PairTable& pairs = whole.pairs;
+  const bool forces = pairs.force_on_second.size() == pairs.size();
+  PairTable part_pairs;
+  std::vector<ContactHistory> history;
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const std::uint32_t a = pairs.first[k], b = pairs.second[k];
+    if (!own[a] && !own[b]) continue;
+    // Both within R_a + R_b + skin of each other at the rebuild: the halo holds both.
+    if (local[a] == kRemovedSphere || local[b] == kRemovedSphere)
+      throw std::logic_error("a listed pair reaches beyond the halo of a slab");
+    part_pairs.first.push_back(local[a]);
+    part_pairs.second.push_back(local[b]);
+    part_pairs.image.push_back(pairs.image[k]);
+    part_pairs.touching.push_back(pairs.touching[k]);
+    history.push_back(pairs.history.get(k));
+    if (forces) {
+      part_pairs.force_on_second.push_back(pairs.force_on_second[k]);
+      part_pairs.torque_on_first.push_back(pairs.torque_on_first[k]);
+      part_pairs.torque_on_second.push_back(pairs.torque_on_second[k]);
+    }
+  }
+  part_pairs.history.resize(history.size());
+  for (std::size_t k = 0; k < history.size(); ++k) part_pairs.history.set(k, history[k]);
+
+  const WallContactTable& walls = whole.wall_contacts;
+  WallContactTable part_walls;
+  part_walls.slot_start.push_back(0);
+  part_walls.triangle_start.push_back(0);
+  for (std::size_t c = 0; c < walls.candidate_count(); ++c) {
+    if (!own[walls.sphere[c]]) continue;
+    part_walls.sphere.push_back(local[walls.sphere[c]]);
+    part_walls.wall.push_back(walls.wall[c]);
+    part_walls.triangles.insert(part_walls.triangles.end(), walls.triangles.begin() + walls.triangle_start[c],
+                                walls.triangles.begin() + walls.triangle_start[c + 1]);
+    part_walls.triangle_start.push_back(static_cast<std::uint32_t>(part_walls.triangles.size()));
+    for (std::uint32_t k = walls.slot_start[c]; k < walls.slot_start[c + 1]; ++k) {
+      part_walls.feature.push_back(walls.feature[k]);
+      part_walls.history.push_back(walls.history[k]);
+      part_walls.force_on_wall.push_back(walls.force_on_wall[k]);
+      part_walls.torque_on_sphere.push_back(walls.torque_on_sphere[k]);
+      part_walls.moment_on_wall.push_back(walls.moment_on_wall[k]);
+      part_walls.contact_point.push_back(walls.contact_point[k]);
+      part_walls.normal_stiffness.push_back(walls.normal_stiffness[k]);
+    }
+    part_walls.slot_start.push_back(static_cast<std::uint32_t>(part_walls.feature.size()));
+  }
+
+  auto part = std::make_unique<WorldPart>();
+  part->world = whole;
+  part->world.replace_rows(std::move(spheres), std::move(part_pairs), std::move(part_walls),
+                           placed ? part_place : std::vector<Vec3>{});
+  part->exchange = std::make_unique<SlabExchange>(comm, std::move(slabs), std::move(rows), part_place, halo);
+  part->world.set_exchange(part->exchange.get());
+  return part;
+}
+
+}  // namespace
 
 std::unique_ptr<WorldPart> split_world(const World& whole, const Communicator& comm) {
-  if (whole.prepared()) throw InputError("a World is split between ranks before it is prepared");
   if (whole.domain.periodic[0]) throw InputError("a specimen periodic along x cannot yet be cut into slabs along x");
+  if (whole.exchange()) throw InputError("a World split between ranks already is split again");
+  if (whole.prepared()) return split_prepared(whole, comm);
   auto part = std::make_unique<WorldPart>();
   World& w = part->world;
   w.materials = whole.materials;

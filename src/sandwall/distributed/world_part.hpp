@@ -20,10 +20,18 @@ struct WorldPart {
   std::unique_ptr<SlabExchange> exchange;  // set as world's exchange
 };
 
-// Collective. Slabs of equal sphere counts; the skin is the whole World's (its
-// automatic one if settings.skin is 0), since a part's mean radius is not the whole's.
-// The controllers are copied: they must act through the World they are called with,
-// not through references into `whole`.
+// Slabs of equal sphere counts. A `whole` not yet prepared is cut by its positions
+// and its first step distributes the spheres and lists the neighbours; the skin is
+// the whole World's (its automatic one if settings.skin is 0), since a part's mean
+// radius is not the whole's. A prepared `whole` — stepped, or loaded from a state
+// file, on any number of ranks — is cut as its last rebuild left it, neighbour
+// lists and histories kept: the parts step on as the whole would have, bit for bit
+// (a resume on another number of ranks). The controllers are copied: they must act
+// through the World they are called with, not through references into `whole`.
 std::unique_ptr<WorldPart> split_world(const World& whole, const Communicator& comm);
+
+// Collective. The whole specimen the parts make up, on every rank: the World one
+// process would hold at this step (SlabExchange::unite), e.g. to save its state.
+inline World unite_world(const WorldPart& part) { return part.exchange->unite(part.world); }
 
 }  // namespace sandwall

@@ -43,10 +43,14 @@ void WallContactTable::rebuild(const std::vector<WallCandidate>& candidates, std
   next.moment_on_wall.assign(slots, Vec3{});
   next.contact_point.assign(slots, Vec3{});
   next.normal_stiffness.assign(slots, 0.0);
-  next.sphere_start.assign(sphere_count + 1, 0);
-  for (std::uint32_t s : next.sphere) ++next.sphere_start[s + 1];
-  for (std::size_t s = 0; s < sphere_count; ++s) next.sphere_start[s + 1] += next.sphere_start[s];
+  next.index_spheres(sphere_count);
   *this = std::move(next);
+}
+
+void WallContactTable::index_spheres(std::size_t sphere_count) {
+  sphere_start.assign(sphere_count + 1, 0);
+  for (std::uint32_t s : sphere) ++sphere_start[s + 1];
+  for (std::size_t s = 0; s < sphere_count; ++s) sphere_start[s + 1] += sphere_start[s];
 }
 
 void WallContactTable::renumber_spheres(const std::vector<std::uint32_t>& new_index) {

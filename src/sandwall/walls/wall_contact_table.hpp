@@ -48,6 +48,9 @@ struct WallContactTable {
   // Replaces the candidates (sorted by (sphere, wall)), carrying the slots of every
   // (sphere, wall) present before.
   void rebuild(const std::vector<WallCandidate>& candidates, std::size_t sphere_count);
+  // Derives the per-sphere index of candidates already in place (sorted by (sphere,
+  // wall)) over `sphere_count` spheres (PairTable::index_spheres).
+  void index_spheres(std::size_t sphere_count);
 
   // Renumbers the candidates' spheres (new_index as in PairTable::renumber_spheres:
   // kRemovedSphere drops a sphere's candidates) and sorts them by (sphere, wall)

@@ -106,6 +106,22 @@ std::size_t World::remove_spheres(const std::vector<std::uint8_t>& remove) {
   return removed;
 }
 
+void World::replace_rows(ParticleStore spheres, PairTable pair_rows, WallContactTable wall_rows,
+                         std::vector<Vec3> position_at_rebuild) {
+  if (!prepared_) throw InputError("the rows of a World are replaced only once it is prepared");
+  const std::size_t n = spheres.size();
+  if (!rebuild_needed_ && position_at_rebuild.size() != n)
+    throw InputError("replace_rows: the places at the last rebuild are not one per sphere");
+  particles = std::move(spheres);
+  pairs = std::move(pair_rows);
+  wall_contacts = std::move(wall_rows);
+  position_at_rebuild_ = std::move(position_at_rebuild);
+  pairs.set_domain(domain);
+  pairs.index_spheres(n);
+  wall_contacts.index_spheres(n);
+  balance_ = TeamBalance{};  // the split of the team's work starts over for the new rows
+}
+
 void World::validate() const {
   if (materials.empty()) throw InputError("the world has no material");
   for (const Material& m : materials) {

@@ -134,6 +134,15 @@ class World {
   // number removed.
   std::size_t remove_spheres(const std::vector<std::uint8_t>& remove);
 
+  // Replaces the spheres and both contact tables of a prepared World — rows as a
+  // rebuild leaves them: sorted, every index in range; their per-sphere indices are
+  // derived here — with the spheres' places at the last rebuild, and keeps the clock
+  // and the neighbour bookkeeping, so that the next step rebuilds when this World's
+  // would have. How a decomposed specimen is cut into parts mid-run and put together
+  // again for its state file (distributed/world_part.hpp).
+  void replace_rows(ParticleStore spheres, PairTable pair_rows, WallContactTable wall_rows,
+                    std::vector<Vec3> position_at_rebuild);
+
   // Makes this World one part of a specimen decomposed between processes
   // (domain_exchange.hpp); nullptr (the default) makes it the whole specimen. Set
   // before prepare(); the exchange must outlive the World's steps.
