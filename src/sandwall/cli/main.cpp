@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -16,6 +17,7 @@
 #include "sandwall/distributed/communicator.hpp"
 #include "sandwall/distributed/distributed_bench.hpp"
 #include "sandwall/io/config.hpp"
+#include "sandwall/io/output_rank.hpp"
 #include "sandwall/io/plotting.hpp"
 #include "sandwall/scenarios/bench_packing.hpp"
 #include "sandwall/scenarios/scenario.hpp"
@@ -60,33 +62,17 @@ int run_settle(const sandwall::SettleOptions& options) {
 }
 
 #if SANDWALL_HAVE_MPI
-// `mpirun -np R sandwall bench …`: rank 0 prints. An error on any rank stops every
-// rank with its message (a rank left waiting for the others would hang the run).
-int run_distributed_bench(const sandwall::Communicator& ranks, sandwall::BenchOptions bench, std::size_t generate,
-                          std::uint64_t seed, const std::string& cache) {
+// A command on MPI ranks: rank 0 writes the run's files and prints. Any error, and a
+// stop (its checkpoint written), ends every rank with its message (a rank left
+// waiting for the others would hang the run).
+int run_on_ranks(const sandwall::Communicator& ranks, const std::function<void()>& command) {
+  sandwall::set_writes_run_files(ranks.rank() == 0);
   try {
-    if (generate > 0) {
-      // One rank writes the cached packing; the others read it once it is there.
-      const auto quiet = [](const std::string&, const std::string&) {};
-      const auto loud = [](const std::string& stage, const std::string& line) {
-        std::fprintf(stderr, "bench packing: %s %s\n", stage.c_str(), line.c_str());
-      };
-      if (ranks.rank() == 0) bench.packing = sandwall::cached_bench_packing(cache, generate, seed, loud);
-      ranks.barrier();
-      if (ranks.rank() != 0) bench.packing = sandwall::cached_bench_packing(cache, generate, seed, quiet);
-    }
-    const auto d = sandwall::run_distributed_bench(bench, ranks);
-    const sandwall::BenchResult& r = d.whole;
-    if (ranks.rank() == 0)
-      fmt::print(
-          "sandwall bench: N={} ranks={} threads={} steps={} wall={:.3f}s contacts={} neighbor_pairs={} rebuilds={} "
-          "dt/dt_crit={:.3f} hash={:016x} lanes={} peak_rss_bytes_per_sphere={:.0f} max_rank_spheres={} "
-          "max_ghosts={} max_ghost_bytes_per_step={} wall_bytes_per_step={} particle_steps_per_s={:.4e}\n",
-          r.spheres, ranks.size(), r.threads, r.steps, r.seconds, r.contacts, r.neighbor_pairs, r.rebuilds,
-          r.time_step_fraction, r.state_hash, bench.simd_lanes ? "on" : "off",
-          static_cast<double>(r.peak_resident_bytes) / static_cast<double>(r.spheres), d.max_rank_spheres, d.max_ghosts,
-          d.max_ghost_bytes, d.wall_bytes, r.particle_steps_per_s);
+    command();
+    ranks.barrier();
     return 0;
+  } catch (const sandwall::Interrupted& e) {
+    ranks.abort(e.what(), 130);
   } catch (const sandwall::InputError& e) {
     ranks.abort(std::string("error: ") + e.what(), 2);
   } catch (const sandwall::NumericalError& e) {
@@ -94,6 +80,32 @@ int run_distributed_bench(const sandwall::Communicator& ranks, sandwall::BenchOp
   } catch (const std::exception& e) {
     ranks.abort(std::string("error: ") + e.what(), 1);
   }
+}
+
+// `mpirun -np R sandwall bench …`.
+void run_distributed_bench(const sandwall::Communicator& ranks, sandwall::BenchOptions bench, std::size_t generate,
+                           std::uint64_t seed, const std::string& cache) {
+  if (generate > 0) {
+    // One rank writes the cached packing; the others read it once it is there.
+    const auto quiet = [](const std::string&, const std::string&) {};
+    const auto loud = [](const std::string& stage, const std::string& line) {
+      std::fprintf(stderr, "bench packing: %s %s\n", stage.c_str(), line.c_str());
+    };
+    if (ranks.rank() == 0) bench.packing = sandwall::cached_bench_packing(cache, generate, seed, loud);
+    ranks.barrier();
+    if (ranks.rank() != 0) bench.packing = sandwall::cached_bench_packing(cache, generate, seed, quiet);
+  }
+  const auto d = sandwall::run_distributed_bench(bench, ranks);
+  const sandwall::BenchResult& r = d.whole;
+  if (ranks.rank() == 0)
+    fmt::print(
+        "sandwall bench: N={} ranks={} threads={} steps={} wall={:.3f}s contacts={} neighbor_pairs={} rebuilds={} "
+        "dt/dt_crit={:.3f} hash={:016x} lanes={} peak_rss_bytes_per_sphere={:.0f} max_rank_spheres={} "
+        "max_ghosts={} max_ghost_bytes_per_step={} wall_bytes_per_step={} particle_steps_per_s={:.4e}\n",
+        r.spheres, ranks.size(), r.threads, r.steps, r.seconds, r.contacts, r.neighbor_pairs, r.rebuilds,
+        r.time_step_fraction, r.state_hash, bench.simd_lanes ? "on" : "off",
+        static_cast<double>(r.peak_resident_bytes) / static_cast<double>(r.spheres), d.max_rank_spheres, d.max_ghosts,
+        d.max_ghost_bytes, d.wall_bytes, r.particle_steps_per_s);
 }
 #endif
 
@@ -228,11 +240,24 @@ int main(int argc, char** argv) try {
   try {
 #if SANDWALL_HAVE_MPI
     if (ranks && ranks->size() > 1) {
-      if (!bench_cmd->parsed())
-        throw sandwall::InputError(
-            "only `sandwall bench` runs across MPI ranks so far (docs/engine.md \"Domain decomposition\"); run "
-            "this command as one process");
-      return run_distributed_bench(*ranks, bench, bench_generate, bench_seed, bench_cache);
+      if (bench_cmd->parsed())
+        return run_on_ranks(*ranks,
+                            [&] { run_distributed_bench(*ranks, bench, bench_generate, bench_seed, bench_cache); });
+      if (resume_cmd->parsed())
+        return run_on_ranks(*ranks, [&] {
+          sandwall::resume_scenario(resume_dir, !quiet, true, resume_threads, resume_overrides, ranks.get());
+        });
+      if (run_cmd->parsed())
+        return run_on_ranks(*ranks, [&] {
+          sandwall::Config config = sandwall::Config::from_file(config_file);
+          for (const auto& o : overrides) config.set(o);
+          if (!run_output.empty()) config.set_text("run.output", run_output);
+          if (run_threads >= 0) config.set("run.threads=" + std::to_string(run_threads));
+          sandwall::run_scenario(config, false, !quiet, true, overwrite, ranks.get());
+        });
+      throw sandwall::InputError(
+          "only `sandwall run`, `resume` (of a wall shear test) and `bench` run across MPI ranks so far "
+          "(docs/engine.md \"Domain decomposition\"); run this command as one process");
     }
 #endif
     if (resume_cmd->parsed()) {

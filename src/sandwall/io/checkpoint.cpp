@@ -6,11 +6,13 @@
 #include <fstream>
 
 #include "sandwall/core/error.hpp"
+#include "sandwall/io/output_rank.hpp"
 
 namespace sandwall {
 
 void write_checkpoint(const RunDirectory& dir, const World& world, nlohmann::json driver, long series_bytes,
                       const std::string& note) {
+  if (!writes_run_files()) return;
   std::filesystem::create_directories(dir.file("checkpoint"));
   const std::string name = fmt::format("state-{:012d}.bin", world.step_count());
   world.save_state(dir.file("checkpoint/" + name), note);

@@ -3,6 +3,8 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "sandwall/io/output_rank.hpp"
+
 #ifndef SANDWALL_SOURCE_DIR
 #define SANDWALL_SOURCE_DIR "."
 #endif
@@ -20,6 +22,7 @@ std::string python_with_matplotlib() {
 }  // namespace
 
 std::string run_plot_script(const std::string& script, const std::string& arguments) {
+  if (!writes_run_files()) return "plots: drawn by the process that writes the run's files";
   std::string path = "tools/plot/" + script;
   if (!std::filesystem::exists(path)) path = std::string(SANDWALL_SOURCE_DIR) + "/tools/plot/" + script;
   if (!std::filesystem::exists(path)) return "plots: skipped (tools/plot/" + script + " not found)";

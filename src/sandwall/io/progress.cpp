@@ -4,10 +4,14 @@
 
 #include <cstdio>
 
+#include "sandwall/io/output_rank.hpp"
+
 namespace sandwall {
 
 Progress::Progress(bool enabled, double interval_s)
-    : enabled_(enabled), terminal_(isatty(fileno(stdout)) != 0), interval_(terminal_ ? 1.0 : interval_s) {}
+    : enabled_(enabled && writes_run_files()),
+      terminal_(isatty(fileno(stdout)) != 0),
+      interval_(terminal_ ? 1.0 : interval_s) {}
 
 void Progress::operator()(const std::string& stage, const std::string& text) {
   if (!enabled_) return;

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "sandwall/core/error.hpp"
+#include "sandwall/io/output_rank.hpp"
 
 namespace sandwall {
 
@@ -25,6 +26,7 @@ RunDirectory::RunDirectory(std::string path) : path_(std::move(path)) {
 }
 
 void write_file_atomically(const std::string& target, const std::string& text) {
+  if (!writes_run_files()) return;
   const std::string tmp = target + ".tmp";
   {
     std::ofstream out(tmp, std::ios::trunc);
@@ -45,6 +47,7 @@ const std::vector<std::string> kRunFiles{
     "failure.state",         "checkpoint", "snapshots",  "vtk",          "plots",          "analysis"};
 
 void RunDirectory::lock(const std::string& command) {
+  if (!writes_run_files()) return;  // the writer holds it for the run
   const std::string path = file("run.lock");
   const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd < 0) throw InputError(path + ": cannot open the run directory's lock (" + std::strerror(errno) + ")");
@@ -74,6 +77,8 @@ void RunDirectory::lock(const std::string& command) {
 }
 
 void RunDirectory::start_fresh(const std::string& effective_config, bool overwrite) const {
+  // The writer alone looks: the others would see what it writes meanwhile.
+  if (!writes_run_files()) return;
   std::vector<std::string> present;
   for (const auto& entry : std::filesystem::directory_iterator(path_)) {
     // A run that stopped at an input error leaves only these: no result to keep.
@@ -103,14 +108,17 @@ void RunDirectory::write_json(const std::string& name, const nlohmann::json& val
 }
 
 void RunDirectory::log(const std::string& line) const {
+  if (!writes_run_files()) return;
   std::printf("%s\n", line.c_str());
   std::fflush(stdout);
   std::ofstream(file("log.txt"), std::ios::app) << line << "\n";
 }
 
 CsvSeries::CsvSeries(const std::string& path, const std::string& header) : path_(path) {
-  file_ = std::fopen(path.c_str(), "w");
-  if (!file_) throw InputError(path + ": cannot open for writing");
+  if (writes_run_files()) {
+    file_ = std::fopen(path.c_str(), "w");
+    if (!file_) throw InputError(path + ": cannot open for writing");
+  }
   row(header);
 }
 
@@ -123,22 +131,24 @@ CsvSeries CsvSeries::resume(const std::string& path, long bytes, const std::stri
   if (first != header)
     throw InputError(path + ": its columns (" + first + ") are not this version's (" + header +
                      "); the run was started by another version of sandwall and cannot be resumed by this one");
-  std::filesystem::resize_file(path, static_cast<std::uintmax_t>(bytes), ec);
-  if (ec) throw InputError(path + ": cannot cut the series back to the checkpoint (" + ec.message() + ")");
   CsvSeries s;
   s.path_ = path;
+  s.bytes_ = bytes;
+  if (!writes_run_files()) return s;
+  std::filesystem::resize_file(path, static_cast<std::uintmax_t>(bytes), ec);
+  if (ec) throw InputError(path + ": cannot cut the series back to the checkpoint (" + ec.message() + ")");
   s.file_ = std::fopen(path.c_str(), "a");
   if (!s.file_) throw InputError(path + ": cannot open for appending");
   return s;
 }
-
-long CsvSeries::bytes() const { return std::ftell(file_); }
 
 CsvSeries::~CsvSeries() {
   if (file_) std::fclose(file_);
 }
 
 void CsvSeries::row(const std::string& line) {
+  bytes_ += static_cast<long>(line.size()) + 1;
+  if (!file_) return;  // not the writing process
   if (std::fputs(line.c_str(), file_) < 0 || std::fputc('\n', file_) == EOF || std::fflush(file_) != 0)
     throw InputError(path_ + ": writing failed (disk full?)");
 }

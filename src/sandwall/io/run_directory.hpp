@@ -1,6 +1,8 @@
 // RunDirectory: everything a run produces, in one place (docs/configuration.md "The run directory"): the effective
 // configuration, the series, the summary, the log. Files are written to a temporary
-// name and renamed, so an interrupted run never leaves a half-written summary.
+// name and renamed, so an interrupted run never leaves a half-written summary. Only
+// the process that writes a run's files writes any (output_rank.hpp): the others'
+// writes, logs and series rows do nothing.
 #pragma once
 
 #include <cstdio>
@@ -63,16 +65,17 @@ class CsvSeries {
   // appending would put rows under the wrong names.
   static CsvSeries resume(const std::string& path, long bytes, const std::string& header);
   ~CsvSeries();
-  CsvSeries(CsvSeries&& o) noexcept : file_(o.file_), path_(std::move(o.path_)) { o.file_ = nullptr; }
+  CsvSeries(CsvSeries&& o) noexcept : file_(o.file_), path_(std::move(o.path_)), bytes_(o.bytes_) { o.file_ = nullptr; }
   CsvSeries(const CsvSeries&) = delete;
   CsvSeries& operator=(const CsvSeries&) = delete;
   void row(const std::string& line);
-  long bytes() const;  // written so far
+  long bytes() const { return bytes_; }  // written so far (by the writing process, output_rank.hpp)
 
  private:
   CsvSeries() = default;
-  std::FILE* file_ = nullptr;
+  std::FILE* file_ = nullptr;  // none in a process that does not write the run's files
   std::string path_;
+  long bytes_ = 0;
 };
 
 // The whole of a text file; an InputError naming it when it cannot be read.

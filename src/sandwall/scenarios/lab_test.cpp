@@ -6,6 +6,7 @@
 
 #include "sandwall/core/error.hpp"
 #include "sandwall/core/interrupt.hpp"
+#include "sandwall/io/output_rank.hpp"
 #include "sandwall/scenarios/saved_state.hpp"
 
 namespace sandwall {
@@ -47,7 +48,9 @@ void LabRun::guarded(const World& world, const std::function<void()>& stage) {
   try {
     stage();
   } catch (const NumericalError& e) {
-    if (world.particles.size() > 0) world.save_state(dir.file("failure.state"), state_note);
+    // One part of a decomposed specimen holds no whole state to save.
+    if (world.particles.size() > 0 && !world.exchange() && writes_run_files())
+      world.save_state(dir.file("failure.state"), state_note);
     dir.log(std::string("numerical failure: ") + e.what());
     throw;
   } catch (const Interrupted& e) {

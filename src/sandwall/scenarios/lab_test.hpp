@@ -28,11 +28,16 @@
 
 namespace sandwall {
 
+class Communicator;
+
 struct LabTestOptions {
   bool progress = true;
   bool plots = true;            // run the test's tools/plot/ script at the end
   bool reuse_specimen = false;  // (resume) start from the run directory's specimen.state
   bool overwrite = false;       // replace a run already in the run directory
+  // The MPI ranks the test's loading is decomposed over (loading_stage.hpp); none:
+  // one process. Every rank prepares the whole specimen alike; rank 0 writes.
+  const Communicator* ranks = nullptr;
 };
 
 // The stages, in the order a test runs them.

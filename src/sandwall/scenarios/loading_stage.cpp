@@ -4,15 +4,102 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
+#include <memory>
+#include <utility>
 
 #include "sandwall/core/interrupt.hpp"
+#include "sandwall/distributed/world_part.hpp"
 #include "sandwall/io/checkpoint.hpp"
 #include "sandwall/io/progress.hpp"
 
 namespace sandwall {
 
+#if SANDWALL_HAVE_MPI
+namespace {
+
+// The loop over MPI ranks. `world` holds this rank's part while the loop runs — all
+// the stage reads between records, the walls and the clock, is the same on every
+// part — and the whole specimen, put together, whenever the stage reads or changes
+// spheres; after the loop, the whole again.
+LoadingResult run_loading_on_ranks(LabRun& run, World& world, LoadingStage& stage, CsvSeries& series,
+                                   const LoadingSchedule& schedule, const Communicator& ranks) {
+  // Every rank has read what it resumes from before the writer writes again.
+  ranks.barrier();
+  const auto start = std::chrono::steady_clock::now();
+  auto last_checkpoint = start;
+  const std::uint64_t resumed_at = world.step_count();
+  const double final_measure = stage.final_measure();
+  std::unique_ptr<WorldPart> part = split_world(world, ranks);
+  std::swap(world, part->world);  // `world`: this rank's part
+  part->world = World{};          // the whole it was cut from, no longer needed
+  // Runs `f` with `world` the whole specimen; `changes_rows`: f may change its
+  // spheres or contacts (the upkeep), and the whole is cut into slabs again after it.
+  const auto on_whole = [&](bool changes_rows, const std::function<void()>& f) {
+    World whole = part->exchange->unite(world);
+    std::swap(world, whole);
+    f();
+    if (!changes_rows) {
+      std::swap(world, whole);
+      return;
+    }
+    part = split_world(world, ranks);
+    std::swap(world, part->world);
+    part->world = World{};
+  };
+  for (;;) {
+    const double x = stage.measure();
+    if (stage.record_due(x) || x >= final_measure) {
+      std::string numbers;
+      on_whole(false, [&] { numbers = stage.record(x); });
+      const double steps_per_s =
+          static_cast<double>(world.step_count() - resumed_at) / std::max(seconds_since(start), 1e-9);
+      const double remaining = (final_measure - x) / (stage.measure_per_step() * world.time_step());  // steps
+      run.progress("shear", fmt::format("{}  {:.0f} steps/s  ETA {:.0f} s  ({} ranks)", numbers, steps_per_s,
+                                        steps_per_s > 0 ? remaining / steps_per_s : 0.0, ranks.size()));
+      if (x >= final_measure) break;
+    }
+    const std::uint64_t stage_steps = world.step_count() - schedule.step0;
+    if (ranks.any(stage.upkeep_due(world, stage_steps))) on_whole(true, [&] { stage.before_step(stage_steps); });
+    world.step();
+    const auto now = std::chrono::steady_clock::now();
+    // The ranks agree (one reduction a step): a checkpoint puts the whole specimen
+    // together on all of them.
+    const bool late = std::chrono::duration<double>(now - last_checkpoint).count() > 60.0 * schedule.checkpoint_minutes;
+    bool stop = false, due = (world.step_count() - schedule.step0) % schedule.checkpoint_steps == 0;
+    if (ranks.any(late || interrupt_signal() != 0)) {
+      stop = ranks.any(interrupt_signal() != 0);
+      due = true;
+    }
+    if (due || stop) {
+      on_whole(false, [&] {
+        nlohmann::json driver = stage.checkpoint_state(schedule.wall_before + seconds_since(start));
+        driver["stage"] = "shear";
+        write_checkpoint(run.dir, world, driver, series.bytes(), run.state_note);
+      });
+      ranks.barrier();  // written, before a stop ends the ranks
+      last_checkpoint = now;
+      if (stop)
+        throw Interrupted(
+            fmt::format("interrupted at step {} ({}); checkpoint written — continue with "
+                        "`mpirun -np R sandwall resume {}` (any R, or one process)",
+                        world.step_count(), stage.describe(stage.measure()), run.dir.path()));
+    }
+  }
+  run.progress.end_line();
+  world = part->exchange->unite(world);
+  return {schedule.wall_before + seconds_since(start), world.step_count() - resumed_at, seconds_since(start)};
+}
+
+}  // namespace
+#endif  // SANDWALL_HAVE_MPI
+
 LoadingResult run_loading(LabRun& run, World& world, LoadingStage& stage, CsvSeries& series,
                           const LoadingSchedule& schedule) {
+#if SANDWALL_HAVE_MPI
+  if (run.options.ranks && run.options.ranks->size() > 1)
+    return run_loading_on_ranks(run, world, stage, series, schedule, *run.options.ranks);
+#endif
   const auto start = std::chrono::steady_clock::now();
   auto last_checkpoint = start;
   const std::uint64_t resumed_at = world.step_count();

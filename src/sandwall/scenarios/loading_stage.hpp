@@ -10,6 +10,10 @@
 //   a checkpoint between steps every `checkpoint_steps` of the stage and every
 //     `checkpoint_minutes` of wall time, and at a stop request, which then ends the
 //     run with Interrupted: resuming re-enters the loop at its top, exactly there.
+// Over MPI ranks (LabTestOptions::ranks, docs/engine.md "Domain decomposition") the
+// specimen is cut into slabs for the loop and each rank steps its part; the whole is
+// put together on every rank for a record, a checkpoint, and the upkeep when it is
+// due, and is what the World holds after the loop — the bits of one process.
 #pragma once
 
 #include <cstdint>
@@ -36,6 +40,10 @@ class LoadingStage {
   virtual std::string record(double measure) = 0;
   // Before the step after `stage_steps` steps of the stage.
   virtual void before_step(std::uint64_t stage_steps) = 0;
+  // Whether before_step would change the World then. Over ranks it is asked of each
+  // rank's part (the answers or-ed), and the whole specimen is put together for
+  // before_step only when it is; one process calls before_step at every step.
+  virtual bool upkeep_due(const World& part, std::uint64_t stage_steps) const = 0;
   // The stage's own state for a checkpoint, `wall_s` its wall time so far.
   virtual nlohmann::json checkpoint_state(double wall_s) const = 0;
   // Where the stage is, for the message of a stop ("u_x = 3.420 mm").

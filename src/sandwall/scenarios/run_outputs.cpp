@@ -7,6 +7,8 @@
 #include <fstream>
 #include <numbers>
 
+#include "sandwall/io/output_rank.hpp"
+
 namespace sandwall {
 
 RunOutputs::RunOutputs(const RunDirectory& dir, RunOutputSettings settings)
@@ -15,6 +17,7 @@ RunOutputs::RunOutputs(const RunDirectory& dir, RunOutputSettings settings)
 }
 
 void RunOutputs::snapshot(const World& world, const std::string& label, double u, double phi) {
+  if (!writes_run_files()) return;
   std::filesystem::create_directories(dir_.file("snapshots"));
   const std::string file = label + ".state";
   world.save_state(dir_.file("snapshots/" + file), settings_.state_note);
@@ -30,12 +33,13 @@ void RunOutputs::snapshot(const World& world, const std::string& label, double u
 }
 
 void RunOutputs::vtk_frame(const World& world, double u) {
-  std::filesystem::create_directories(dir_.file("vtk"));
   const std::size_t n = frames_.size();
+  frames_.push_back({u, fmt::format("{:04d}", n)});
+  if (!writes_run_files()) return;
+  std::filesystem::create_directories(dir_.file("vtk"));
   write_spheres_vtu(world, dir_.file(fmt::format("vtk/spheres_{:04d}.vtu", n)));
   write_contacts_vtu(world, dir_.file(fmt::format("vtk/contacts_{:04d}.vtu", n)));
   write_walls_vtu(world, dir_.file(fmt::format("vtk/walls_{:04d}.vtu", n)));
-  frames_.push_back({u, fmt::format("{:04d}", n)});
   for (const char* kind : {"spheres", "contacts", "walls"}) {
     std::vector<PvdFrame> files;
     for (const PvdFrame& f : frames_) files.push_back({f.key, std::string(kind) + "_" + f.file + ".vtu"});

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "sandwall/core/error.hpp"
+#include "sandwall/distributed/communicator.hpp"
 #include "sandwall/scenarios/triaxial.hpp"
 #include "sandwall/scenarios/wall_shear.hpp"
 
@@ -23,14 +24,28 @@ std::unique_ptr<LabTest> open_lab_test(Config& config, const LabTestOptions& opt
   return std::make_unique<WallShearTest>(config, options);
 }
 
-std::string run_scenario(Config& config, bool check_only, bool progress, bool plots, bool overwrite) {
+namespace {
+
+// A triaxial test's loading has not been run across ranks yet.
+void refuse_ranks(const std::string& name, const Communicator* ranks) {
+  if (ranks && ranks->size() > 1 && name == "triaxial")
+    throw InputError(
+        "only the wall shear test runs across MPI ranks so far (docs/engine.md \"Domain decomposition\"); run the "
+        "triaxial test as one process");
+}
+
+}  // namespace
+
+std::string run_scenario(Config& config, bool check_only, bool progress, bool plots, bool overwrite,
+                         const Communicator* ranks) {
   const std::string name = scenario_name(config);
+  refuse_ranks(name, ranks);
   if (name == "triaxial") return run_triaxial(config, check_only, {progress, plots, false, overwrite});
-  return run_wall_shear(config, check_only, {progress, plots, false, overwrite});
+  return run_wall_shear(config, check_only, {progress, plots, false, overwrite, ranks});
 }
 
 std::string resume_scenario(const std::string& run_dir, bool progress, bool plots, int threads,
-                            const std::vector<std::string>& assignments) {
+                            const std::vector<std::string>& assignments, const Communicator* ranks) {
   const std::string config_path = run_dir + "/config.effective.toml";
   if (!std::filesystem::exists(config_path))
     throw InputError(run_dir + ": not a run directory (no config.effective.toml)");
@@ -41,6 +56,7 @@ std::string resume_scenario(const std::string& run_dir, bool progress, bool plot
   config.set_text("run.output", run_dir);
   if (threads >= 0) config.set("run.threads=" + std::to_string(threads));
   const std::string name = config.choice("scenario", "wall_shear", kScenarios);
+  refuse_ranks(name, ranks);
   if (name == "triaxial") {
     if (!assignments.empty())
       throw InputError(
@@ -48,7 +64,7 @@ std::string resume_scenario(const std::string& run_dir, bool progress, bool plot
           "set on a wall shear test's resume, whose settling at μ_c runs for hours at the paper's size)");
     return resume_triaxial(config, run_dir, {progress, plots, true, false});
   }
-  return resume_wall_shear(config, run_dir, {progress, plots, true, false}, assignments);
+  return resume_wall_shear(config, run_dir, {progress, plots, true, false, ranks}, assignments);
 }
 
 }  // namespace sandwall

@@ -18,14 +18,15 @@ inline const std::vector<std::string> kScenarios{"wall_shear", "triaxial"};
 std::unique_ptr<LabTest> open_lab_test(Config& config, const LabTestOptions& options);
 
 // Validates every key; runs the scenario unless check_only. Returns the run directory.
-// A run directory that holds files already is refused unless `overwrite`.
+// A run directory that holds files already is refused unless `overwrite`. `ranks`:
+// the MPI ranks a wall shear test's loading is decomposed over (LabTestOptions).
 std::string run_scenario(Config& config, bool check_only, bool progress = true, bool plots = true,
-                         bool overwrite = false);
+                         bool overwrite = false, const Communicator* ranks = nullptr);
 
 // Continues the interrupted run in `run_dir` (see resume_triaxial, resume_wall_shear);
 // `threads` ≥ 0 replaces run.threads for this process (no result depends on it).
 // `assignments` ("section.key=value"): the keys a resume may set, kResumeSettable.
 std::string resume_scenario(const std::string& run_dir, bool progress = true, bool plots = true, int threads = -1,
-                            const std::vector<std::string>& assignments = {});
+                            const std::vector<std::string>& assignments = {}, const Communicator* ranks = nullptr);
 
 }  // namespace sandwall

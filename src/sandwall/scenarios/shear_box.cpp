@@ -280,22 +280,33 @@ double ShearBox::shear_force() const {
            world.walls[ShearBoxWall::top].force.x);
 }
 
-std::size_t ShearBox::remove_leaked() {
+bool ShearBox::outside(double x, double r) const {
   const double x0 = left_edge(), x1 = x0 + geometry.length;
+  return x + r < x0 || x - r > x1;
+}
+
+bool ShearBox::any_outside(const World& part) const {
+  const ParticleStore& p = part.particles;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (outside(p.position[i].x, p.radius[i])) return true;
+  return false;
+}
+
+std::size_t ShearBox::remove_leaked() {
   const ParticleStore& p = world.particles;
-  std::vector<std::uint8_t> outside(p.size(), 0);
+  std::vector<std::uint8_t> gone(p.size(), 0);
   double volume_out = 0.0;
   bool any = false;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double x = p.position[i].x, r = p.radius[i];
-    if (x + r < x0 || x - r > x1) {
-      outside[i] = 1;
+    if (outside(x, r)) {
+      gone[i] = 1;
       volume_out += grain_solid(r);
       any = true;
     }
   }
   if (!any) return 0;
-  const std::size_t n = world.remove_spheres(outside);
+  const std::size_t n = world.remove_spheres(gone);
   solid_volume -= volume_out;
   leaked += n;
   return n;

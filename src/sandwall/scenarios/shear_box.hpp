@@ -111,6 +111,10 @@ class ShearBox {
   // Removes grains wholly outside the box (beyond a side wall's plane by more than
   // their radius); returns how many.
   std::size_t remove_leaked();
+  // Whether a sphere at x of radius r is such a grain; whether `part` (this box's
+  // World, or one rank's part of it) holds one.
+  bool outside(double x, double r) const;
+  bool any_outside(const World& part) const;
 
   StressServo top_servo(double stress, double gain, double max_speed) const;
 

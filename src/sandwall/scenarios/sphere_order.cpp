@@ -18,7 +18,7 @@ void SphereOrder::sort(World& world) {
 }
 
 bool SphereOrder::keep(World& world, std::uint64_t stage_steps) {
-  if (stage_steps == 0 || stage_steps % kCheckSteps != 0) return false;
+  if (!check_due(stage_steps)) return false;
   if (index_distance(world) <= kDrift * reference) return false;
   sort(world);
   ++sorts;

@@ -20,6 +20,8 @@ struct SphereOrder {
   double reference = 0.0;  // mean index distance right after the last sort
   std::int64_t sorts = 0;  // during the stage (the first, after preparation, not counted)
 
+  // Whether step `stage_steps` of the stage is one at which keep() checks.
+  static bool check_due(std::uint64_t stage_steps) { return stage_steps != 0 && stage_steps % kCheckSteps == 0; }
   // Sorts the spheres (World::sort_spatially) and takes the new reference.
   void sort(World& world);
   // Called after step `stage_steps` of the stage: at each check, sorts again when

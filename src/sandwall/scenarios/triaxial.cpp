@@ -16,6 +16,7 @@
 #include "sandwall/core/interrupt.hpp"
 #include "sandwall/core/version.hpp"
 #include "sandwall/io/checkpoint.hpp"
+#include "sandwall/io/output_rank.hpp"
 #include "sandwall/io/plotting.hpp"
 #include "sandwall/io/progress.hpp"
 #include "sandwall/io/run_directory.hpp"
@@ -212,6 +213,9 @@ class Compression : public LoadingStage {
   }
 
   void before_step(std::uint64_t stage_steps) override { st_.order.keep(specimen_.world, stage_steps); }
+  bool upkeep_due(const World&, std::uint64_t stage_steps) const override {
+    return SphereOrder::check_due(stage_steps);
+  }
 
   nlohmann::json checkpoint_state(double wall_s) const override {
     nlohmann::json driver = st_;
@@ -408,9 +412,9 @@ void TriaxialTest::consolidate() {
                         isotropic_steps, m.st.preparation_wall_s - m.compacted_s, world.step_count(),
                         m.st.preparation_wall_s));
   }
-  m.specimen.world.save_state(dir.file("specimen.state"), p.state_note);
+  if (writes_run_files()) m.specimen.world.save_state(dir.file("specimen.state"), p.state_note);
   // The saved specimen supersedes the preparation's checkpoint.
-  std::filesystem::remove_all(dir.file("checkpoint"));
+  if (writes_run_files()) std::filesystem::remove_all(dir.file("checkpoint"));
 }
 
 void TriaxialTest::shear() {
@@ -515,7 +519,7 @@ void TriaxialTest::summarise() {
       {"state_hash", hash},
   };
   dir.write_json("summary.json", summary);
-  std::filesystem::remove_all(dir.file("checkpoint"));  // finished: nothing left to resume
+  if (writes_run_files()) std::filesystem::remove_all(dir.file("checkpoint"));  // finished: nothing left to resume
   if (lab_.options.plots) dir.log(run_plot_script("triaxial.py", "'" + dir.path() + "'"));
   dir.log(fmt::format("E = {:.1f} MPa, ν = {:.3f}, φ_max = {:.1f}° at ε1 = {:.3f}, ψ = {:.1f}°; results in {}/",
                       r.young_modulus / 1e6, r.poisson_ratio, r.friction_angle_max * kRadToDeg, r.strain_at_peak,

@@ -18,6 +18,7 @@
 #include "sandwall/core/interrupt.hpp"
 #include "sandwall/core/version.hpp"
 #include "sandwall/io/checkpoint.hpp"
+#include "sandwall/io/output_rank.hpp"
 #include "sandwall/io/plotting.hpp"
 #include "sandwall/io/progress.hpp"
 #include "sandwall/io/run_directory.hpp"
@@ -336,6 +337,11 @@ class Shearing : public LoadingStage {
     st_.order.keep(box_.world, stage_steps);
   }
 
+  bool upkeep_due(const World& part, std::uint64_t stage_steps) const override {
+    if (SphereOrder::check_due(stage_steps)) return true;
+    return stage_steps > 0 && stage_steps % kLeakCheckSteps == 0 && box_.any_outside(part);
+  }
+
   nlohmann::json checkpoint_state(double wall_s) const override {
     nlohmann::json driver = st_;
     driver["solid_volume"] = box_.solid_volume;
@@ -597,7 +603,7 @@ void WallShearTest::consolidate() {
     m.st.preparation_wall_s = seconds_since(m.process_start);
     m.st.compaction.void_ratio = m.box.void_ratio();
     m.st.leaked_preparation = static_cast<std::int64_t>(m.box.leaked);
-    m.box.world.save_state(dir.file("specimen.state"), p.state_note);
+    if (writes_run_files()) m.box.world.save_state(dir.file("specimen.state"), p.state_note);
     write_specimen_meta(dir, m.box, m.st);
     return;
   }
@@ -620,10 +626,10 @@ void WallShearTest::consolidate() {
                       m.st.preparation_wall_s - m.compacted_s, m.box.world.step_count(), m.st.preparation_wall_s));
   m.box.preparation_check = nullptr;
   m.st.leaked_preparation = static_cast<std::int64_t>(m.box.leaked);
-  m.box.world.save_state(dir.file("specimen.state"), p.state_note);
+  if (writes_run_files()) m.box.world.save_state(dir.file("specimen.state"), p.state_note);
   write_specimen_meta(dir, m.box, m.st);
   // The saved specimen supersedes the preparation's checkpoint.
-  std::filesystem::remove_all(dir.file("checkpoint"));
+  if (writes_run_files()) std::filesystem::remove_all(dir.file("checkpoint"));
 }
 
 void WallShearTest::shear() {
@@ -681,6 +687,8 @@ void WallShearTest::shear() {
 }
 
 void WallShearTest::summarise() {
+  // The summary is read from the run's files: the process that wrote them writes it.
+  if (!writes_run_files()) return;
   const Impl& m = *impl_;
   const WallShearParams& p = m.p;
   const ShearState& st = m.st;
@@ -740,7 +748,7 @@ void WallShearTest::summarise() {
                                    std::max(1e-9, m.shearing.process_seconds)},
   };
   dir.write_json("summary.json", summary);
-  std::filesystem::remove_all(dir.file("checkpoint"));  // finished: nothing left to resume
+  if (writes_run_files()) std::filesystem::remove_all(dir.file("checkpoint"));  // finished: nothing left to resume
   if (lab_.options.plots) dir.log(run_plot_script("wall_shear.py", "'" + dir.path() + "'"));
   dir.log(
       fmt::format("φw,max = {:.1f}° at u_x = {:.2f} mm, φw,res = {:.1f}° (u_x ≥ {:.1f} mm), εv = {:+.2f} %, "

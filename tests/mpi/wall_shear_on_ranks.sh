@@ -1,0 +1,81 @@
+#!/usr/bin/env bash
+# The wall shear test across MPI ranks against one process (docs/engine.md "Domain
+# decomposition"). From one prepared specimen (16 × 10 × 5 d50, as
+# tests/cli/resume_test.cpp), 0.4 mm of shear:
+#   - by one process, and by 2 and 3 ranks: the same series.csv, snapshots, ParaView
+#     files and summary (but its wall times), byte for byte;
+#   - a run on 3 ranks killed after its first checkpoint and resumed on 2 ranks, and
+#     one on 2 ranks killed and resumed by one process: the same again.
+# Usage: wall_shear_on_ranks.sh SANDWALL MPIEXEC SOURCE_DIR WORK_DIR
+set -euo pipefail
+sandwall=$1 mpiexec=$2 source=$3 work=$4
+rm -rf "$work"
+mkdir -p "$work"
+box=(--set box.length_d50=16 --set box.height_d50=10 --set box.width_d50=5 --set shear.inertial_number=2e-3)
+"$sandwall" run "$source/examples/quick/wall_shear_Rn1.toml" "${box[@]}" --set shear.displacement=0.05e-3 \
+  --set shear.residual_from=0 --output "$work/specimen" --quiet --threads 1 > /dev/null
+shear=("$source/examples/quick/wall_shear_Rn1.toml" "${box[@]}" --set shear.displacement=0.4e-3
+  --set shear.residual_from=0.2e-3 --set "specimen.load=\"$work/specimen/specimen.state\""
+  --set checkpoint.every_steps=2000 --quiet --threads 1)
+
+# The run directory's files, but the wall times of the summary and the log's lines
+# that carry them.
+fingerprint() {
+  local dir=$1
+  (cd "$dir" && find series.csv snapshots vtk -type f | sort | xargs sha256sum)
+  python3 - "$dir/summary.json" <<'PY'
+import json, sys
+summary = json.load(open(sys.argv[1]))
+def strip(value):
+    if isinstance(value, dict):
+        return {k: strip(v) for k, v in value.items() if not (k.endswith("_s") or k.endswith("_per_s") or k == "process")}
+    return value
+print(json.dumps(strip(summary), sort_keys=True))
+PY
+}
+
+"$sandwall" run "${shear[@]}" --output "$work/alone" > /dev/null
+reference=$(fingerprint "$work/alone")
+python3 -c "import json,sys; s=json.load(open(sys.argv[1])); print('one process:', s['spheres'], 'spheres,', s['leaked'], 'left the box while shearing')" "$work/alone/summary.json"
+
+status=0
+compare() {
+  local what=$1 dir=$2
+  if [ "$(fingerprint "$dir")" == "$reference" ]; then
+    echo "same as one process: $what"
+  else
+    echo "DIFFERENT from one process: $what"
+    diff <(echo "$reference") <(fingerprint "$dir") | head -20
+    status=1
+  fi
+}
+
+for ranks in 2 3; do
+  "$mpiexec" -np "$ranks" "$sandwall" run "${shear[@]}" --output "$work/ranks$ranks" > /dev/null
+  compare "$ranks ranks" "$work/ranks$ranks"
+done
+
+# Killed after its first checkpoint of the shear (every rank, as a crash would).
+killed_after_checkpoint() {
+  local dir=$1
+  shift
+  "$@" > /dev/null 2>&1 &
+  local launcher=$!
+  for _ in $(seq 1 1200); do
+    if [ -f "$dir/checkpoint/driver.json" ] && grep -q '"stage": "shear"' "$dir/checkpoint/driver.json"; then break; fi
+    sleep 0.1
+  done
+  sleep 0.3
+  pkill -KILL -f -- "--output $dir" || true
+  wait "$launcher" && { echo "the run in $dir finished before it was killed"; status=1; }
+  [ -f "$dir/checkpoint/driver.json" ] || { echo "no checkpoint in $dir"; status=1; }
+}
+
+killed_after_checkpoint "$work/from3to2" "$mpiexec" -np 3 "$sandwall" run "${shear[@]}" --output "$work/from3to2"
+"$mpiexec" -np 2 "$sandwall" resume "$work/from3to2" --quiet --threads 1 > /dev/null
+compare "killed on 3 ranks, resumed on 2" "$work/from3to2"
+
+killed_after_checkpoint "$work/from2to1" "$mpiexec" -np 2 "$sandwall" run "${shear[@]}" --output "$work/from2to1"
+"$sandwall" resume "$work/from2to1" --quiet --threads 1 > /dev/null
+compare "killed on 2 ranks, resumed by one process" "$work/from2to1"
+exit $status
