@@ -50,19 +50,20 @@ if(SANDWALL_HAVE_MPI)
 endif()
 if(SANDWALL_HAVE_MPI)
   # What does not yet run across ranks says so, on every rank, and stops them all.
-  # The wall shear test on 2 and 3 ranks, killed and resumed on another rank count,
-  # against one process: the run directories' files byte for byte.
-  add_test(NAME Decomposition.WallShearOnRanksIsTheOneProcessRun
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/wall_shear_on_ranks.sh $<TARGET_FILE:sandwall> ${MPIEXEC_EXECUTABLE}
-                   ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/mpi_wall_shear)
-  set_tests_properties(Decomposition.WallShearOnRanksIsTheOneProcessRun PROPERTIES LABELS mpi TIMEOUT 900
+  # The wall shear test on 2 and 3 ranks, killed and resumed on another rank count, and
+  # the triaxial test on 3 ranks, against one process: the run directories' files byte
+  # for byte.
+  add_test(NAME Decomposition.LabTestsOnRanksAreTheOneProcessRuns
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/lab_tests_on_ranks.sh $<TARGET_FILE:sandwall> ${MPIEXEC_EXECUTABLE}
+                   ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/mpi_lab_tests)
+  set_tests_properties(Decomposition.LabTestsOnRanksAreTheOneProcessRuns PROPERTIES LABELS mpi TIMEOUT 900
                        ENVIRONMENT "${mpi_environment};OMP_NUM_THREADS=1")
   add_test(NAME Decomposition.CheckRefusesRanks
            COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:sandwall> check
                    ${CMAKE_SOURCE_DIR}/examples/quick/wall_shear_Rn1.toml)
   set_tests_properties(Decomposition.CheckRefusesRanks PROPERTIES LABELS mpi TIMEOUT 120
                        ENVIRONMENT "${mpi_environment};OMP_NUM_THREADS=1"
-                       PASS_REGULAR_EXPRESSION "only `sandwall run`, `resume` \\(of a wall shear test\\) and `bench` run across MPI ranks")
+                       PASS_REGULAR_EXPRESSION "only `sandwall run`, `resume` and `bench` run across MPI ranks")
   add_test(NAME Decomposition.AnErrorOnOneRankStopsAll
            COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:sandwall> bench --packing
                    ${CMAKE_CURRENT_SOURCE_DIR}/data/no_such_packing.txt)

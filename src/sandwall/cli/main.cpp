@@ -256,7 +256,7 @@ int main(int argc, char** argv) try {
           sandwall::run_scenario(config, false, !quiet, true, overwrite, ranks.get());
         });
       throw sandwall::InputError(
-          "only `sandwall run`, `resume` (of a wall shear test) and `bench` run across MPI ranks so far "
+          "only `sandwall run`, `resume` and `bench` run across MPI ranks so far "
           "(docs/engine.md \"Domain decomposition\"); run this command as one process");
     }
 #endif

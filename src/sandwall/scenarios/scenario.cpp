@@ -3,7 +3,6 @@
 #include <filesystem>
 
 #include "sandwall/core/error.hpp"
-#include "sandwall/distributed/communicator.hpp"
 #include "sandwall/scenarios/triaxial.hpp"
 #include "sandwall/scenarios/wall_shear.hpp"
 
@@ -24,23 +23,10 @@ std::unique_ptr<LabTest> open_lab_test(Config& config, const LabTestOptions& opt
   return std::make_unique<WallShearTest>(config, options);
 }
 
-namespace {
-
-// A triaxial test's loading has not been run across ranks yet.
-void refuse_ranks(const std::string& name, const Communicator* ranks) {
-  if (ranks && ranks->size() > 1 && name == "triaxial")
-    throw InputError(
-        "only the wall shear test runs across MPI ranks so far (docs/engine.md \"Domain decomposition\"); run the "
-        "triaxial test as one process");
-}
-
-}  // namespace
-
 std::string run_scenario(Config& config, bool check_only, bool progress, bool plots, bool overwrite,
                          const Communicator* ranks) {
   const std::string name = scenario_name(config);
-  refuse_ranks(name, ranks);
-  if (name == "triaxial") return run_triaxial(config, check_only, {progress, plots, false, overwrite});
+  if (name == "triaxial") return run_triaxial(config, check_only, {progress, plots, false, overwrite, ranks});
   return run_wall_shear(config, check_only, {progress, plots, false, overwrite, ranks});
 }
 
@@ -56,13 +42,12 @@ std::string resume_scenario(const std::string& run_dir, bool progress, bool plot
   config.set_text("run.output", run_dir);
   if (threads >= 0) config.set("run.threads=" + std::to_string(threads));
   const std::string name = config.choice("scenario", "wall_shear", kScenarios);
-  refuse_ranks(name, ranks);
   if (name == "triaxial") {
     if (!assignments.empty())
       throw InputError(
           "resume --set: a triaxial test resumes as it was configured (the cap specimen.compaction_steps may be "
           "set on a wall shear test's resume, whose settling at μ_c runs for hours at the paper's size)");
-    return resume_triaxial(config, run_dir, {progress, plots, true, false});
+    return resume_triaxial(config, run_dir, {progress, plots, true, false, ranks});
   }
   return resume_wall_shear(config, run_dir, {progress, plots, true, false, ranks}, assignments);
 }

@@ -19,7 +19,7 @@ std::unique_ptr<LabTest> open_lab_test(Config& config, const LabTestOptions& opt
 
 // Validates every key; runs the scenario unless check_only. Returns the run directory.
 // A run directory that holds files already is refused unless `overwrite`. `ranks`:
-// the MPI ranks a wall shear test's loading is decomposed over (LabTestOptions).
+// the MPI ranks the test's loading is decomposed over (LabTestOptions).
 std::string run_scenario(Config& config, bool check_only, bool progress = true, bool plots = true,
                          bool overwrite = false, const Communicator* ranks = nullptr);
 

@@ -467,6 +467,8 @@ void TriaxialTest::shear() {
 }
 
 void TriaxialTest::summarise() {
+  // The summary is read from the run's files: the process that wrote them writes it.
+  if (!writes_run_files()) return;
   Impl& m = *impl_;
   const TriaxialParams& p = m.p;
   const ShearState& st = m.st;

@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
-# The wall shear test across MPI ranks against one process (docs/engine.md "Domain
-# decomposition"). From one prepared specimen (16 × 10 × 5 d50, as
+# The lab tests across MPI ranks against one process (docs/engine.md "Domain
+# decomposition"). The wall shear test, from one prepared specimen (16 × 10 × 5 d50, as
 # tests/cli/resume_test.cpp), 0.4 mm of shear:
 #   - by one process, and by 2 and 3 ranks: the same series.csv, snapshots, ParaView
 #     files and summary (but its wall times), byte for byte;
 #   - a run on 3 ranks killed after its first checkpoint and resumed on 2 ranks, and
-#     one on 2 ranks killed and resumed by one process: the same again.
-# Usage: wall_shear_on_ranks.sh SANDWALL MPIEXEC SOURCE_DIR WORK_DIR
+#     one on 2 ranks killed and resumed by one process: the same again;
+# and the quick triaxial test by one process and by 3 ranks.
+# Usage: lab_tests_on_ranks.sh SANDWALL MPIEXEC SOURCE_DIR WORK_DIR
 set -euo pipefail
 sandwall=$1 mpiexec=$2 source=$3 work=$4
 rm -rf "$work"
@@ -22,7 +23,7 @@ shear=("$source/examples/quick/wall_shear_Rn1.toml" "${box[@]}" --set shear.disp
 # that carry them.
 fingerprint() {
   local dir=$1
-  (cd "$dir" && find series.csv snapshots vtk -type f | sort | xargs sha256sum)
+  (cd "$dir" && find series.csv $(ls -d snapshots vtk 2> /dev/null) -type f | sort | xargs sha256sum)
   python3 - "$dir/summary.json" <<'PY'
 import json, sys
 summary = json.load(open(sys.argv[1]))
@@ -78,4 +79,11 @@ compare "killed on 3 ranks, resumed on 2" "$work/from3to2"
 killed_after_checkpoint "$work/from2to1" "$mpiexec" -np 2 "$sandwall" run "${shear[@]}" --output "$work/from2to1"
 "$sandwall" resume "$work/from2to1" --quiet --threads 1 > /dev/null
 compare "killed on 2 ranks, resumed by one process" "$work/from2to1"
+
+# The triaxial test (400 grains, to ε1 = 0.10) by one process and by 3 ranks.
+triaxial=("$source/examples/triaxial/quick.toml" --set grains.count=400 --quiet --threads 1)
+"$sandwall" run "${triaxial[@]}" --output "$work/triaxial_alone" > /dev/null
+reference=$(fingerprint "$work/triaxial_alone")
+"$mpiexec" -np 3 "$sandwall" run "${triaxial[@]}" --output "$work/triaxial_ranks3" > /dev/null
+compare "triaxial test on 3 ranks" "$work/triaxial_ranks3"
 exit $status
