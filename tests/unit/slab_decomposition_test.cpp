@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
+#include <vector>
 
 #include "sandwall/core/error.hpp"
 #include "sandwall/core/random.hpp"
@@ -54,6 +56,36 @@ TEST(SlabDecomposition, HoldersAreTheOwnerAndTheSlabsWithinTheHalo) {
 TEST(SlabDecomposition, MoreRanksThanSpheresIsRefused) {
   EXPECT_THROW(SlabDecomposition::balanced(random_centres(3), 4), InputError);
   EXPECT_THROW(SlabDecomposition::balanced(random_centres(3), 0), InputError);
+  EXPECT_THROW(SlabDecomposition::weighted(random_centres(3), {1.0, 1.0, 1.0}, 4), InputError);
+}
+
+// The work of every slab over its centres' weights.
+std::vector<double> slab_weights(const SlabDecomposition& slabs, const std::vector<Vec3>& centres,
+                                 const std::vector<double>& weight) {
+  std::vector<double> sum(slabs.parts(), 0.0);
+  for (std::size_t i = 0; i < centres.size(); ++i) sum[slabs.owner(centres[i].x)] += weight[i];
+  return sum;
+}
+
+TEST(SlabDecomposition, WeightedCutsGiveEverySlabTheSameWork) {
+  const std::vector<Vec3> centres = random_centres(2000);
+  // Spheres in the first fifth of the box (x < 20 mm, the passive wedge at a left
+  // wall, say) cost four times the others.
+  std::vector<double> weight(centres.size());
+  for (std::size_t i = 0; i < centres.size(); ++i) weight[i] = centres[i].x < 0.02 ? 4.0 : 1.0;
+  for (int parts : {2, 3, 5}) {
+    const SlabDecomposition slabs = SlabDecomposition::weighted(centres, weight, parts);
+    const std::vector<double> work = slab_weights(slabs, centres, weight);
+    const double total = std::accumulate(work.begin(), work.end(), 0.0);
+    // Equal within one sphere's weight (4) of the total's share.
+    for (double w : work) EXPECT_NEAR(w, total / parts, 4.0) << parts << " slabs";
+    // The costly slab is narrower: the first cut lies left of the equal-count one.
+    EXPECT_LT(slabs.cuts()[1], SlabDecomposition::balanced(centres, parts).cuts()[1]);
+  }
+  // Equal weights: equal counts, as balanced() cuts them (±1).
+  const SlabDecomposition even = SlabDecomposition::weighted(centres, std::vector<double>(centres.size(), 1.0), 4);
+  const std::vector<double> counts = slab_weights(even, centres, std::vector<double>(centres.size(), 1.0));
+  EXPECT_LE(*std::max_element(counts.begin(), counts.end()) - *std::min_element(counts.begin(), counts.end()), 1.0);
 }
 
 }  // namespace

@@ -17,6 +17,9 @@ class SlabDecomposition {
   // Cuts that give every slab the same number of centres (± 1): each inner cut
   // halfway between the centres on either side of it, in the order of x.
   static SlabDecomposition balanced(const std::vector<Vec3>& centres, int parts);
+  // Cuts that give every slab the same total `weight` (one per centre, positive: the
+  // measured cost of its sphere), each cut halfway between the centres on either side.
+  static SlabDecomposition weighted(const std::vector<Vec3>& centres, const std::vector<double>& weight, int parts);
 
   int parts() const { return static_cast<int>(cuts_.size()) - 1; }
   const std::vector<double>& cuts() const { return cuts_; }  // m, parts() + 1 values

@@ -568,6 +568,14 @@ std::uint64_t SlabExchange::state_hash(const World& world) const {
   return h;
 }
 
+std::vector<double> SlabExchange::work_by_rank() const {
+  ByteWriter out;
+  out.put(work_seconds_);
+  std::vector<double> work;
+  for (const std::vector<char>& bytes : comm_.all_gather(out.bytes)) work.push_back(ByteReader(bytes).get<double>());
+  return work;
+}
+
 std::uint64_t SlabExchange::neighbor_pairs(const World& world) const {
   std::uint64_t count = 0;
   for (std::uint32_t a : world.pairs.first) count += ghost_[a] ? 0 : 1;

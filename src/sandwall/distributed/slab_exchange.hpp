@@ -48,6 +48,12 @@ class SlabExchange final : public DomainExchange {
   double min(double local) override { return comm_.min(local); }
   bool any(bool local) override { return comm_.any(local); }
   void sum_walls(World& world) override;
+  void add_work(double seconds) override { work_seconds_ += seconds; }
+
+  // Collective. Every rank's measured work since this exchange began (s), by rank.
+  std::vector<double> work_by_rank() const;
+  // The rank that owns a sphere placed at x in this decomposition.
+  int owner_of(double x) const { return slabs_.owner(x); }
 
   // Collective. The whole specimen on every rank, put together from the parts'
   // own spheres, the pairs of which they own the first sphere and their spheres'
@@ -81,6 +87,7 @@ class SlabExchange final : public DomainExchange {
   std::vector<std::vector<char>> send_buffer_, receive_buffer_;
   std::size_t ghost_bytes_sent_ = 0;
   std::size_t wall_bytes_gathered_ = 0;
+  double work_seconds_ = 0.0;
 
   // Ownership and ghost traffic of the part's spheres from their places at a
   // rebuild: ghost_, and which own spheres go to which ranks, which ghosts come

@@ -10,11 +10,28 @@
 namespace sandwall {
 namespace {
 
+// Cuts of equal measured work: each rank's seconds per own sphere since `previous`
+// began, a sphere weighing that of the rank owning its place there. A rank that
+// measured nothing (no step yet) leaves the cuts of equal counts.
+SlabDecomposition measured_cuts(const std::vector<Vec3>& place, const SlabExchange& previous, int parts) {
+  const std::vector<double> work = previous.work_by_rank();
+  std::vector<std::uint64_t> count(work.size(), 0);
+  for (const Vec3& x : place) ++count[previous.owner_of(x.x)];
+  std::vector<double> per_sphere(work.size());
+  for (std::size_t r = 0; r < work.size(); ++r) {
+    if (!(work[r] > 0.0) || count[r] == 0) return SlabDecomposition::balanced(place, parts);
+    per_sphere[r] = work[r] / static_cast<double>(count[r]);
+  }
+  std::vector<double> weight(place.size());
+  for (std::size_t i = 0; i < place.size(); ++i) weight[i] = per_sphere[previous.owner_of(place[i].x)];
+  return SlabDecomposition::weighted(place, weight, parts);
+}
+
 // A prepared whole (loaded from a state file, or stepped): each part keeps its
 // spheres, own and ghosts, and the rows of the whole's tables it lists — the pairs
 // with a sphere of its own, the wall candidates of its own spheres — with every
 // history and force row, and steps on from the whole's neighbour lists.
-std::unique_ptr<WorldPart> split_prepared(const World& whole, const Communicator& comm) {
+std::unique_ptr<WorldPart> split_prepared(const World& whole, const Communicator& comm, const SlabExchange* previous) {
   const ParticleStore& all = whole.particles;
   const std::size_t n = all.size();
   // Ownership and ghosts as the last rebuild decided them, from the places it
@@ -24,7 +41,8 @@ std::unique_ptr<WorldPart> split_prepared(const World& whole, const Communicator
   const std::vector<Vec3>& place = placed ? whole.positions_at_rebuild() : all.position;
   const double r_max = n ? *std::max_element(all.radius.begin(), all.radius.end()) : 0.0;
   const double halo = 2.0 * r_max + whole.skin();
-  SlabDecomposition slabs = SlabDecomposition::balanced(place, comm.size());
+  SlabDecomposition slabs =
+      previous ? measured_cuts(place, *previous, comm.size()) : SlabDecomposition::balanced(place, comm.size());
   const int me = comm.rank();
   std::vector<std::uint32_t> local(n, kRemovedSphere);  // the part's index of each sphere of the whole
   std::vector<std::uint8_t> own(n, 0);
@@ -100,10 +118,10 @@ std::unique_ptr<WorldPart> split_prepared(const World& whole, const Communicator
 
 }  // namespace
 
-std::unique_ptr<WorldPart> split_world(const World& whole, const Communicator& comm) {
+std::unique_ptr<WorldPart> split_world(const World& whole, const Communicator& comm, const SlabExchange* previous) {
   if (whole.domain.periodic[0]) throw InputError("a specimen periodic along x cannot yet be cut into slabs along x");
   if (whole.exchange()) throw InputError("a World split between ranks already is split again");
-  if (whole.prepared()) return split_prepared(whole, comm);
+  if (whole.prepared()) return split_prepared(whole, comm, previous);
   auto part = std::make_unique<WorldPart>();
   World& w = part->world;
   w.materials = whole.materials;

@@ -28,7 +28,12 @@ struct WorldPart {
 // lists and histories kept: the parts step on as the whole would have, bit for bit
 // (a resume on another number of ranks). The controllers are copied: they must act
 // through the World they are called with, not through references into `whole`.
-std::unique_ptr<WorldPart> split_world(const World& whole, const Communicator& comm);
+// With `previous` (collective then) — the parts `whole` was put together from — a
+// prepared `whole` is cut by the work each rank measured since that cut instead
+// (load balance): a sphere weighs the seconds per sphere of the rank that owned
+// it. Where the cuts fall changes no bit.
+std::unique_ptr<WorldPart> split_world(const World& whole, const Communicator& comm,
+                                       const SlabExchange* previous = nullptr);
 
 // Collective. The whole specimen the parts make up, on every rank: the World one
 // process would hold at this step (SlabExchange::unite), e.g. to save its state.

@@ -33,8 +33,26 @@ LoadingResult run_loading_on_ranks(LabRun& run, World& world, LoadingStage& stag
   std::unique_ptr<WorldPart> part = split_world(world, ranks);
   std::swap(world, part->world);  // `world`: this rank's part
   part->world = World{};          // the whole it was cut from, no longer needed
+  // The balance of the ranks' measured work, in the log at most every 10,000 steps.
+  std::uint64_t balance_logged_at = world.step_count();
+  const auto log_balance = [&] {
+    if (world.step_count() < balance_logged_at + 10'000) return;
+    const std::vector<double> work = part->exchange->work_by_rank();
+    double most = 0.0, total = 0.0;
+    std::string each;
+    for (double w : work) {
+      most = std::max(most, w);
+      total += w;
+      each += fmt::format("{}{:.1f}", each.empty() ? "" : " / ", w);
+    }
+    run.dir.log(
+        fmt::format("step {}: the ranks' work since the last cut {} s (most/mean {:.3f}); slabs cut again by it",
+                    world.step_count(), each, most * static_cast<double>(work.size()) / std::max(total, 1e-30)));
+    balance_logged_at = world.step_count();
+  };
   // Runs `f` with `world` the whole specimen; `changes_rows`: f may change its
-  // spheres or contacts (the upkeep), and the whole is cut into slabs again after it.
+  // spheres or contacts (the upkeep), and the whole is cut into slabs again after it,
+  // by the work each rank measured (load balance).
   const auto on_whole = [&](bool changes_rows, const std::function<void()>& f) {
     World whole = part->exchange->unite(world);
     std::swap(world, whole);
@@ -43,7 +61,8 @@ LoadingResult run_loading_on_ranks(LabRun& run, World& world, LoadingStage& stag
       std::swap(world, whole);
       return;
     }
-    part = split_world(world, ranks);
+    log_balance();
+    part = split_world(world, ranks, part->exchange.get());
     std::swap(world, part->world);
     part->world = World{};
   };

@@ -15,7 +15,10 @@
 //   update_ghosts    after the spheres moved: the ghosts take their owners' state;
 //   max, min, any    reductions of values that order cannot change;
 //   sum_walls        the walls' resultants over every part's contacts, in the whole
-//                    specimen's candidate order.
+//                    specimen's candidate order;
+//   add_work         the seconds this part spent on its spheres' and contacts' work
+//                    in the step (the forces and the integration, no waiting): the
+//                    measured cost the next cut balances.
 #pragma once
 
 #include <cstdint>
@@ -36,6 +39,7 @@ class DomainExchange {
   virtual double min(double local) = 0;
   virtual bool any(bool local) = 0;
   virtual void sum_walls(World& world) = 0;
+  virtual void add_work(double seconds) = 0;
 };
 
 }  // namespace sandwall

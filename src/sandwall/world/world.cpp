@@ -292,8 +292,14 @@ void World::step() {
 
   // Stages 2, 3 and 5 for the spheres and the walls' sums; then the walls'
   // controllers and motion.
-  advance_spheres();
-  if (exchange_) exchange_after_motion();
+  if (exchange_) {
+    const auto start = std::chrono::steady_clock::now();
+    advance_spheres();
+    exchange_->add_work(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    exchange_after_motion();
+  } else {
+    advance_spheres();
+  }
   for (auto& control : controllers) control(*this);
   for (Wall& w : walls) w.translation += dt_ * w.velocity;
   time_ += dt_;
