@@ -6,7 +6,7 @@
 #     files and summary (but its wall times), byte for byte;
 #   - a run on 3 ranks killed after its first checkpoint and resumed on 2 ranks, and
 #     one on 2 ranks killed and resumed by one process: the same again;
-# and the quick triaxial test by one process and by 3 ranks.
+# the quick triaxial test by one process and by 3 ranks; the 2D mode on 2 ranks.
 # Usage: lab_tests_on_ranks.sh SANDWALL MPIEXEC SOURCE_DIR WORK_DIR
 set -euo pipefail
 sandwall=$1 mpiexec=$2 source=$3 work=$4
@@ -86,4 +86,12 @@ triaxial=("$source/examples/triaxial/quick.toml" --set grains.count=400 --quiet 
 reference=$(fingerprint "$work/triaxial_alone")
 "$mpiexec" -np 3 "$sandwall" run "${triaxial[@]}" --output "$work/triaxial_ranks3" > /dev/null
 compare "triaxial test on 3 ranks" "$work/triaxial_ranks3"
+
+# The 2D mode (one layer in plane motion, 40 × 16 d50, 0.3 mm) by one process and 2 ranks.
+planar=("$source/examples/paper/wall_shear_2d.toml" --set box.length_d50=40 --set box.height_d50=16
+  --set shear.displacement=0.3e-3 --set shear.residual_from=0.1e-3 --quiet --threads 1)
+"$sandwall" run "${planar[@]}" --output "$work/planar_alone" > /dev/null
+reference=$(fingerprint "$work/planar_alone")
+"$mpiexec" -np 2 "$sandwall" run "${planar[@]}" --output "$work/planar_ranks2" > /dev/null
+compare "2D mode on 2 ranks" "$work/planar_ranks2"
 exit $status
