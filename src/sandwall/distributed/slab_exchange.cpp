@@ -4,98 +4,16 @@
 
 #include <algorithm>
 #include <cstring>
-#include <stdexcept>
-#include <type_traits>
 
 #include "sandwall/core/error.hpp"
 #include "sandwall/core/fnv_hash.hpp"
+#include "sandwall/distributed/rank_records.hpp"
 #include "sandwall/world/world.hpp"
 
 namespace sandwall {
 namespace {
 
-// Records travel as raw bytes between ranks of one build on one kind of machine.
-class ByteWriter {
- public:
-  template <class T>
-  void put(const T& value) {
-    static_assert(std::is_trivially_copyable_v<T>);
-    const auto* p = reinterpret_cast<const char*>(&value);
-    bytes.insert(bytes.end(), p, p + sizeof(T));
-  }
-  std::vector<char> bytes;
-};
-
-class ByteReader {
- public:
-  explicit ByteReader(const std::vector<char>& bytes) : bytes_(bytes) {}
-  template <class T>
-  T get() {
-    static_assert(std::is_trivially_copyable_v<T>);
-    T value;
-    std::memcpy(&value, bytes_.data() + at_, sizeof(T));
-    at_ += sizeof(T);
-    return value;
-  }
-  bool done() const { return at_ >= bytes_.size(); }
-
- private:
-  const std::vector<char>& bytes_;
-  std::size_t at_ = 0;
-};
-
-// Everything a sphere carries (ParticleStore's arrays), and where it belongs.
-struct SphereRecord {
-  std::uint32_t global_index, id;
-  std::uint16_t material;
-  Vec3 position, velocity, angular_velocity, force, torque, rotation, displacement;
-  Quaternion orientation;
-  double radius, mass, inverse_mass, inverse_inertia;
-};
-
-SphereRecord sphere_record(const ParticleStore& p, std::size_t i, std::uint32_t global_index) {
-  return {global_index,          p.id[i],     p.material[i], p.position[i],     p.velocity[i],
-          p.angular_velocity[i], p.force[i],  p.torque[i],   p.rotation[i],     p.displacement[i],
-          p.orientation[i],      p.radius[i], p.mass[i],     p.inverse_mass[i], p.inverse_inertia[i]};
-}
-
-// The spheres of `records`, in their order.
-ParticleStore sphere_rows(const std::vector<SphereRecord>& records) {
-  const std::size_t m = records.size();
-  ParticleStore next;
-  next.position.resize(m);
-  next.velocity.resize(m);
-  next.angular_velocity.resize(m);
-  next.force.resize(m);
-  next.torque.resize(m);
-  next.radius.resize(m);
-  next.mass.resize(m);
-  next.inverse_mass.resize(m);
-  next.inverse_inertia.resize(m);
-  next.material.resize(m);
-  next.id.resize(m);
-  next.rotation.resize(m);
-  next.displacement.resize(m);
-  next.orientation.resize(m);
-  for (std::size_t k = 0; k < m; ++k) {
-    const SphereRecord& r = records[k];
-    next.position[k] = r.position;
-    next.velocity[k] = r.velocity;
-    next.angular_velocity[k] = r.angular_velocity;
-    next.force[k] = r.force;
-    next.torque[k] = r.torque;
-    next.radius[k] = r.radius;
-    next.mass[k] = r.mass;
-    next.inverse_mass[k] = r.inverse_mass;
-    next.inverse_inertia[k] = r.inverse_inertia;
-    next.material[k] = r.material;
-    next.id[k] = r.id;
-    next.rotation[k] = r.rotation;
-    next.displacement[k] = r.displacement;
-    next.orientation[k] = r.orientation;
-  }
-  return next;
-}
+using namespace rank_records;
 
 // A pair's persistent part: which spheres, and its history.
 struct PairRecord {
@@ -119,30 +37,7 @@ struct WallShareRecord {
   double stiffness;
 };
 
-// A pair's whole row, for the assembled whole specimen (SlabExchange::unite).
-struct PairRowRecord {
-  std::uint32_t first, second;  // global indices, first < second
-  std::uint8_t image, touching;
-  ContactHistory history;
-  Vec3 force_on_second, torque_on_first, torque_on_second;
-};
-
-// A wall candidate's head; its triangles and slots follow it.
-struct CandidateRecord {
-  std::uint32_t sphere, wall, slots, triangles;  // global index of the sphere
-};
-
-// A wall contact slot's whole row (SlabExchange::unite).
-struct SlotRowRecord {
-  std::uint32_t feature;
-  ContactHistory history;
-  Vec3 force_on_wall, torque_on_sphere, moment_on_wall, contact_point;
-  double normal_stiffness;
-};
-
 constexpr char kSpheres = 's', kPairs = 'p', kWallSlots = 'w';
-
-std::uint64_t key(std::uint32_t a, std::uint32_t b) { return (static_cast<std::uint64_t>(a) << 32) | b; }
 
 }  // namespace
 
@@ -399,145 +294,6 @@ void SlabExchange::sum_walls(World& world) {
     wall.stiffness += s.stiffness;
     ++wall.contact_count;
   }
-}
-
-World SlabExchange::unite(const World& part) const {
-  const ParticleStore& p = part.particles;
-  const PairTable& pairs = part.pairs;
-  const WallContactTable& walls = part.wall_contacts;
-  const std::vector<Vec3>& place = part.positions_at_rebuild();
-  const bool placed = place.size() == p.size();  // else the next step rebuilds anyway
-  // The force rows are there between steps, unless a rebuild is under way.
-  const bool forces = pairs.force_on_second.size() == pairs.size();
-
-  ByteWriter sphere_bytes, pair_bytes, wall_bytes;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (ghost_[i]) continue;
-    sphere_bytes.put(sphere_record(p, i, global_index_[i]));
-    sphere_bytes.put(placed ? place[i] : Vec3{});
-  }
-  for (std::size_t k = 0; k < pairs.size(); ++k) {
-    if (ghost_[pairs.first[k]]) continue;  // its first sphere's owner sends it
-    pair_bytes.put(PairRowRecord{global_index_[pairs.first[k]], global_index_[pairs.second[k]], pairs.image[k],
-                                 pairs.touching[k], pairs.history.get(k), forces ? pairs.force_on_second[k] : Vec3{},
-                                 forces ? pairs.torque_on_first[k] : Vec3{},
-                                 forces ? pairs.torque_on_second[k] : Vec3{}});
-  }
-  for (std::size_t c = 0; c < walls.candidate_count(); ++c) {
-    const std::uint32_t slots = walls.slot_start[c + 1] - walls.slot_start[c];
-    const std::uint32_t triangles = walls.triangle_start[c + 1] - walls.triangle_start[c];
-    wall_bytes.put(CandidateRecord{global_index_[walls.sphere[c]], walls.wall[c], slots, triangles});
-    for (std::uint32_t t = walls.triangle_start[c]; t < walls.triangle_start[c + 1]; ++t)
-      wall_bytes.put(walls.triangles[t]);
-    for (std::uint32_t k = walls.slot_start[c]; k < walls.slot_start[c + 1]; ++k)
-      wall_bytes.put(SlotRowRecord{walls.feature[k], walls.history[k], walls.force_on_wall[k],
-                                   walls.torque_on_sphere[k], walls.moment_on_wall[k], walls.contact_point[k],
-                                   walls.normal_stiffness[k]});
-  }
-
-  // Every sphere has one owner: the gathered spheres are the whole specimen's, each
-  // once, and each rank's run is in ascending global order.
-  std::vector<SphereRecord> spheres;
-  std::vector<Vec3> places;
-  for (const std::vector<char>& bytes : comm_.all_gather(sphere_bytes.bytes)) {
-    ByteReader in(bytes);
-    while (!in.done()) {
-      spheres.push_back(in.get<SphereRecord>());
-      places.push_back(in.get<Vec3>());
-    }
-  }
-  std::vector<std::uint32_t> order(spheres.size());
-  for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<std::uint32_t>(k);
-  std::sort(order.begin(), order.end(),
-            [&](std::uint32_t x, std::uint32_t y) { return spheres[x].global_index < spheres[y].global_index; });
-  std::vector<SphereRecord> sorted(spheres.size());
-  std::vector<Vec3> whole_place(spheres.size());
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    sorted[k] = spheres[order[k]];
-    whole_place[k] = places[order[k]];
-    if (sorted[k].global_index != k)
-      throw std::logic_error("the parts of a decomposed specimen do not hold sphere " + std::to_string(k) + " once");
-  }
-  if (!placed) whole_place.clear();
-
-  std::vector<PairRowRecord> pair_rows;
-  for (const std::vector<char>& bytes : comm_.all_gather(pair_bytes.bytes)) {
-    ByteReader in(bytes);
-    while (!in.done()) pair_rows.push_back(in.get<PairRowRecord>());
-  }
-  std::sort(pair_rows.begin(), pair_rows.end(), [](const PairRowRecord& x, const PairRowRecord& y) {
-    return key(x.first, x.second) < key(y.first, y.second);
-  });
-  PairTable whole_pairs;
-  const std::size_t np = pair_rows.size();
-  whole_pairs.first.resize(np);
-  whole_pairs.second.resize(np);
-  whole_pairs.image.resize(np);
-  whole_pairs.touching.resize(np);
-  whole_pairs.history.resize(np);
-  if (forces) {
-    whole_pairs.force_on_second.resize(np);
-    whole_pairs.torque_on_first.resize(np);
-    whole_pairs.torque_on_second.resize(np);
-  }
-  for (std::size_t k = 0; k < np; ++k) {
-    const PairRowRecord& r = pair_rows[k];
-    whole_pairs.first[k] = r.first;
-    whole_pairs.second[k] = r.second;
-    whole_pairs.image[k] = r.image;
-    whole_pairs.touching[k] = r.touching;
-    whole_pairs.history.set(k, r.history);
-    if (forces) {
-      whole_pairs.force_on_second[k] = r.force_on_second;
-      whole_pairs.torque_on_first[k] = r.torque_on_first;
-      whole_pairs.torque_on_second[k] = r.torque_on_second;
-    }
-  }
-
-  // The candidates, each with its triangles and slots, in (sphere, wall) order.
-  struct Candidate {
-    CandidateRecord head;
-    std::vector<std::uint32_t> triangles;
-    std::vector<SlotRowRecord> slots;
-  };
-  std::vector<Candidate> candidates;
-  for (const std::vector<char>& bytes : comm_.all_gather(wall_bytes.bytes)) {
-    ByteReader in(bytes);
-    while (!in.done()) {
-      Candidate c{in.get<CandidateRecord>(), {}, {}};
-      for (std::uint32_t t = 0; t < c.head.triangles; ++t) c.triangles.push_back(in.get<std::uint32_t>());
-      for (std::uint32_t k = 0; k < c.head.slots; ++k) c.slots.push_back(in.get<SlotRowRecord>());
-      candidates.push_back(std::move(c));
-    }
-  }
-  std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
-    return key(x.head.sphere, x.head.wall) < key(y.head.sphere, y.head.wall);
-  });
-  WallContactTable whole_walls;
-  whole_walls.slot_start.push_back(0);
-  whole_walls.triangle_start.push_back(0);
-  for (const Candidate& c : candidates) {
-    whole_walls.sphere.push_back(c.head.sphere);
-    whole_walls.wall.push_back(c.head.wall);
-    whole_walls.triangles.insert(whole_walls.triangles.end(), c.triangles.begin(), c.triangles.end());
-    whole_walls.triangle_start.push_back(static_cast<std::uint32_t>(whole_walls.triangles.size()));
-    for (const SlotRowRecord& r : c.slots) {
-      whole_walls.feature.push_back(r.feature);
-      whole_walls.history.push_back(r.history);
-      whole_walls.force_on_wall.push_back(r.force_on_wall);
-      whole_walls.torque_on_sphere.push_back(r.torque_on_sphere);
-      whole_walls.moment_on_wall.push_back(r.moment_on_wall);
-      whole_walls.contact_point.push_back(r.contact_point);
-      whole_walls.normal_stiffness.push_back(r.normal_stiffness);
-    }
-    whole_walls.slot_start.push_back(static_cast<std::uint32_t>(whole_walls.feature.size()));
-  }
-
-  // Walls, materials, clock and neighbour bookkeeping are the same on every part.
-  World whole = part;
-  whole.set_exchange(nullptr);
-  whole.replace_rows(sphere_rows(sorted), std::move(whole_pairs), std::move(whole_walls), std::move(whole_place));
-  return whole;
 }
 
 std::uint64_t SlabExchange::state_hash(const World& world) const {

@@ -55,12 +55,7 @@ class SlabExchange final : public DomainExchange {
   // The rank that owns a sphere placed at x in this decomposition.
   int owner_of(double x) const { return slabs_.owner(x); }
 
-  // Collective. The whole specimen on every rank, put together from the parts'
-  // own spheres, the pairs of which they own the first sphere and their spheres'
-  // wall contacts, with every history, force row and place at the last rebuild: the
-  // World one process would hold at this step (its state file is the same, byte for
-  // byte), without an exchange.
-  World unite(const World& part) const;
+  const Communicator& communicator() const { return comm_; }
 
   // The whole specimen's World::state_hash(), the same on every rank.
   std::uint64_t state_hash(const World& world) const;

@@ -6,9 +6,33 @@
 #include <stdexcept>
 
 #include "sandwall/core/error.hpp"
+#include "sandwall/distributed/rank_records.hpp"
 
 namespace sandwall {
 namespace {
+
+using namespace rank_records;
+
+// A pair's whole row, for the assembled whole specimen.
+struct PairRowRecord {
+  std::uint32_t first, second;  // global indices, first < second
+  std::uint8_t image, touching;
+  ContactHistory history;
+  Vec3 force_on_second, torque_on_first, torque_on_second;
+};
+
+// A wall candidate's head; its triangles and slots follow it.
+struct CandidateRecord {
+  std::uint32_t sphere, wall, slots, triangles;  // global index of the sphere
+};
+
+// A wall contact slot's whole row.
+struct SlotRowRecord {
+  std::uint32_t feature;
+  ContactHistory history;
+  Vec3 force_on_wall, torque_on_sphere, moment_on_wall, contact_point;
+  double normal_stiffness;
+};
 
 // Cuts of equal measured work: each rank's seconds per own sphere since `previous`
 // began, a sphere weighing that of the rank owning its place there. A rank that
@@ -142,6 +166,147 @@ std::unique_ptr<WorldPart> split_world(const World& whole, const Communicator& c
   part->exchange = std::make_unique<SlabExchange>(comm, std::move(slabs), std::move(own));
   w.set_exchange(part->exchange.get());
   return part;
+}
+
+World unite_world(const World& part, const SlabExchange& exchange) {
+  const Communicator& comm = exchange.communicator();
+  const std::vector<std::uint32_t>& global_index = exchange.global_index();
+  const ParticleStore& p = part.particles;
+  const PairTable& pairs = part.pairs;
+  const WallContactTable& walls = part.wall_contacts;
+  const std::vector<Vec3>& place = part.positions_at_rebuild();
+  const bool placed = place.size() == p.size();  // else the next step rebuilds anyway
+  // The force rows are there between steps, unless a rebuild is under way.
+  const bool forces = pairs.force_on_second.size() == pairs.size();
+
+  ByteWriter sphere_bytes, pair_bytes, wall_bytes;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!exchange.owns(static_cast<std::uint32_t>(i))) continue;
+    sphere_bytes.put(sphere_record(p, i, global_index[i]));
+    sphere_bytes.put(placed ? place[i] : Vec3{});
+  }
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    if (!exchange.owns(pairs.first[k])) continue;  // its first sphere's owner sends it
+    pair_bytes.put(PairRowRecord{global_index[pairs.first[k]], global_index[pairs.second[k]], pairs.image[k],
+                                 pairs.touching[k], pairs.history.get(k), forces ? pairs.force_on_second[k] : Vec3{},
+                                 forces ? pairs.torque_on_first[k] : Vec3{},
+                                 forces ? pairs.torque_on_second[k] : Vec3{}});
+  }
+  for (std::size_t c = 0; c < walls.candidate_count(); ++c) {
+    const std::uint32_t slots = walls.slot_start[c + 1] - walls.slot_start[c];
+    const std::uint32_t triangles = walls.triangle_start[c + 1] - walls.triangle_start[c];
+    wall_bytes.put(CandidateRecord{global_index[walls.sphere[c]], walls.wall[c], slots, triangles});
+    for (std::uint32_t t = walls.triangle_start[c]; t < walls.triangle_start[c + 1]; ++t)
+      wall_bytes.put(walls.triangles[t]);
+    for (std::uint32_t k = walls.slot_start[c]; k < walls.slot_start[c + 1]; ++k)
+      wall_bytes.put(SlotRowRecord{walls.feature[k], walls.history[k], walls.force_on_wall[k],
+                                   walls.torque_on_sphere[k], walls.moment_on_wall[k], walls.contact_point[k],
+                                   walls.normal_stiffness[k]});
+  }
+
+  // Every sphere has one owner: the gathered spheres are the whole specimen's, each
+  // once, and each rank's run is in ascending global order.
+  std::vector<SphereRecord> spheres;
+  std::vector<Vec3> places;
+  for (const std::vector<char>& bytes : comm.all_gather(sphere_bytes.bytes)) {
+    ByteReader in(bytes);
+    while (!in.done()) {
+      spheres.push_back(in.get<SphereRecord>());
+      places.push_back(in.get<Vec3>());
+    }
+  }
+  std::vector<std::uint32_t> order(spheres.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<std::uint32_t>(k);
+  std::sort(order.begin(), order.end(),
+            [&](std::uint32_t x, std::uint32_t y) { return spheres[x].global_index < spheres[y].global_index; });
+  std::vector<SphereRecord> sorted(spheres.size());
+  std::vector<Vec3> whole_place(spheres.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    sorted[k] = spheres[order[k]];
+    whole_place[k] = places[order[k]];
+    if (sorted[k].global_index != k)
+      throw std::logic_error("the parts of a decomposed specimen do not hold sphere " + std::to_string(k) + " once");
+  }
+  if (!placed) whole_place.clear();
+
+  std::vector<PairRowRecord> pair_rows;
+  for (const std::vector<char>& bytes : comm.all_gather(pair_bytes.bytes)) {
+    ByteReader in(bytes);
+    while (!in.done()) pair_rows.push_back(in.get<PairRowRecord>());
+  }
+  std::sort(pair_rows.begin(), pair_rows.end(), [](const PairRowRecord& x, const PairRowRecord& y) {
+    return key(x.first, x.second) < key(y.first, y.second);
+  });
+  PairTable whole_pairs;
+  const std::size_t np = pair_rows.size();
+  whole_pairs.first.resize(np);
+  whole_pairs.second.resize(np);
+  whole_pairs.image.resize(np);
+  whole_pairs.touching.resize(np);
+  whole_pairs.history.resize(np);
+  if (forces) {
+    whole_pairs.force_on_second.resize(np);
+    whole_pairs.torque_on_first.resize(np);
+    whole_pairs.torque_on_second.resize(np);
+  }
+  for (std::size_t k = 0; k < np; ++k) {
+    const PairRowRecord& r = pair_rows[k];
+    whole_pairs.first[k] = r.first;
+    whole_pairs.second[k] = r.second;
+    whole_pairs.image[k] = r.image;
+    whole_pairs.touching[k] = r.touching;
+    whole_pairs.history.set(k, r.history);
+    if (forces) {
+      whole_pairs.force_on_second[k] = r.force_on_second;
+      whole_pairs.torque_on_first[k] = r.torque_on_first;
+      whole_pairs.torque_on_second[k] = r.torque_on_second;
+    }
+  }
+
+  // The candidates, each with its triangles and slots, in (sphere, wall) order.
+  struct Candidate {
+    CandidateRecord head;
+    std::vector<std::uint32_t> triangles;
+    std::vector<SlotRowRecord> slots;
+  };
+  std::vector<Candidate> candidates;
+  for (const std::vector<char>& bytes : comm.all_gather(wall_bytes.bytes)) {
+    ByteReader in(bytes);
+    while (!in.done()) {
+      Candidate c{in.get<CandidateRecord>(), {}, {}};
+      for (std::uint32_t t = 0; t < c.head.triangles; ++t) c.triangles.push_back(in.get<std::uint32_t>());
+      for (std::uint32_t k = 0; k < c.head.slots; ++k) c.slots.push_back(in.get<SlotRowRecord>());
+      candidates.push_back(std::move(c));
+    }
+  }
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
+    return key(x.head.sphere, x.head.wall) < key(y.head.sphere, y.head.wall);
+  });
+  WallContactTable whole_walls;
+  whole_walls.slot_start.push_back(0);
+  whole_walls.triangle_start.push_back(0);
+  for (const Candidate& c : candidates) {
+    whole_walls.sphere.push_back(c.head.sphere);
+    whole_walls.wall.push_back(c.head.wall);
+    whole_walls.triangles.insert(whole_walls.triangles.end(), c.triangles.begin(), c.triangles.end());
+    whole_walls.triangle_start.push_back(static_cast<std::uint32_t>(whole_walls.triangles.size()));
+    for (const SlotRowRecord& r : c.slots) {
+      whole_walls.feature.push_back(r.feature);
+      whole_walls.history.push_back(r.history);
+      whole_walls.force_on_wall.push_back(r.force_on_wall);
+      whole_walls.torque_on_sphere.push_back(r.torque_on_sphere);
+      whole_walls.moment_on_wall.push_back(r.moment_on_wall);
+      whole_walls.contact_point.push_back(r.contact_point);
+      whole_walls.normal_stiffness.push_back(r.normal_stiffness);
+    }
+    whole_walls.slot_start.push_back(static_cast<std::uint32_t>(whole_walls.feature.size()));
+  }
+
+  // Walls, materials, clock and neighbour bookkeeping are the same on every part.
+  World whole = part;
+  whole.set_exchange(nullptr);
+  whole.replace_rows(sphere_rows(sorted), std::move(whole_pairs), std::move(whole_walls), std::move(whole_place));
+  return whole;
 }
 
 }  // namespace sandwall

@@ -35,8 +35,12 @@ struct WorldPart {
 std::unique_ptr<WorldPart> split_world(const World& whole, const Communicator& comm,
                                        const SlabExchange* previous = nullptr);
 
-// Collective. The whole specimen the parts make up, on every rank: the World one
-// process would hold at this step (SlabExchange::unite), e.g. to save its state.
-inline World unite_world(const WorldPart& part) { return part.exchange->unite(part.world); }
+// Collective. The whole specimen on every rank, put together from the parts' own
+// spheres, the pairs of which they own the first sphere and their spheres' wall
+// contacts, with every history, force row and place at the last rebuild: the World
+// one process would hold at this step (its state file is the same, byte for byte),
+// without an exchange. `part` is this rank's World, stepped through `exchange`.
+World unite_world(const World& part, const SlabExchange& exchange);
+inline World unite_world(const WorldPart& part) { return unite_world(part.world, *part.exchange); }
 
 }  // namespace sandwall

@@ -54,7 +54,7 @@ LoadingResult run_loading_on_ranks(LabRun& run, World& world, LoadingStage& stag
   // spheres or contacts (the upkeep), and the whole is cut into slabs again after it,
   // by the work each rank measured (load balance).
   const auto on_whole = [&](bool changes_rows, const std::function<void()>& f) {
-    World whole = part->exchange->unite(world);
+    World whole = unite_world(world, *part->exchange);
     std::swap(world, whole);
     f();
     if (!changes_rows) {
@@ -106,7 +106,7 @@ LoadingResult run_loading_on_ranks(LabRun& run, World& world, LoadingStage& stag
     }
   }
   run.progress.end_line();
-  world = part->exchange->unite(world);
+  world = unite_world(world, *part->exchange);
   return {schedule.wall_before + seconds_since(start), world.step_count() - resumed_at, seconds_since(start)};
 }
 
