@@ -14,6 +14,7 @@
 #include <memory>
 #include <string>
 
+#include "sandwall/analysis/balance.hpp"
 #include "sandwall/core/random.hpp"
 #include "sandwall/distributed/communicator.hpp"
 #include "sandwall/distributed/world_part.hpp"
@@ -234,6 +235,27 @@ TEST(Decomposition, AStateSavedOnRanksIsTheOneProcessStateByteForByte) {
     }
   }
   if (ranks->rank() == 0) std::printf("resumed the states of %d other rank counts\n", resumed_counts);
+}
+
+// The measures a record reads of a part (analysis/balance.hpp) are the whole
+// specimen's, to the bit, on every rank: the unbalanced force ratio's sums run in one
+// process's order, the counts are summed over the ranks.
+TEST(Decomposition, RecordedMeasuresOfAPartAreTheWholeSpecimens) {
+  const World packed = packed_specimen();
+  std::unique_ptr<WorldPart> part = split_world(packed, *ranks);
+  part->world.run(500);
+  const double ratio = unbalanced_force_ratio(part->world);
+  const double coordination = coordination_number(part->world);
+  const std::size_t spheres = sphere_count(part->world);
+  EXPECT_EQ(ranks->max(ratio), ranks->min(ratio));
+  if (ranks->rank() == 0) {
+    World whole = packed;
+    whole.run(500);
+    EXPECT_GT(whole.contact_count(), 1000u);
+    EXPECT_EQ(ratio, unbalanced_force_ratio(whole));
+    EXPECT_EQ(coordination, coordination_number(whole));
+    EXPECT_EQ(spheres, whole.particles.size());
+  }
 }
 
 }  // namespace

@@ -13,4 +13,11 @@ double unbalanced_force_ratio(const World& world);
 // Coordination number c = 2·N_contacts / N_spheres (sphere–sphere contacts).
 double coordination_number(const World& world);
 
+// The spheres of the whole specimen.
+std::size_t sphere_count(const World& world);
+
+// Each measure of a World that is one part of a decomposed specimen is the whole
+// specimen's, the same on every part, to the bit (collective then): the sums run in
+// the order one process adds them (DomainExchange::sum_in_order).
+
 }  // namespace sandwall

@@ -324,6 +324,22 @@ std::uint64_t SlabExchange::state_hash(const World& world) const {
   return h;
 }
 
+double SlabExchange::sum_in_order(std::vector<OrderedTerm> terms) {
+  static_assert(sizeof(OrderedTerm) == 3 * sizeof(std::uint64_t));  // no padding travels
+  ByteWriter out;
+  out.bytes.resize(terms.size() * sizeof(OrderedTerm));
+  if (!terms.empty()) std::memcpy(out.bytes.data(), terms.data(), out.bytes.size());
+  terms.clear();
+  for (const std::vector<char>& bytes : comm_.all_gather(out.bytes)) {
+    ByteReader in(bytes);
+    while (!in.done()) terms.push_back(in.get<OrderedTerm>());
+  }
+  std::sort(terms.begin(), terms.end(), [](const OrderedTerm& x, const OrderedTerm& y) { return x.key < y.key; });
+  double sum = 0.0;
+  for (const OrderedTerm& t : terms) sum += t.value;
+  return sum;
+}
+
 std::vector<double> SlabExchange::work_by_rank() const {
   ByteWriter out;
   out.put(work_seconds_);

@@ -47,6 +47,9 @@ class SlabExchange final : public DomainExchange {
   double max(double local) override { return comm_.max(local); }
   double min(double local) override { return comm_.min(local); }
   bool any(bool local) override { return comm_.any(local); }
+  std::uint64_t sum(std::uint64_t local) override { return comm_.sum(local); }
+  double sum_in_order(std::vector<OrderedTerm> terms) override;
+  std::uint64_t global_index(std::uint32_t sphere) const override { return global_index_[sphere]; }
   void sum_walls(World& world) override;
   void add_work(double seconds) override { work_seconds_ += seconds; }
 

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <utility>
 
 #include "sandwall/core/interrupt.hpp"
@@ -69,8 +70,13 @@ LoadingResult run_loading_on_ranks(LabRun& run, World& world, LoadingStage& stag
   for (;;) {
     const double x = stage.measure();
     if (stage.record_due(x) || x >= final_measure) {
-      std::string numbers;
-      on_whole(false, [&] { numbers = stage.record(x); });
+      // The record reads the parts (analysis/balance.hpp); the whole is put together
+      // only for a snapshot or frame.
+      std::optional<World> whole;
+      const std::string numbers = stage.record(x, [&]() -> const World& {
+        if (!whole) whole = unite_world(world, *part->exchange);
+        return *whole;
+      });
       const double steps_per_s =
           static_cast<double>(world.step_count() - resumed_at) / std::max(seconds_since(start), 1e-9);
       const double remaining = (final_measure - x) / (stage.measure_per_step() * world.time_step());  // steps
@@ -126,7 +132,7 @@ LoadingResult run_loading(LabRun& run, World& world, LoadingStage& stage, CsvSer
   for (;;) {
     const double x = stage.measure();
     if (stage.record_due(x) || x >= final_measure) {
-      const std::string numbers = stage.record(x);
+      const std::string numbers = stage.record(x, [&]() -> const World& { return world; });
       const double steps_per_s =
           static_cast<double>(world.step_count() - resumed_at) / std::max(seconds_since(start), 1e-9);
       const double remaining = (final_measure - x) / (stage.measure_per_step() * world.time_step());  // steps

@@ -17,6 +17,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -36,8 +37,10 @@ class LoadingStage {
   virtual double measure_per_step() const = 0;  // its rate, for the ETA
   virtual bool record_due(double measure) const = 0;
   // Writes the record at `measure` (series row, outputs) and schedules the next;
-  // returns the progress numbers of the line.
-  virtual std::string record(double measure) = 0;
+  // returns the progress numbers of the line. The stage's World may be one rank's
+  // part of the specimen: its measures come from analysis/balance.hpp, and `whole`
+  // gives the whole specimen where a record needs its spheres (a snapshot).
+  virtual std::string record(double measure, const std::function<const World&()>& whole) = 0;
   // Before the step after `stage_steps` steps of the stage.
   virtual void before_step(std::uint64_t stage_steps) = 0;
   // Whether before_step would change the World then. Over ranks it is asked of each

@@ -47,7 +47,7 @@ void RunOutputs::vtk_frame(const World& world, double u) {
   }
 }
 
-void RunOutputs::record(const World& world, double u, double phi, bool last) {
+void RunOutputs::record(const std::function<const World&()>& whole, double u, double phi, bool last) {
   if (settings_.snapshot_peak) {
     window_.emplace_back(u, phi);
     while (window_.front().first < u - settings_.peak_window) window_.pop_front();
@@ -56,17 +56,17 @@ void RunOutputs::record(const World& world, double u, double phi, bool last) {
     const double mean = sum / static_cast<double>(window_.size());
     if (mean > best_) {
       best_ = mean;
-      snapshot(world, "peak", u, phi);
+      snapshot(whole(), "peak", u, phi);
     }
   }
   const auto& wanted = settings_.snapshot_displacements;
   while (next_snapshot_ < wanted.size() && u >= wanted[next_snapshot_]) {
-    snapshot(world, fmt::format("u_{:.3f}mm", 1e3 * wanted[next_snapshot_]), u, phi);
+    snapshot(whole(), fmt::format("u_{:.3f}mm", 1e3 * wanted[next_snapshot_]), u, phi);
     ++next_snapshot_;
   }
-  if (last && settings_.snapshot_end) snapshot(world, "end", u, phi);
+  if (last && settings_.snapshot_end) snapshot(whole(), "end", u, phi);
   if (settings_.vtk_interval > 0.0 && (u >= next_vtk_ || last)) {
-    vtk_frame(world, u);
+    vtk_frame(whole(), u);
     while (next_vtk_ <= u) next_vtk_ += settings_.vtk_interval;
   }
 }

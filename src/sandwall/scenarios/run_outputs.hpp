@@ -12,6 +12,7 @@
 #pragma once
 
 #include <deque>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -36,8 +37,9 @@ class RunOutputs {
   RunOutputs(const RunDirectory& dir, RunOutputSettings settings);
 
   // A record at shear displacement u (m) with mobilized friction phi (rad);
-  // `last` marks the final one.
-  void record(const World& world, double u, double phi, bool last);
+  // `last` marks the final one. `whole` gives the whole specimen, asked for only when
+  // a snapshot or frame is written (over MPI ranks it is put together then).
+  void record(const std::function<const World&()>& whole, double u, double phi, bool last);
 
   nlohmann::json to_json() const;
   void from_json(const nlohmann::json& j);

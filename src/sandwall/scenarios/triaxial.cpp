@@ -184,7 +184,7 @@ class Compression : public LoadingStage {
   double measure_per_step() const override { return p_.strain_rate; }
   bool record_due(double strain) const override { return strain >= st_.next_record; }
 
-  std::string record(double strain) override {
+  std::string record(double strain, const std::function<const World&()>&) override {
     const World& world = specimen_.world;
     const double s1 = 0.5 * (specimen_.wall_stress(CubeWall::y_minus) + specimen_.wall_stress(CubeWall::y_plus));
     const double sx = 0.5 * (specimen_.wall_stress(CubeWall::x_minus) + specimen_.wall_stress(CubeWall::x_plus));

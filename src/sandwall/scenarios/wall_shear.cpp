@@ -296,7 +296,7 @@ class Shearing : public LoadingStage {
   double measure_per_step() const override { return p_.velocity; }
   bool record_due(double u) const override { return u >= st_.next_record; }
 
-  std::string record(double u) override {
+  std::string record(double u, const std::function<const World&()>& whole) override {
     const World& world = box_.world;
     const double area = box_.area();
     const double n = box_.normal_force(), t = box_.shear_force();
@@ -323,8 +323,8 @@ class Shearing : public LoadingStage {
         "6e},{:.9e},{:.9e},{}",
         world.step_count(), world.time(), u, n, t, phi, sigma_n, t / area, ev, h, box_.void_ratio(),
         coordination_number(world), st_.leaked_shear, inertial, unbalanced_force_ratio(world),
-        world.walls[ShearBoxWall::bottom].force.x, -world.walls[ShearBoxWall::bottom].force.y, world.particles.size()));
-    outputs_.record(world, u, phi / kRadToDeg, u >= p_.displacement);
+        world.walls[ShearBoxWall::bottom].force.x, -world.walls[ShearBoxWall::bottom].force.y, sphere_count(world)));
+    outputs_.record(whole, u, phi / kRadToDeg, u >= p_.displacement);
     while (st_.next_record <= u) st_.next_record += p_.record_displacement;
     return fmt::format("u_x={:.3f} mm  φw={:.1f}°  σn={:.1f} kPa  εv={:+.3f} %  leaked={}", 1e3 * u, phi, sigma_n / 1e3,
                        100.0 * ev, st_.leaked_shear);

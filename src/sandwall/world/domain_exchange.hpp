@@ -13,7 +13,12 @@
 //                    with at least one of its own spheres and the wall candidates of
 //                    its own spheres only;
 //   update_ghosts    after the spheres moved: the ghosts take their owners' state;
-//   max, min, any    reductions of values that order cannot change;
+//   max, min, any,   reductions of values that order cannot change;
+//   sum
+//   sum_in_order     a sum over every part's terms in the order of their keys —
+//                    the order one process adds them in (the recorded measures of
+//                    the whole specimen, analysis/balance.hpp);
+//   global_index     a sphere's index in the whole specimen (the keys' source);
 //   sum_walls        the walls' resultants over every part's contacts, in the whole
 //                    specimen's candidate order;
 //   add_work         the seconds this part spent on its spheres' and contacts' work
@@ -21,11 +26,20 @@
 //                    measured cost the next cut balances.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <vector>
 
 namespace sandwall {
 
 class World;
+
+// A term of a sum in the whole specimen's order: terms are added by ascending key
+// (lexicographic), wherever they are.
+struct OrderedTerm {
+  std::array<std::uint64_t, 2> key;
+  double value;
+};
 
 class DomainExchange {
  public:
@@ -38,6 +52,9 @@ class DomainExchange {
   virtual double max(double local) = 0;
   virtual double min(double local) = 0;
   virtual bool any(bool local) = 0;
+  virtual std::uint64_t sum(std::uint64_t local) = 0;
+  virtual double sum_in_order(std::vector<OrderedTerm> terms) = 0;
+  virtual std::uint64_t global_index(std::uint32_t sphere) const = 0;
   virtual void sum_walls(World& world) = 0;
   virtual void add_work(double seconds) = 0;
 };
