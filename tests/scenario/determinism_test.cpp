@@ -1,5 +1,6 @@
 // Determinism (docs/engine.md "Determinism and threads"): the same input gives the same bits for any thread count,
-// and whether contacts and spheres are computed in SIMD lanes or one by one.
+// whether contacts and spheres are computed in SIMD lanes or one by one, and whether the force rows are stored
+// through the caches or past them.
 // A dense packing with walls, rolling resistance, damping, gravity and a mesh floor
 // is advanced with 1 and with 2 threads and the state hashes must agree.
 #include <gtest/gtest.h>
@@ -125,4 +126,23 @@ TEST(Determinism, SameHashWithOneAndTwoThreads) {
   EXPECT_EQ(one, two);
   // And the hash does depend on the state: a different run length changes it.
   EXPECT_NE(one, run_dense_packing(2, 399));
+}
+
+TEST(Determinism, StreamedForceRowsGiveTheBitsOfCachedOnes) {
+  std::string state[2];
+  for (int streamed = 0; streamed < 2; ++streamed) {
+    World world;
+    build_dense_packing(world, 2, table1(), true);
+    world.settings.force_row_stores = streamed ? ForceRowStores::streamed : ForceRowStores::cached;
+    world.prepare();
+    world.run(300);
+    EXPECT_EQ(world.stream_force_rows(), streamed == 1);
+    // The rows start on a cache line, so the lane blocks are streamed, not stored
+    // plainly as a misaligned block would be.
+    for (const auto* rows : {&world.pairs.force_on_second, &world.pairs.torque_on_first, &world.pairs.torque_on_second})
+      EXPECT_EQ(reinterpret_cast<std::uintptr_t>(rows->data()) % kCacheLine, 0u);
+    state[streamed] = state_bytes(world);
+  }
+  ASSERT_EQ(state[0].size(), state[1].size());
+  EXPECT_EQ(std::memcmp(state[0].data(), state[1].data(), state[0].size()), 0);
 }

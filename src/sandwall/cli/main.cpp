@@ -100,10 +100,11 @@ void run_distributed_bench(const sandwall::Communicator& ranks, sandwall::BenchO
   if (ranks.rank() == 0)
     fmt::print(
         "sandwall bench: N={} ranks={} threads={} steps={} wall={:.3f}s contacts={} neighbor_pairs={} rebuilds={} "
-        "dt/dt_crit={:.3f} hash={:016x} lanes={} peak_rss_bytes_per_sphere={:.0f} max_rank_spheres={} "
+        "dt/dt_crit={:.3f} hash={:016x} lanes={} force_rows={} peak_rss_bytes_per_sphere={:.0f} max_rank_spheres={} "
         "max_ghosts={} max_ghost_bytes_per_step={} wall_bytes_per_step={} particle_steps_per_s={:.4e}\n",
         r.spheres, ranks.size(), r.threads, r.steps, r.seconds, r.contacts, r.neighbor_pairs, r.rebuilds,
         r.time_step_fraction, r.state_hash, bench.simd_lanes ? "on" : "off",
+        r.streamed_force_rows ? "streamed" : "cached",
         static_cast<double>(r.peak_resident_bytes) / static_cast<double>(r.spheres), d.max_rank_spheres, d.max_ghosts,
         d.max_ghost_bytes, d.wall_bytes, r.particle_steps_per_s);
 }
@@ -158,6 +159,12 @@ int main(int argc, char** argv) try {
   bench_cmd->add_option("--seed", bench_seed, "seed of the generated packing");
   bench_cmd->add_option("--cache", bench_cache, "directory of the generated packings");
   bench_cmd->add_flag("!--no-lanes", bench.simd_lanes, "contacts and spheres one by one instead of in SIMD lanes");
+  std::string bench_force_rows = "auto";
+  bench_cmd
+      ->add_option("--force-rows", bench_force_rows,
+                   "how the pair pass stores the force rows: auto (streamed past the caches above 64 MB of rows), "
+                   "cached or streamed (the same bits)")
+      ->check(CLI::IsMember({"auto", "cached", "streamed"}));
 
   std::string config_file;
   std::vector<std::string> overrides;
@@ -237,6 +244,9 @@ int main(int argc, char** argv) try {
     std::fprintf(stderr, "sandwall: error: %s (see sandwall --help)\n", e.what());
     return 2;
   }
+  bench.force_row_stores = bench_force_rows == "cached"     ? sandwall::ForceRowStores::cached
+                           : bench_force_rows == "streamed" ? sandwall::ForceRowStores::streamed
+                                                            : sandwall::ForceRowStores::automatic;
   try {
 #if SANDWALL_HAVE_MPI
     if (ranks && ranks->size() > 1) {
@@ -322,9 +332,10 @@ int main(int argc, char** argv) try {
       const auto r = sandwall::run_throughput_bench(bench);
       fmt::print(
           "sandwall bench: N={} threads={} steps={} wall={:.3f}s contacts={} neighbor_pairs={} rebuilds={} "
-          "dt/dt_crit={:.3f} hash={:016x} lanes={} peak_rss_bytes_per_sphere={:.0f} particle_steps_per_s={:.4e}\n",
+          "dt/dt_crit={:.3f} hash={:016x} lanes={} force_rows={} peak_rss_bytes_per_sphere={:.0f} "
+          "particle_steps_per_s={:.4e}\n",
           r.spheres, r.threads, r.steps, r.seconds, r.contacts, r.neighbor_pairs, r.rebuilds, r.time_step_fraction,
-          r.state_hash, bench.simd_lanes ? "on" : "off",
+          r.state_hash, bench.simd_lanes ? "on" : "off", r.streamed_force_rows ? "streamed" : "cached",
           static_cast<double>(r.peak_resident_bytes) / static_cast<double>(r.spheres), r.particle_steps_per_s);
       return 0;
     }

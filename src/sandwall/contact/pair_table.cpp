@@ -52,9 +52,9 @@ void carry(std::vector<T>& column, const std::vector<std::uint32_t>& from, std::
 void PairTable::drop_forces() {
   // Assigned from empty vectors: `= {}` would pick the initializer-list
   // assignment, which keeps the capacity.
-  force_on_second = std::vector<Vec3>();
-  torque_on_first = std::vector<Vec3>();
-  torque_on_second = std::vector<Vec3>();
+  force_on_second = CacheLineVector<Vec3>();
+  torque_on_first = CacheLineVector<Vec3>();
+  torque_on_second = CacheLineVector<Vec3>();
 }
 
 void PairTable::rebuild(std::vector<NeighborPair> pairs, std::size_t sphere_count) {

@@ -16,6 +16,7 @@
 #include "sandwall/contact/history_columns.hpp"
 #include "sandwall/contact/kinematics.hpp"
 #include "sandwall/contact/neighbor_search.hpp"
+#include "sandwall/core/cache_line_allocator.hpp"
 #include "sandwall/core/domain.hpp"
 
 namespace sandwall {
@@ -31,9 +32,9 @@ struct PairTable {
   // gather reads a sphere's pairs as `second` at scattered rows, and one row is one
   // cache line where three columns are three. A row apart before and after the
   // step holds zeros.
-  std::vector<Vec3> force_on_second;   // N
-  std::vector<Vec3> torque_on_first;   // N·m
-  std::vector<Vec3> torque_on_second;  // N·m
+  CacheLineVector<Vec3> force_on_second;   // N
+  CacheLineVector<Vec3> torque_on_first;   // N·m
+  CacheLineVector<Vec3> torque_on_second;  // N·m
 
   // Gather index: the pairs in which sphere s is `first` are [first_start[s],
   // first_start[s+1]); those in which it is `second` are listed, ascending, in

@@ -27,6 +27,7 @@
 #pragma GCC diagnostic pop
 #endif
 
+#include "sandwall/core/cache_line_allocator.hpp"
 #include "sandwall/core/lane_inline.hpp"
 #include "sandwall/core/vec3.hpp"
 #include "sandwall/core/vec3_columns.hpp"
@@ -161,20 +162,41 @@ SANDWALL_LANE_INLINE Vec3Lanes load_rows(const Vec3* rows) {
           pick(_mm512_setr_epi64(1, 4, 7, 10, 13, 0, 0, 0), _mm512_setr_epi64(0, 1, 2, 3, 4, 8, 11, 14)),
           pick(_mm512_setr_epi64(2, 5, 8, 11, 14, 0, 0, 0), _mm512_setr_epi64(0, 1, 2, 3, 4, 9, 12, 15))};
 }
-SANDWALL_LANE_INLINE void store_rows(const Vec3Lanes& v, Vec3* rows) {
-  double* base = &rows->x;
+// The 8 rows of v as three vectors of 8 consecutive doubles:
+// a: x0 y0 z0 x1 y1 z1 x2 y2; b: z2 x3 y3 z3 x4 y4 z4 x5; c: y5 z5 x6 y6 z6 x7 y7 z7.
+struct RowBlocks {
+  __m512d a, b, c;
+};
+SANDWALL_LANE_INLINE RowBlocks row_blocks(const Vec3Lanes& v) {
   const __m512d x = static_cast<__m512d>(v.x), y = static_cast<__m512d>(v.y), z = static_cast<__m512d>(v.z);
   const auto row_block = [&](__m512i from_xy, __m512i with_z) __attribute__((always_inline)) {
     return _mm512_permutex2var_pd(_mm512_permutex2var_pd(x, from_xy, y), with_z, z);
   };
-  // a: x0 y0 z0 x1 y1 z1 x2 y2; b: z2 x3 y3 z3 x4 y4 z4 x5; c: y5 z5 x6 y6 z6 x7 y7 z7.
-  _mm512_storeu_pd(base,
-                   row_block(_mm512_setr_epi64(0, 8, 0, 1, 9, 0, 2, 10), _mm512_setr_epi64(0, 1, 8, 3, 4, 9, 6, 7)));
-  _mm512_storeu_pd(
-      base + 8, row_block(_mm512_setr_epi64(0, 3, 11, 0, 4, 12, 0, 5), _mm512_setr_epi64(10, 1, 2, 11, 4, 5, 12, 7)));
-  _mm512_storeu_pd(
-      base + 16, row_block(_mm512_setr_epi64(13, 0, 6, 14, 0, 7, 15, 0), _mm512_setr_epi64(0, 13, 2, 3, 14, 5, 6, 15)));
+  return {row_block(_mm512_setr_epi64(0, 8, 0, 1, 9, 0, 2, 10), _mm512_setr_epi64(0, 1, 8, 3, 4, 9, 6, 7)),
+          row_block(_mm512_setr_epi64(0, 3, 11, 0, 4, 12, 0, 5), _mm512_setr_epi64(10, 1, 2, 11, 4, 5, 12, 7)),
+          row_block(_mm512_setr_epi64(13, 0, 6, 14, 0, 7, 15, 0), _mm512_setr_epi64(0, 13, 2, 3, 14, 5, 6, 15))};
 }
+SANDWALL_LANE_INLINE void store_rows(const Vec3Lanes& v, Vec3* rows) {
+  double* base = &rows->x;
+  const RowBlocks r = row_blocks(v);
+  _mm512_storeu_pd(base, r.a);
+  _mm512_storeu_pd(base + 8, r.b);
+  _mm512_storeu_pd(base + 16, r.c);
+}
+// store_rows past the caches (non-temporal stores) where `rows` starts a cache line:
+// rows written in a pass over a table far larger than the caches are read back only
+// in the next pass, and a plain store first reads each line from memory (the
+// write-allocate), a third of the rows' traffic. Other addresses store plainly. The
+// writing thread issues a store fence (stream_fence) before others read the rows.
+SANDWALL_LANE_INLINE void stream_rows(const Vec3Lanes& v, Vec3* rows) {
+  double* base = &rows->x;
+  if (reinterpret_cast<std::uintptr_t>(base) % kCacheLine != 0) return store_rows(v, rows);
+  const RowBlocks r = row_blocks(v);
+  _mm512_stream_pd(base, r.a);
+  _mm512_stream_pd(base + 8, r.b);
+  _mm512_stream_pd(base + 16, r.c);
+}
+inline void stream_fence() { _mm_sfence(); }
 #else
 SANDWALL_LANE_INLINE Vec3Lanes load_rows(const Vec3* rows) {
   const double* base = &rows->x;
@@ -186,6 +208,8 @@ SANDWALL_LANE_INLINE void store_rows(const Vec3Lanes& v, Vec3* rows) {
   store_strided(v.y, base + 1);
   store_strided(v.z, base + 2);
 }
+SANDWALL_LANE_INLINE void stream_rows(const Vec3Lanes& v, Vec3* rows) { store_rows(v, rows); }
+inline void stream_fence() {}
 #endif
 
 // Loads and stores of lanes [p, p + kLanes) of structure-of-arrays columns.

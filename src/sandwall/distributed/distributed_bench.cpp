@@ -44,6 +44,7 @@ DistributedBenchResult run_distributed_bench(const BenchOptions& options, const 
   r.neighbor_pairs = exchange.neighbor_pairs(world);
   r.rebuilds = world.rebuild_count() - rebuilds_before;
   r.time_step_fraction = world.time_step() / estimate_critical_time_step(world);
+  r.streamed_force_rows = world.stream_force_rows();
   r.state_hash = exchange.state_hash(world);
   r.peak_resident_bytes = comm.sum(peak_resident_bytes());  // of all ranks together
   const std::size_t ghosts = exchange.ghost_count();

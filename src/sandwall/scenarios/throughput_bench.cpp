@@ -28,6 +28,7 @@ void configure_bench_world(World& world, const BenchOptions& options, const Vec3
   world.settings.time_step = 2.3e-7;
   world.settings.threads = options.threads;
   world.settings.simd_lanes = options.simd_lanes;
+  world.settings.force_row_stores = options.force_row_stores;
   Material sand;  // Table 1, μ = 18°, rolling resistance on
   world.add_material(sand);
   const WallSurface smooth{0.0, false, 2.0, false};
@@ -65,6 +66,7 @@ BenchResult run_throughput_bench(const BenchOptions& options) {
   r.neighbor_pairs = world.pairs.size();
   r.rebuilds = world.rebuild_count() - rebuilds_before;
   r.time_step_fraction = world.time_step() / estimate_critical_time_step(world);
+  r.streamed_force_rows = world.stream_force_rows();
   r.state_hash = world.state_hash();
   r.peak_resident_bytes = peak_resident_bytes();
   return r;

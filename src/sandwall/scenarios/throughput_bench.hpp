@@ -8,6 +8,7 @@
 #include <string>
 
 #include "sandwall/core/vec3.hpp"
+#include "sandwall/world/force_row_stores.hpp"
 
 namespace sandwall {
 
@@ -16,7 +17,8 @@ struct BenchOptions {
   std::uint64_t steps = 2000;
   std::uint64_t warmup_steps = 200;
   int threads = 1;
-  bool simd_lanes = true;  // false: contacts and spheres one by one (same bits)
+  bool simd_lanes = true;                                       // false: contacts and spheres one by one (same bits)
+  ForceRowStores force_row_stores = ForceRowStores::automatic;  // (same bits)
 };
 
 struct BenchResult {
@@ -31,6 +33,7 @@ struct BenchResult {
   double time_step_fraction = 0.0;  // dt / critical dt
   std::uint64_t state_hash = 0;
   std::size_t peak_resident_bytes = 0;  // of the whole process (VmHWM), 0 where unknown
+  bool streamed_force_rows = false;     // whether the last step streamed its force rows
 };
 
 BenchResult run_throughput_bench(const BenchOptions& options);

@@ -119,7 +119,8 @@ inline void pair_contact(const Law& law, std::size_t p, PairTable& t, const Part
 // before and after is left as it is, exactly as pair_contact leaves it, and their
 // force rows are rewritten with the zeros they hold.
 template <class Law>
-inline void pair_contacts_lanes(const Law& law, std::size_t p, PairTable& t, const ParticleStore& s, double dt) {
+inline void pair_contacts_lanes(const Law& law, std::size_t p, PairTable& t, const ParticleStore& s, double dt,
+                                bool stream) {
   const std::uint32_t* a = t.first.data() + p;
   const std::uint32_t* b = t.second.data() + p;
   const Vec3Lanes pa = gather_lanes(s.position, a);
@@ -156,9 +157,15 @@ inline void pair_contacts_lanes(const Law& law, std::size_t p, PairTable& t, con
         .copy_to(t.history.twisting_moment.data() + p, stdx::element_aligned);
   // The force rows: all kLanes written, since a row apart before and after already
   // holds the zeros written here.
-  store_rows(select(touching, f.force_on_second, zero), t.force_on_second.data() + p);
-  store_rows(select(touching, f.torque_on_first, zero), t.torque_on_first.data() + p);
-  store_rows(select(touching, f.torque_on_second, zero), t.torque_on_second.data() + p);
+  const auto store_force_rows = [&](const Vec3Lanes& v, Vec3* rows) __attribute__((always_inline)) {
+    if (stream)
+      stream_rows(select(touching, v, zero), rows);
+    else
+      store_rows(select(touching, v, zero), rows);
+  };
+  store_force_rows(f.force_on_second, t.force_on_second.data() + p);
+  store_force_rows(f.torque_on_first, t.torque_on_first.data() + p);
+  store_force_rows(f.torque_on_second, t.torque_on_second.data() + p);
 }
 
 // The wall stands in as a sphere of radius k·R (docs/physics.md "Sphere–wall contact").
@@ -219,6 +226,18 @@ constexpr double kHistoryTransferCosine = 0.95;
 
 }  // namespace
 
+bool World::stream_force_rows() const {
+  switch (settings.force_row_stores) {
+    case ForceRowStores::cached:
+      return false;
+    case ForceRowStores::streamed:
+      return true;
+    case ForceRowStores::automatic:
+      break;
+  }
+  return pairs.size() * 3 * sizeof(Vec3) > kStreamedForceRowBytes;
+}
+
 void World::compute_pair_forces(std::size_t begin, std::size_t end) {
   const double dt = dt_;
   if (uniform_pair_law_) {
@@ -227,9 +246,11 @@ void World::compute_pair_forces(std::size_t begin, std::size_t end) {
           // Whole lane blocks, the remainder one by one: the same bits either way
           // (core/lanes.hpp), so where a range starts does not matter.
           std::size_t p = begin;
+          const bool stream = stream_force_rows();
           if (settings.simd_lanes)
-            for (; p + kLanes <= end; p += kLanes) pair_contacts_lanes(law, p, pairs, particles, dt);
+            for (; p + kLanes <= end; p += kLanes) pair_contacts_lanes(law, p, pairs, particles, dt, stream);
           for (; p < end; ++p) pair_contact(law, p, pairs, particles, dt);
+          if (stream) stream_fence();
         },
         pair_laws_[0]);
     return;

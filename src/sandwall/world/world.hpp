@@ -28,6 +28,7 @@
 #include "sandwall/walls/wall.hpp"
 #include "sandwall/walls/wall_contact_table.hpp"
 #include "sandwall/world/domain_exchange.hpp"
+#include "sandwall/world/force_row_stores.hpp"
 #include "sandwall/world/team_balance.hpp"
 
 namespace sandwall {
@@ -51,6 +52,7 @@ struct WorldSettings {
   // Contacts and spheres computed kLanes at a time in SIMD lanes (core/lanes.hpp);
   // false computes them one by one — the same bits, slower: a check of the lanes.
   bool simd_lanes = true;
+  ForceRowStores force_row_stores = ForceRowStores::automatic;
   // Plane motion (a 2D run with spheres, as in YADE's blocked degrees of freedom):
   // the spheres move in the x–y plane and turn about z only — the force along z and
   // the torques about x and y are taken up by the constraint, and those velocity
@@ -156,6 +158,9 @@ class World {
 
   // 64-bit FNV-1a hash of the dynamic state (positions, velocities, angular
   // velocities, rotations, wall translations): the determinism check.
+  // Whether the pair pass streams its force rows past the caches
+  // (WorldSettings::force_row_stores; it decides on the table's current size).
+  bool stream_force_rows() const;
   std::uint64_t state_hash() const;
 
   // Applies f(law) with the contact law of the material pair / of (material, wall).

@@ -69,8 +69,8 @@ class Writer {
     static_assert(kPlainBytes<T>, "write the fields of a struct one by one (padding)");
     bytes(reinterpret_cast<const char*>(&v), sizeof(T));
   }
-  template <class T>
-  void array(const std::vector<T>& v) {
+  template <class T, class A>
+  void array(const std::vector<T, A>& v) {
     static_assert(kPlainBytes<T>, "write the fields of a struct one by one (padding)");
     value<std::uint64_t>(v.size());
     if (!v.empty()) bytes(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
@@ -122,8 +122,8 @@ class Reader {
       bytes(reinterpret_cast<char*>(&v), sizeof(T));
     }
   }
-  template <class T>
-  void array(std::vector<T>& v) {
+  template <class T, class A>
+  void array(std::vector<T, A>& v) {
     static_assert(kPlainBytes<T>);
     std::uint64_t n = 0;
     value(n);
