@@ -30,7 +30,9 @@ for round in 1 2; do
   done
 done
 for rows in cached streamed; do
-  perf record -q -e cpu-clock -o /tmp/perf_$rows.data $B bench --packing $P6 --threads 1 --steps 100 --warmup 50 --force-rows $rows > /dev/null 2>&1
+  data=$(mktemp)
+  perf record -q -e cpu-clock -o $data $B bench --packing $P6 --threads 1 --steps 100 --warmup 50 --force-rows $rows > /dev/null 2>&1
   echo "profile 10^6, 1 thread, force rows $rows"
-  perf report -i /tmp/perf_$rows.data --no-children --sort symbol 2>/dev/null | grep -v '^#' | grep -v '^$' | head -8 | cut -c1-120
+  perf report -i $data --no-children --sort symbol 2>/dev/null | grep -v '^#' | grep -v '^$' | head -8 | cut -c1-120
+  rm -f $data
 done
