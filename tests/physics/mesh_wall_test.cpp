@@ -1,11 +1,15 @@
 // The sphere–mesh rule (docs/physics.md): on a flat region tiled by many triangles a
 // sphere feels exactly the force of one plane — over a face, a shared edge or a
-// shared vertex, and while sliding across them; in a V-groove it gets two contacts,
-// on a ridge one.
+// shared vertex, and while sliding across them, also where the triangles are narrower
+// than the contact; in a V-groove it gets two contacts, on a ridge one.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <utility>
 
+#include "sandwall/core/error.hpp"
+#include "sandwall/walls/saw_tooth.hpp"
 #include "test_support.hpp"
 
 using namespace sandwall;
@@ -29,10 +33,26 @@ TriMesh flat_tiling() {
   return TriMesh::from_triangles(tris, "flat tiling");
 }
 
+// 100 strips 10 µm wide along x in the plane y = 0, each cut along its long diagonal as
+// the extruded saw-tooth profile is (walls/saw_tooth.cpp): a contact of 1 µm under a
+// 0.5 mm sphere (a disk of radius √(2·R·U) = 32 µm) reaches edges of strips two and
+// three away from the one it lies over.
+TriMesh narrow_strips() {
+  std::vector<std::array<Vec3, 3>> tris;
+  const double w = 10e-6, zl = 2e-3;
+  for (int i = 0; i < 100; ++i) {
+    const Vec3 a{i * w, 0, 0}, b{(i + 1) * w, 0, 0}, c{(i + 1) * w, 0, zl}, d{i * w, 0, zl};
+    tris.push_back({a, c, b});
+    tris.push_back({a, d, c});
+  }
+  return TriMesh::from_triangles(tris, "narrow strips");
+}
+
 struct Pair {
   World mesh_world, plane_world;
   Vec3 start, velocity, spin;
-  Pair(const Vec3& start_, const Vec3& velocity_, const Vec3& spin_) : start(start_), velocity(velocity_), spin(spin_) {
+  Pair(const Vec3& start_, const Vec3& velocity_, const Vec3& spin_, TriMesh mesh = flat_tiling())
+      : start(start_), velocity(velocity_), spin(spin_) {
     for (World* w : {&mesh_world, &plane_world}) {
       w->settings.local_damping = 0.0;
       w->settings.threads = 1;
@@ -40,7 +60,7 @@ struct Pair {
       w->add_material(table1());
       w->add_sphere(start, kR);
     }
-    mesh_world.add_wall(make_mesh_wall("tiles", flat_tiling()));
+    mesh_world.add_wall(make_mesh_wall("tiles", std::move(mesh)));
     plane_world.add_wall(make_plane_wall("plane", {0, 0, 0}, {0, 1, 0}));
     mesh_world.prepare();
     plane_world.prepare();
@@ -101,20 +121,33 @@ TEST(MeshWall, SlidingAcrossManyTrianglesFeelsOnePlane) {
   EXPECT_GT(norm(tangential_part(p.mesh_world.walls[0].force, {0, 1, 0})), 0.0);
 }
 
+TEST(MeshWall, StripsNarrowerThanTheContactFeelOnePlane) {
+  // At rest over the strips, then sliding across 40 of them while spinning.
+  Pair rest({0.5e-3, kStartY, 1.0e-3}, {}, {}, narrow_strips());
+  EXPECT_LT(rest.step_and_compare(200), kTolerance);
+  Pair sliding({0.3e-3, kStartY, 1.0e-3}, {1.0, 0, 0.2}, {3.0, 1.0, -2.0}, narrow_strips());
+  EXPECT_LT(sliding.step_and_compare(2000), kTolerance);
+  EXPECT_GT(sliding.mesh_world.particles.position[0].x, 0.69e-3) << "the sphere should cross 40 strips";
+}
+
 namespace {
 
-// The wall after one step of a sphere of radius kR held at `centre` above the mesh.
-Wall one_step_on(const std::vector<std::array<Vec3, 3>>& tris, const Vec3& centre) {
+// The wall after one step of a sphere of radius `radius` held at `centre` above the mesh.
+Wall one_step_on(TriMesh mesh, const Vec3& centre, double radius = kR) {
   World world;
   world.settings.local_damping = 0.0;
   world.settings.time_step = 1e-7;
   world.settings.threads = 1;
   world.add_material(table1());
-  world.add_wall(make_mesh_wall("mesh", TriMesh::from_triangles(tris, "mesh")));
-  world.add_sphere(centre, kR);
+  world.add_wall(make_mesh_wall("mesh", std::move(mesh)));
+  world.add_sphere(centre, radius);
   world.prepare();
   world.step();
   return world.walls[0];
+}
+
+Wall one_step_on(const std::vector<std::array<Vec3, 3>>& tris, const Vec3& centre) {
+  return one_step_on(TriMesh::from_triangles(tris, "mesh"), centre);
 }
 
 }  // namespace
@@ -146,4 +179,45 @@ TEST(MeshWall, RidgeGivesOneContact) {
   const Wall wall = one_step_on(tris, {0, kR - overlap, 1e-3});
   EXPECT_EQ(wall.contact_count, 1u);
   EXPECT_NEAR(wall.force.y, -wall_stiffness(kR) * overlap, 1e-6 * wall_stiffness(kR) * overlap);
+}
+
+TEST(MeshWall, GrooveTypeFiveValleyGivesItsThreeFaces) {
+  // Groove type 5 (Fig. 26: h_g = d50, α_g = 27°, s_g = 4·d50) leaves a valley floor of
+  // 0.07·d50 = 35 µm, two segments of two triangles each. A grain of the quick box's
+  // growth (radius 0.199 mm, 3.2 µm into the floor, at the place where that specimen's
+  // preparation once stopped with "5 features") touches both flanks and the floor:
+  // three contacts, none from the floor's inner edges.
+  const double d50 = 0.5e-3;
+  SawToothProfile profile = SawToothProfile::groove_type(5, d50);
+  profile.x_start = 0.0;
+  profile.length = 4.0 * profile.spacing;
+  profile.width = 2.5e-3;
+  profile.overhang = 1.5e-3;
+  const double valley = 2.0 * profile.spacing;  // the periods meet in a valley's middle
+  const Wall wall = one_step_on(make_saw_tooth_mesh(profile), {valley + 7.4e-6, 0.195546e-3, 0.687495e-3}, 0.19873e-3);
+  EXPECT_EQ(wall.contact_count, 3u);
+  EXPECT_LT(wall.force.y, 0.0) << "the sphere presses the wall down";
+}
+
+TEST(MeshWall, MoreFeaturesThanSlotsStopTheStepNamingThem) {
+  // A square pit just narrower than the sphere: its floor and four walls are five
+  // distinct faces, one more than a mesh contact has slots (walls/wall_contact_table.hpp).
+  const double a = kR - 20e-6, L = 2e-3;
+  const auto quad = [](const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& s) {
+    return std::vector<std::array<Vec3, 3>>{{p, q, r}, {p, r, s}};
+  };
+  std::vector<std::array<Vec3, 3>> tris;
+  for (const auto& f :
+       {quad({-a, 0, -a}, {-a, 0, a}, {a, 0, a}, {a, 0, -a}),  // floor
+        quad({-a, 0, -a}, {-a, L, -a}, {-a, L, a}, {-a, 0, a}), quad({a, 0, -a}, {a, 0, a}, {a, L, a}, {a, L, -a}),
+        quad({-a, 0, -a}, {a, 0, -a}, {a, L, -a}, {-a, L, -a}), quad({-a, 0, a}, {-a, L, a}, {a, L, a}, {a, 0, a})})
+    tris.insert(tris.end(), f.begin(), f.end());
+  try {
+    one_step_on(tris, {3e-6, kR - 1e-6, 5e-6});  // off the floor's diagonal: five faces
+    FAIL() << "five contacts in four slots must stop the step";
+  } catch (const NumericalError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("touches 5 features of mesh wall 'mesh'"), std::string::npos) << message;
+    EXPECT_NE(message.find("face at (3e-06, 0, 5e-06) m"), std::string::npos) << "the floor's contact: " << message;
+  }
 }

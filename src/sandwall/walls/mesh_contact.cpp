@@ -34,7 +34,8 @@ enum class Kind : std::uint8_t { face, edge, vertex };
 
 struct Proposal {
   Kind kind;
-  std::uint32_t index;  // triangle, edge or vertex index
+  std::uint32_t triangle;  // the triangle that proposed it
+  std::uint32_t index;     // triangle, edge or vertex index
   std::uint32_t feature;
   Vec3 point;
   double distance;
@@ -56,6 +57,7 @@ int find_mesh_contacts(const TriMesh& mesh, const std::uint32_t* candidates, std
     const double distance = norm(q.point - centre);
     if (!(distance < radius)) continue;
     Proposal pr{};
+    pr.triangle = t;
     pr.point = q.point;
     pr.distance = distance;
     const int r = static_cast<int>(q.region);
@@ -95,6 +97,14 @@ int find_mesh_contacts(const TriMesh& mesh, const std::uint32_t* candidates, std
       if (p.stands && norm2(p.point - point) < same_point2) return true;
     return false;
   };
+  // Triangle t's own closest point lies elsewhere than `point`: then `point` is no local
+  // minimum of the distance over the mesh (a coplanar neighbour's edge under a sphere
+  // that lies over a third triangle, as on a floor of narrow strips).
+  auto proposes_elsewhere = [&](std::uint32_t t, const Vec3& point) {
+    for (const Proposal& p : proposals)
+      if (p.triangle == t) return norm2(p.point - point) >= same_point2;
+    return false;
+  };
 
   for (std::size_t i = 0; i < proposals.size(); ++i) {
     Proposal& p = proposals[i];
@@ -102,10 +112,12 @@ int find_mesh_contacts(const TriMesh& mesh, const std::uint32_t* candidates, std
     bool stands = true;
     if (p.kind == Kind::edge) {
       for (std::uint32_t k = mesh.edge_triangle_start[p.index]; k < mesh.edge_triangle_start[p.index + 1]; ++k)
-        if (face_proposed(mesh.edge_triangles[k])) stands = false;
+        if (face_proposed(mesh.edge_triangles[k]) || proposes_elsewhere(mesh.edge_triangles[k], p.point))
+          stands = false;
     } else if (p.kind == Kind::vertex) {
       for (std::uint32_t k = mesh.vertex_triangle_start[p.index]; k < mesh.vertex_triangle_start[p.index + 1]; ++k)
-        if (face_proposed(mesh.vertex_triangles[k])) stands = false;
+        if (face_proposed(mesh.vertex_triangles[k]) || proposes_elsewhere(mesh.vertex_triangles[k], p.point))
+          stands = false;
       for (std::uint32_t k = mesh.vertex_edge_start[p.index]; k < mesh.vertex_edge_start[p.index + 1]; ++k)
         if (edge_stands(mesh.vertex_edges[k])) stands = false;
     }

@@ -4,8 +4,13 @@
 // its corners; proposals are then reduced:
 //   - a face proposal always stands;
 //   - an edge proposal stands only if none of the edge's triangles proposed its face
-//     (otherwise the sphere lies over that face, as on a flat tiling or in a valley);
-//   - a vertex proposal stands only if no triangle or edge at that vertex stands;
+//     (otherwise the sphere lies over that face, as on a flat tiling or in a valley)
+//     and each of them proposed this same point: a closest point is a contact only
+//     where the distance over the mesh is a local minimum, and the edge of a coplanar
+//     neighbour in reach of a sphere that lies over a third triangle (a floor of strips
+//     narrower than the contact) is not one;
+//   - a vertex proposal stands only if no triangle or edge at that vertex stands and
+//     each triangle at it proposed this same point;
 //   - proposals of the same feature from several triangles count once, and an edge or
 //     vertex proposal at the same point as a standing contact (round-off at a shared
 //     corner of a flat tiling) is dropped.

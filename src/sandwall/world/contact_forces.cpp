@@ -4,6 +4,8 @@
 // parallel without atomics; the gather then sums per sphere in ascending contact
 // order and per wall in candidate order, so the sums — and therefore every bit of
 // the trajectory — are the same for any number of threads.
+#include <fmt/core.h>
+
 #include <algorithm>
 #include <string>
 
@@ -349,11 +351,31 @@ std::size_t World::compute_wall_forces(std::size_t begin, std::size_t end) {
 }
 
 void World::throw_wall_overflow(std::size_t candidate) const {
+  // Finds the contacts again without the slot limit, so the message can say where they are.
   const WallContactTable& t = wall_contacts;
-  throw NumericalError("step " + std::to_string(steps_) + ": sphere " + std::to_string(t.sphere[candidate]) +
-                       " touches more than " + std::to_string(kMeshSlots) + " features of mesh wall '" +
-                       walls[t.wall[candidate]].name +
-                       "' at once; the mesh has features much smaller than the spheres");
+  const std::uint32_t s = t.sphere[candidate];
+  const Wall& wall = walls[t.wall[candidate]];
+  const TriMesh& mesh = std::get<MeshShape>(wall.shape).mesh;
+  constexpr int kListed = 16;
+  MeshContactPoint found[kListed];
+  const Vec3 local = particles.position[s] - wall.translation;
+  const int count = find_mesh_contacts(mesh, t.triangles.data() + t.triangle_start[candidate],
+                                       t.triangle_start[candidate + 1] - t.triangle_start[candidate], local,
+                                       particles.radius[s], found, kListed);
+  std::string where;
+  for (int i = 0; i < std::min(count, kListed); ++i) {
+    const std::uint32_t f = found[i].feature;
+    const char* kind = f < mesh.face_feature(static_cast<std::uint32_t>(mesh.face_count()))
+                           ? "face"
+                           : (f < mesh.vertex_feature(0) ? "edge" : "vertex");
+    const Vec3 p = found[i].point + wall.translation;
+    where += fmt::format("{}{} at ({:.6g}, {:.6g}, {:.6g}) m", i > 0 ? "; " : "", kind, p.x, p.y, p.z);
+  }
+  throw NumericalError(fmt::format(
+      "step {}: sphere {} (radius {:.4g} m at ({:.6g}, {:.6g}, {:.6g}) m) touches {} features of mesh wall '{}' at "
+      "once, more than its {} contact slots: {}; the mesh has features much smaller than the spheres",
+      steps_, s, particles.radius[s], particles.position[s].x, particles.position[s].y, particles.position[s].z, count,
+      wall.name, kMeshSlots, where));
 }
 
 void World::gather_sphere_forces(std::size_t begin, std::size_t end) {
