@@ -1,7 +1,8 @@
 // ParaView output of a wall shear run loads in VTK's own reader (Debian python3-vtk9)
 // with the expected number of points, cells and arrays; snapshots are written at the
 // peak and the end, `sandwall analyze` reproduces its analysis from them, and
-// `sandwall plot` draws the pictures.
+// `sandwall plot` draws the pictures; the summary's φw on the bottom wall is the one
+// tools/fit/wall_friction.py derives from the series.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -42,6 +43,18 @@ TEST(RunOutputs, VtkFramesSnapshotsAndTheirAnalysis) {
                           dir + " > /dev/null 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   const auto summary = nlohmann::json::parse(read_all(dir + "/summary.json"));
+
+  // φw on the bottom wall beside the box's, and tools/fit/wall_friction.py derives both
+  // from the series exactly as the summary does (the same sums in the same order; 1e-9°
+  // leaves room only for the last bit of a conversion).
+  ASSERT_TRUE(summary["bottom_wall"].is_object()) << summary.dump();
+  const auto tool = nlohmann::json::parse(
+      capture("/usr/bin/python3 " + std::string(SANDWALL_SOURCE_DIR) + "/tools/fit/wall_friction.py --json " + dir))[0];
+  for (const char* key : {"phi_w_max_deg", "u_x_at_peak_mm", "phi_w_res_deg"}) {
+    EXPECT_NEAR(tool["box"][key].get<double>(), summary[key].get<double>(), 1e-9) << key;
+    EXPECT_NEAR(tool["bottom_wall"][key].get<double>(), summary["bottom_wall"][key].get<double>(), 1e-9) << key;
+  }
+  EXPECT_GT(summary["bottom_wall"]["phi_w_max_deg"].get<double>(), 10.0) << "a rough wall holds the sand";
 
   const std::string out =
       capture("/usr/bin/python3 " + std::string(SANDWALL_SOURCE_DIR) + "/tests/data/check_vtk.py " + dir + "/vtk 2>&1");

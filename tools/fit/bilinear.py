@@ -9,16 +9,21 @@ critical roughness (0.5–0.75 for its Table 2). With few runs the fit has few d
 of freedom (runs − 4): it is a summary of the rows, not a measurement of b to three
 decimals.
 
-    bilinear.py RUN_DIR [RUN_DIR ...] [--key phi_w_max_deg] [--key phi_w_res_deg]
+    bilinear.py RUN_DIR [RUN_DIR ...] [--key phi_w_max_deg] [--key phi_w_res_deg] [--bottom-wall]
 
 Reads each RUN_DIR/summary.json (`roughness_Rn` and the keys); prints, per key, the
-breakpoint, the two segments and the rms misfit.
+breakpoint, the two segments and the rms misfit. With --bottom-wall the two angles are
+those on the bottom wall (wall_friction.py beside this file, from each run's series).
 """
 import argparse
 import json
 import os
+import sys
 
 import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import wall_friction  # noqa: E402
 
 
 def fit(x, y, step=0.001):
@@ -39,12 +44,16 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("runs", nargs="+")
     ap.add_argument("--key", action="append", help="summary key (default phi_w_max_deg and phi_w_res_deg)")
+    ap.add_argument("--bottom-wall", action="store_true", help="φw,max and φw,res on the bottom wall")
     args = ap.parse_args()
     keys = args.key or ["phi_w_max_deg", "phi_w_res_deg"]
     summaries = []
     for run in args.runs:
         with open(os.path.join(run, "summary.json")) as f:
-            summaries.append(json.load(f))
+            summary = json.load(f)
+        if args.bottom_wall:
+            summary.update(wall_friction.analyse(run)["bottom_wall"])
+        summaries.append(summary)
     x = np.array([s["roughness_Rn"] for s in summaries], dtype=float)
     if len(np.unique(x)) < 4:
         raise SystemExit("bilinear.py: the fit needs runs at 4 or more roughnesses")

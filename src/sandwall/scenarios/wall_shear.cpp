@@ -278,6 +278,31 @@ std::vector<WallShearPoint> read_series_points(const std::string& path) {
   return points;
 }
 
+// The same series with φw taken on the bottom wall, atan(T_bottom/N_bottom): the
+// interface's own friction. The box walls' T also carries the force the local damping
+// takes from the grains moving with the box, and the inertia of the box's load as the
+// shear starts (docs/engine.md "Shear box"); both vanish in a quasi-static test. Empty
+// for a series written before the bottom wall's forces were recorded.
+std::vector<WallShearPoint> read_bottom_wall_points(const std::string& path) {
+  std::vector<WallShearPoint> points;
+  for (const auto& v : read_csv_rows(path)) {
+    if (v.size() < 17) return {};
+    points.push_back({v[2], std::atan2(v[15], v[16]), v[8]});
+  }
+  return points;
+}
+
+// φw,max and φw,res on the bottom wall, or null without its forces in the series.
+nlohmann::json bottom_wall_summary(const std::string& series_path, const WallShearParams& p) {
+  const std::vector<WallShearPoint> points = read_bottom_wall_points(series_path);
+  if (points.empty()) return nullptr;
+  const WallShearResponse r = analyse_wall_shear(points, p.residual_from, p.peak_window);
+  return {{"phi_w_max_deg", r.peak_friction * kRadToDeg},
+          {"u_x_at_peak_mm", 1e3 * r.displacement_at_peak},
+          {"phi_w_res_deg", r.residual_friction * kRadToDeg},
+          {"phi_w_res_range_deg", {r.residual_min * kRadToDeg, r.residual_max * kRadToDeg}}};
+}
+
 // The box before preparation: the grains placed for their preparation, or the packing's.
 ShearBox make_box(const WallShearParams& p) {
   return p.packing ? ShearBox::from_packing(p.geometry, *p.packing, p.material, p.world)
@@ -726,6 +751,7 @@ void WallShearTest::summarise() {
       {"phi_w_res_deg", r.residual_friction * kRadToDeg},
       {"phi_w_res_range_deg", {r.residual_min * kRadToDeg, r.residual_max * kRadToDeg}},
       {"residual_from_mm", 1e3 * r.residual_from},
+      {"bottom_wall", bottom_wall_summary(dir.file("series.csv"), p)},
       {"eps_v_dilation_final_pct", 100.0 * r.final_volumetric_strain},
       {"leaked", st.leaked_shear},
       {"leaked_preparation", st.leaked_preparation},
@@ -750,11 +776,16 @@ void WallShearTest::summarise() {
   dir.write_json("summary.json", summary);
   if (writes_run_files()) std::filesystem::remove_all(dir.file("checkpoint"));  // finished: nothing left to resume
   if (lab_.options.plots) dir.log(run_plot_script("wall_shear.py", "'" + dir.path() + "'"));
+  const nlohmann::json& bottom = summary["bottom_wall"];
+  const std::string on_bottom =
+      bottom.is_null() ? std::string()
+                       : fmt::format(" (on the bottom wall {:.1f}° and {:.1f}°)", bottom["phi_w_max_deg"].get<double>(),
+                                     bottom["phi_w_res_deg"].get<double>());
   dir.log(
-      fmt::format("φw,max = {:.1f}° at u_x = {:.2f} mm, φw,res = {:.1f}° (u_x ≥ {:.1f} mm), εv = {:+.2f} %, "
+      fmt::format("φw,max = {:.1f}° at u_x = {:.2f} mm, φw,res = {:.1f}° (u_x ≥ {:.1f} mm){}, εv = {:+.2f} %, "
                   "{} grains leaked; results in {}/",
                   r.peak_friction * kRadToDeg, 1e3 * r.displacement_at_peak, r.residual_friction * kRadToDeg,
-                  1e3 * r.residual_from, 100.0 * r.final_volumetric_strain, st.leaked_shear, dir.path()));
+                  1e3 * r.residual_from, on_bottom, 100.0 * r.final_volumetric_strain, st.leaked_shear, dir.path()));
 }
 
 ShearBox wall_shear_box(Config& config) { return make_box(read_params(config)); }
