@@ -2,14 +2,18 @@
 """Plots of wall shear runs (paper Fig. 7): mobilized wall friction angle φw and
 volumetric strain εv against the horizontal shear displacement u_x.
 
-    wall_shear.py RUN_DIR [RUN_DIR ...] [--out DIR] [--labels a,b,...] [--name NAME]
+    wall_shear.py RUN_DIR [RUN_DIR ...] [--out DIR] [--labels a,b,...] [--name NAME] [--bottom-wall]
 
 With one run the picture goes to RUN_DIR/plots/; with several, one picture compares
-them (written to --out, default the current directory). Needs matplotlib (Debian's
+them (written to --out, default the current directory). --bottom-wall draws beside each
+φw (the paper's, on the box walls) the bottom wall's atan(T_bottom/N_bottom), dashed:
+the interface's own friction, without the damping's drag on the box's load
+(docs/engine.md "Shear box"). Needs matplotlib (Debian's
 python3-matplotlib, run with /usr/bin/python3).
 """
 import csv
 import json
+import math
 import os
 import sys
 
@@ -37,8 +41,11 @@ def load(run):
     col = lambda k: [float(r[k]) for r in rows]
     # Runs of earlier versions named the dilation-positive strain `eps_v`.
     dilation = "eps_v_dilation" if rows and "eps_v_dilation" in rows[0] else "eps_v"
+    bottom = None
+    if rows and "T_bottom_N" in rows[0]:
+        bottom = [math.degrees(math.atan2(float(r["T_bottom_N"]), float(r["N_bottom_N"]))) for r in rows]
     return {"u": [1e3 * v for v in col("u_x_m")], "phi": col("phi_w_deg"), "ev": [100 * v for v in col(dilation)],
-            "sn": [v / 1e3 for v in col("sigma_n_Pa")], "summary": summary}
+            "sn": [v / 1e3 for v in col("sigma_n_Pa")], "phi_bottom": bottom, "summary": summary}
 
 
 def final_dilation_pct(summary):
@@ -46,14 +53,17 @@ def final_dilation_pct(summary):
     return summary.get("eps_v_dilation_final_pct", summary.get("eps_v_final_pct"))
 
 
-def plot_curves(runs, labels, path):
-    """φw and εv against u_x, one line per run, into the picture `path`."""
+def plot_curves(runs, labels, path, bottom_wall=False):
+    """φw and εv against u_x, one line per run, into the picture `path`; with
+    bottom_wall also the bottom wall's φw, dashed in the run's colour."""
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.2))
     for run, label in zip(runs, labels):
         d = load(run)
         s = d["summary"]
         extra = f" (φw,max={s['phi_w_max_deg']:.1f}°, φw,res={s['phi_w_res_deg']:.1f}°)" if "phi_w_max_deg" in s else ""
-        ax1.plot(d["u"], d["phi"], lw=1, label=label + extra)
+        line, = ax1.plot(d["u"], d["phi"], lw=1, label=label + extra)
+        if bottom_wall and d["phi_bottom"] is not None:
+            ax1.plot(d["u"], d["phi_bottom"], lw=0.8, ls="--", color=line.get_color(), label=label + ", bottom wall")
         ax2.plot(d["u"], d["ev"], lw=1, label=label)
     ax1.set_xlabel("shear displacement u_x [mm]")
     ax1.set_ylabel("mobilized wall friction angle φw [°]")
@@ -70,8 +80,9 @@ def plot_curves(runs, labels, path):
 
 
 def main():
-    runs, labels, path = run_arguments.parse(__doc__, "wall_shear")
-    plot_curves(runs, labels, path)
+    runs, labels, path, args = run_arguments.parse(
+        __doc__, "wall_shear", {"--bottom-wall": "also φw on the bottom wall, atan(T_bottom/N_bottom), dashed"})
+    plot_curves(runs, labels, path, args.bottom_wall)
 
 
 if __name__ == "__main__":
