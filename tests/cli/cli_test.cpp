@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 #include "cli/sandwall_process.hpp"
@@ -77,4 +78,22 @@ TEST(Cli, ToolsRunAsTheDocsSay) {
     EXPECT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 0) << tool << ":\n" << out;
     EXPECT_NE(out.find("usage:"), std::string::npos) << tool << ":\n" << out;
   }
+}
+
+// Every configuration file under examples/ is one `sandwall check` accepts, so an
+// example does not rot as the keys change. The only failure allowed is a packing
+// file that the example's own header says how to make first (it is no part of a clone).
+TEST(Cli, EveryExampleConfigurationChecks) {
+  int checked = 0;
+  for (const auto& entry :
+       std::filesystem::recursive_directory_iterator(std::string(SANDWALL_SOURCE_DIR) + "/examples")) {
+    if (entry.path().extension() != ".toml") continue;
+    const Outcome o = run("check '" + entry.path().string() + "'");
+    const bool made_first = o.output.find("key 'specimen.packing':") != std::string::npos &&
+                            o.output.find("is not a file") != std::string::npos;
+    EXPECT_TRUE(o.status == 0 || made_first) << entry.path() << ":\n" << o.output;
+    if (o.status == 0) EXPECT_NE(o.output.find("configuration is valid"), std::string::npos) << o.output;
+    ++checked;
+  }
+  EXPECT_GE(checked, 14) << "the examples were not found";
 }
