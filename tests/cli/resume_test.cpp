@@ -195,7 +195,7 @@ bool wait_for_preparation(const std::string& dir, const std::function<bool(const
   return false;
 }
 
-// Runs `run` in `dir` (checkpoints every 100 steps), stopping it in each of `phases` of
+// Runs `run` in `dir` (a checkpoint every 30 ms), stopping it in each of `phases` of
 // its preparation — "growth", "compaction" (the settling at μ_c), "normal" (the
 // settling at the test friction) — and resuming it each time, to the end; `ref_dir`
 // holds the same run never stopped. The two must end with the same series and state hash.
@@ -210,8 +210,8 @@ void expect_stopped_preparation_resumes(const std::vector<std::string>& run, con
   for (const std::string& phase : phases) {
     ASSERT_TRUE(wait_for_preparation(dir, [&](const nlohmann::json& j) { return j.value("phase", "") == phase; }))
         << "no checkpoint in the phase " << phase;
-    // The settling at the test stress lasts a few hundred steps, less than an interrupt
-    // may take to be noticed: that phase is killed outright, the others stopped with Ctrl-C.
+    // The last phase is killed outright (a crash: its periodic checkpoint is resumed),
+    // the others stopped with Ctrl-C (the checkpoint written at the stop).
     const bool kill_outright = phase == "normal";
     kill(pid, kill_outright ? SIGKILL : SIGINT);
     ASSERT_EQ(wait_exit(pid), kill_outright ? -SIGKILL : 130) << phase;
@@ -236,9 +236,13 @@ void expect_stopped_preparation_resumes(const std::vector<std::string>& run, con
 TEST(Resume, StoppedPreparationResumesBitForBit) {
   std::vector<std::string> run = wall_shear_from("");
   run.resize(run.size() - 2);  // no specimen.load: prepare one
-  // A tighter settling: phases long enough to be caught (the reference has it too).
+  // Phases long enough to be caught between checkpoints written every 30 ms (the
+  // reference has the same settings). Compacted at μ_c = 0° the specimen settles at the
+  // test friction in 300 steps (about 30 ms, measured): a checkpoint of that phase came or
+  // not by the clock. Compacted at μ_c = 30°, looser, it collapses at the test friction
+  // over 14,000 steps (about a second): dozens of checkpoints of the phase.
   run.insert(run.end(), {"--set", "shear.displacement=0.05e-3", "--set", "shear.residual_from=0", "--set",
-                         "specimen.unbalanced_force=0.002"});
+                         "specimen.unbalanced_force=0.002", "--set", "specimen.compaction_friction_deg=30"});
   const std::string dir = temp_path("resume_preparation");
   expect_stopped_preparation_resumes(run, temp_path("resume_preparation_reference"), dir,
                                      {"growth", "compaction", "normal"});
