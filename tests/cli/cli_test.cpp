@@ -37,6 +37,22 @@ TEST(Cli, MissingPackingIsAClearError) {
   EXPECT_NE(o.output.find("/nonexistent/packing.txt"), std::string::npos) << o.output;
 }
 
+// Grains that wait for room (specimen.growth_max_overlap) in a box that never makes
+// it — its top wall fixed at the height of e = 0.05 — stop with an error that says so,
+// at specimen.max_steps, instead of waiting for ever.
+TEST(Cli, GrowthThatItsWallsMakeNoRoomForIsANumericalError) {
+  const std::string dir = temp_path("cli_growth_no_room");
+  std::filesystem::remove_all(dir);
+  const Outcome o = run(std::string("run ") + SANDWALL_SOURCE_DIR +
+                        "/examples/quick/wall_shear_Rn1.toml --quiet --threads 1 --output " + dir +
+                        " --set box.length_d50=16 --set box.height_d50=10 --set specimen.growth_top_wall=\"fixed\""
+                        " --set specimen.growth_void_ratio=0.05 --set specimen.growth_max_overlap=0.05"
+                        " --set specimen.max_steps=20000");
+  EXPECT_EQ(o.status, 3) << o.output;
+  EXPECT_NE(o.output.find("the grains waited more than 20000 steps for the walls to make room"), std::string::npos)
+      << o.output;
+}
+
 TEST(Cli, UnknownOptionIsRejected) {
   const Outcome o = run("bench --stpes 10");
   EXPECT_NE(o.status, 0);
@@ -92,7 +108,9 @@ TEST(Cli, EveryExampleConfigurationChecks) {
     const bool made_first = o.output.find("key 'specimen.packing':") != std::string::npos &&
                             o.output.find("is not a file") != std::string::npos;
     EXPECT_TRUE(o.status == 0 || made_first) << entry.path() << ":\n" << o.output;
-    if (o.status == 0) EXPECT_NE(o.output.find("configuration is valid"), std::string::npos) << o.output;
+    if (o.status == 0) {
+      EXPECT_NE(o.output.find("configuration is valid"), std::string::npos) << o.output;
+    }
     ++checked;
   }
   EXPECT_GE(checked, 14) << "the examples were not found";

@@ -250,6 +250,39 @@ TEST(Resume, StoppedPreparationResumesBitForBit) {
   EXPECT_NE(log.find("resumed the preparation (normal load)"), std::string::npos) << log;
 }
 
+// A growth that waits for its walls (specimen.growth_max_overlap: at μ_c = 89° the
+// grains jam loose, and in this box they wait thousands of steps, measured) stopped while
+// it waits resumes to the bits of one never stopped: the checkpoint holds the steps of
+// growth done, those waited and the decision to wait.
+TEST(Resume, StoppedWhileTheGrowthWaitsResumesBitForBit) {
+  std::vector<std::string> run = wall_shear_from("");
+  run.resize(run.size() - 2);  // no specimen.load: prepare one
+  run.insert(run.end(), {"--set", "shear.displacement=0.02e-3", "--set", "shear.residual_from=0", "--set",
+                         "specimen.compaction_friction_deg=89", "--set", "specimen.growth_max_overlap=0.25"});
+  const std::string ref_dir = temp_path("resume_growth_wait_reference");
+  std::filesystem::remove_all(ref_dir);
+  ASSERT_EQ(wait_exit(start_run(ref_dir, run)), 0);
+
+  const std::string dir = temp_path("resume_growth_wait");
+  std::filesystem::remove_all(dir);
+  std::vector<std::string> often = run;
+  often.insert(often.end(), {"--set", "checkpoint.every_minutes=0.0005"});  // every 30 ms
+  const pid_t pid = start_run(dir, often);
+  ASSERT_TRUE(wait_for_preparation(dir, [](const nlohmann::json& j) {
+    return j.value("phase", "") == "growth" && j.value("growth_waiting", false);
+  })) << "no checkpoint of a waiting growth";
+  kill(pid, SIGINT);
+  ASSERT_EQ(wait_exit(pid), 130);
+  const nlohmann::json stopped = preparation_checkpoint(dir);
+  ASSERT_TRUE(stopped.is_object());
+  EXPECT_EQ(stopped.value("phase", ""), "growth");
+  EXPECT_GT(stopped.value("growth_paused", std::uint64_t{0}), 0u);
+  ASSERT_EQ(run_to_end("resume " + dir + " --quiet"), 0);
+  EXPECT_EQ(read_all(dir + "/series.csv"), read_all(ref_dir + "/series.csv"));
+  EXPECT_EQ(nlohmann::json::parse(read_all(dir + "/summary.json"))["state_hash"],
+            nlohmann::json::parse(read_all(ref_dir + "/summary.json"))["state_hash"]);
+}
+
 // The triaxial cell prepares through the same checkpoints: stopped in its growth and in
 // its settling at μ_c. Its isotropic settling at σc meets the criterion at the first
 // check (100 steps: the cell compacted at σc is at rest already, measured), so no

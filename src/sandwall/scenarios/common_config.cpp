@@ -134,6 +134,10 @@ PlacementSettings read_placement(Config& c, bool shear_box, const PlacementSetti
                             "-, of the grains at their reduced size when placed");
   s.growth_steps = static_cast<std::uint64_t>(
       c.integer("specimen.growth_steps", static_cast<std::int64_t>(s.growth_steps), 1, 100'000'000));
+  // Read only where given: absent, the growth never waits (as before the key existed).
+  if (c.has("specimen.growth_max_overlap"))
+    s.growth_max_overlap = c.real("specimen.growth_max_overlap", 0.25, Bounds::closed(0.01, 0.5),
+                                  "-, of the smaller radius: the grains wait while an overlap is larger");
   if (!shear_box) {
     for (const char* key : {"specimen.growth_top_wall", "specimen.growth_void_ratio"})
       if (c.has(key)) c.fail(key, "applies to the wall shear box only (the cube grows under its six servo walls)");

@@ -56,10 +56,14 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CompactionTrial, friction_deg, void_ratio, st
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CompactionResult, void_ratio, friction_deg, iterations, trials)
 
 // Where a stopped compaction continues (preparation_checkpoint.hpp): the phase
-// ("growth", or the settling that follows it) and the World step that phase began at.
+// ("growth", or the settling that follows it) and the World step that phase began at;
+// in the growth, its steps done, those it waited and whether it waits (GrainGrowth).
 struct PreparationResume {
   std::string phase;
   std::uint64_t phase_start = 0;
+  std::uint64_t growth_progress = 0;
+  std::uint64_t growth_paused = 0;
+  bool growth_waiting = false;
 };
 
 // Progress of a long stage: (stage name, a line of numbers).

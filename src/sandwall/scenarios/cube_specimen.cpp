@@ -54,6 +54,7 @@ CubeSpecimen CubeSpecimen::place(const GrainSettings& grains, const Material& ma
     for (std::size_t i = 0; i < n; ++i) w.add_sphere(centre[i], reduced[i]);
     s.growth = {radii, f, f >= 1.0};
     s.growth_steps = placement.growth_steps;
+    s.growth_max_overlap = placement.growth_max_overlap;
     // The Verlet skin of the grains' own size (the default's 0.1·R_mean).
     if (!(w.settings.skin > 0.0) && n > 0) {
       double sum = 0.0;
@@ -182,15 +183,18 @@ std::uint64_t CubeSpecimen::compact(const CompactionParams& p, double friction, 
     for (std::size_t wall = 0; wall < 6; ++wall)
       world.controllers.push_back(servo(wall, p.stress, p.servo_gain, p.wall_max_speed));
     const std::uint64_t growth_start = resume ? resume->phase_start : world.step_count();
+    if (resume) {
+      growth.progress = resume->growth_progress;
+      growth.paused = resume->growth_paused;
+      growth.waiting = resume->growth_waiting;
+    }
     grow_grains(
         world, growth, growth_steps, 100,
         [&](std::uint64_t done) {
           if (preparation_check) preparation_check("growth", growth_start);
-          if (progress && done % 5000 == 0)
-            progress(stage,
-                     fmt::format("growing: radii {:.3f}·R  steps={}", growth.factor_at(done, growth_steps), done));
+          if (progress && (done + growth.paused) % 5000 == 0) progress(stage, growing_line(growth, growth_steps, ""));
         },
-        world.step_count() - growth_start);
+        growth_pause(world, growth_max_overlap), p.max_steps);
   }
   settle(p, stage, progress,
          resume && resume->phase != "growth" ? std::optional<std::uint64_t>(resume->phase_start) : std::nullopt,

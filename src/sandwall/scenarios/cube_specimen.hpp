@@ -49,6 +49,7 @@ class CubeSpecimen {
   double solid_volume = 0.0;  // m³
   GrainGrowth growth;         // the grains' growth still to come in compact()
   std::uint64_t growth_steps = PlacementSettings{}.growth_steps;
+  std::optional<double> growth_max_overlap;  // PlacementSettings::growth_max_overlap
   // Called every 100 steps of the growth (phase "growth") and of a settling (its
   // progress name) with the step that phase began at: where the preparation's
   // checkpoints are written (preparation_checkpoint.hpp). None: no checkpoints.

@@ -35,6 +35,7 @@ const char* const kPreparationKeys[] = {
     "specimen.growth_steps",
     "specimen.growth_top_wall",
     "specimen.growth_void_ratio",
+    "specimen.growth_max_overlap",
 };
 
 }  // namespace

@@ -72,7 +72,12 @@ CompactionResult PreparationCheckpoints::search(const CompactionParams& p, const
         if (resumed_ && phase != "normal" && !continued && friction_deg == resumed_->at("friction_deg").get<double>()) {
           trials.restore();
           continued = true;
-          const PreparationResume at{phase, resumed_->at("phase_start").get<std::uint64_t>()};
+          const auto phase_start = resumed_->at("phase_start").get<std::uint64_t>();
+          // A checkpoint without the growth's own count is of a growth that never waited.
+          const PreparationResume at{
+              phase, phase_start,
+              resumed_->value("growth_progress", resumed_->at("step").get<std::uint64_t>() - phase_start),
+              resumed_->value("growth_paused", std::uint64_t{0}), resumed_->value("growth_waiting", false)};
           lab_->dir.log(fmt::format("resumed the preparation ({}, μ_c = {:.3f}°) at step {}", phase, friction_deg,
                                     resumed_->at("step").get<std::uint64_t>()));
           result = trials.compact(friction_deg, &at);

@@ -168,6 +168,7 @@ ShearBox ShearBox::place(const ShearBoxGeometry& geometry, const GrainSettings& 
     s.growth = {radii, f, f >= 1.0};
     s.growth_steps = placement.growth_steps;
     s.growth_top_wall_fixed = placement.growth_top_wall_fixed;
+    s.growth_max_overlap = placement.growth_max_overlap;
     // The Verlet skin of the grains' own size (the default's 0.1·R_mean), not of
     // the reduced ones the World is prepared with.
     if (!(w.settings.skin > 0.0)) w.settings.skin = 0.1 * mean_radius(radii);
@@ -358,16 +359,20 @@ std::uint64_t ShearBox::compact(const CompactionParams& p, double friction, cons
     world.controllers.clear();
     if (!growth_top_wall_fixed) world.controllers.push_back(top_servo(p.stress, p.servo_gain, p.wall_max_speed));
     const std::uint64_t growth_start = resume ? resume->phase_start : world.step_count();
+    if (resume) {
+      growth.progress = resume->growth_progress;
+      growth.paused = resume->growth_paused;
+      growth.waiting = resume->growth_waiting;
+    }
     grow_grains(
         world, growth, growth_steps, 100,
         [&](std::uint64_t done) {
           remove_leaked();
           if (preparation_check) preparation_check("growth", growth_start);
-          if (progress && done % 5000 == 0)
-            progress(stage, fmt::format("growing: radii {:.3f}·R  h={:.3f} mm  steps={}",
-                                        growth.factor_at(done, growth_steps), 1e3 * height(), done));
+          if (progress && (done + growth.paused) % 5000 == 0)
+            progress(stage, growing_line(growth, growth_steps, fmt::format("  h={:.3f} mm", 1e3 * height())));
         },
-        world.step_count() - growth_start);
+        growth_pause(world, growth_max_overlap), p.max_steps);
   }
   settle(p, stage, progress,
          resume && resume->phase != "growth" ? std::optional<std::uint64_t>(resume->phase_start) : std::nullopt,

@@ -82,7 +82,8 @@ class ShearBox {
   std::size_t leaked = 0;     // grains removed since the last reset_leaked()
   GrainGrowth growth;         // the grains' growth still to come in compact()
   std::uint64_t growth_steps = PlacementSettings{}.growth_steps;
-  bool growth_top_wall_fixed = false;  // PlacementSettings::growth_top_wall_fixed
+  bool growth_top_wall_fixed = false;        // PlacementSettings::growth_top_wall_fixed
+  std::optional<double> growth_max_overlap;  // PlacementSettings::growth_max_overlap
   // Called every 100 steps of the growth (phase "growth") and of a settling (its
   // stage name) with the World step at which that phase began: where a driver
   // writes the checkpoints of a long preparation (it may throw to stop).

@@ -254,7 +254,12 @@ struct TriaxialTest::Impl {
   // The cell's part of a preparation checkpoint.
   void preparation_check(const std::string& stage, std::uint64_t phase_start) {
     preparation.check(specimen.world, stage, phase_start,
-                      {{"compaction", st.compaction}, {"order", st.order}, {"solid_volume", specimen.solid_volume}});
+                      {{"compaction", st.compaction},
+                       {"order", st.order},
+                       {"solid_volume", specimen.solid_volume},
+                       {"growth_progress", specimen.growth.progress},
+                       {"growth_paused", specimen.growth.paused},
+                       {"growth_waiting", specimen.growth.waiting}});
   }
 
   // A cell to compact, its preparation checkpointed.

@@ -415,6 +415,8 @@ void check_compaction_cap(const RunDirectory& dir, std::uint64_t cap, std::uint6
                                           "a fresh run with the cap would (e.g. {})",
                                           done, done + 100));
   }
+  // A trial whose growth waited for its walls (specimen.growth_max_overlap) counts the
+  // waits as settling here: for it the check is conservative.
   for (const auto& trial : checkpoint->at("trials")) {
     const std::uint64_t settled = trial.at("steps").get<std::uint64_t>() - growth_steps;
     if (settled > cap)
@@ -449,7 +451,10 @@ struct WallShearTest::Impl {
                       {{"compaction", st.compaction},
                        {"order", st.order},
                        {"leaked", box.leaked},
-                       {"solid_volume", box.solid_volume}});
+                       {"solid_volume", box.solid_volume},
+                       {"growth_progress", box.growth.progress},
+                       {"growth_paused", box.growth.paused},
+                       {"growth_waiting", box.growth.waiting}});
   }
 
   // A box to compact, its preparation checkpointed.
