@@ -7,6 +7,7 @@
 #include <string>
 
 #include "sandwall/core/random.hpp"
+#include "sandwall/walls/wall.hpp"
 #include "sandwall/world/world.hpp"
 
 namespace sandwall::testing {
@@ -17,6 +18,16 @@ inline Material table1(double friction_deg = 18.0, bool rolling = true) {
   m.friction_angle = from_degrees(friction_deg);
   m.rolling = rolling;
   return m;
+}
+
+// A cube of side `side` from the origin, walled in x and y, periodic in z: the box
+// of the growth and reordering tests.
+inline void wall_in_cube(World& w, double side) {
+  w.add_wall(make_plane_wall("x-", {0, 0, 0}, {1, 0, 0}));
+  w.add_wall(make_plane_wall("x+", {side, 0, 0}, {-1, 0, 0}));
+  w.add_wall(make_plane_wall("y-", {0, 0, 0}, {0, 1, 0}));
+  w.add_wall(make_plane_wall("y+", {0, side, 0}, {0, -1, 0}));
+  w.domain = {{0, 0, 0}, {side, side, side}, {false, false, true}};
 }
 
 inline double sphere_mass(double r, double density = 2600.0) { return density * 4.0 / 3.0 * M_PI * r * r * r; }

@@ -49,11 +49,7 @@ Overfilled overfilled_box() {
   const PlacementBox box{{0, 0, 0}, {kBox, kBox, kBox}, {false, false, true}, {}};
   const std::vector<Vec3> centre = place_randomly(reduced, box, random, "test");
   for (std::size_t i = 0; i < radius.size(); ++i) w.add_sphere(centre[i], reduced[i]);
-  w.add_wall(make_plane_wall("x-", {0, 0, 0}, {1, 0, 0}));
-  w.add_wall(make_plane_wall("x+", {kBox, 0, 0}, {-1, 0, 0}));
-  w.add_wall(make_plane_wall("y-", {0, 0, 0}, {0, 1, 0}));
-  w.add_wall(make_plane_wall("y+", {0, kBox, 0}, {0, -1, 0}));
-  w.domain = {{0, 0, 0}, {kBox, kBox, kBox}, {false, false, true}};
+  wall_in_cube(w, kBox);
   w.settings.skin = 0.05e-3;
   w.prepare();
   const double grown = std::cbrt(0.75 / 0.3);
