@@ -1,6 +1,7 @@
 // ParaView output of a wall shear run loads in VTK's own reader (Debian python3-vtk9)
 // with the expected number of points, cells and arrays; snapshots are written at the
-// peak and the end, `sandwall analyze` reproduces its analysis from them, and
+// peak and the end, `sandwall analyze` reproduces its analysis from them (the walls'
+// load along the length adds up to their forces in the series), and
 // `sandwall plot` draws the pictures; the summary's φw on the bottom wall is the one
 // tools/fit/wall_friction.py derives from the series.
 #include <gtest/gtest.h>
@@ -102,11 +103,60 @@ TEST(RunOutputs, VtkFramesSnapshotsAndTheirAnalysis) {
   EXPECT_EQ(read_all(dir + "/analysis/map_peak.csv"), map);
   EXPECT_GT(std::count(profile.begin(), profile.end(), '\n'), 8);  // h0 ≈ 10 d50: a cell per d50
 
+  // The walls' load along the length: the strips (5 d50 of the 16 d50, the last one
+  // 1 d50, each 5 d50 deep) hold the top and bottom walls' whole normal forces of the
+  // series' last record, at which the end snapshot was taken (1e-7: the CSV's ten
+  // digits); the centre lies within the length and the share near the pushing wall is
+  // a fraction.
+  {
+    const std::string series = read_all(dir + "/series.csv");
+    std::vector<std::string> head, last;
+    std::stringstream sl(series);
+    std::string line, previous;
+    std::getline(sl, line);
+    for (std::stringstream h(line); std::getline(h, previous, ',');) head.push_back(previous);
+    while (std::getline(sl, line))
+      if (!line.empty()) previous = line;
+    for (std::stringstream l(previous); std::getline(l, line, ',');) last.push_back(line);
+    const auto column = [&](const std::string& name) {
+      const auto at = std::find(head.begin(), head.end(), name);
+      EXPECT_NE(at, head.end()) << name;
+      return std::stod(last.at(static_cast<std::size_t>(at - head.begin())));
+    };
+    const std::string load = read_all(dir + "/analysis/wall_load_end.csv");
+    std::stringstream ll(load);
+    std::getline(ll, line);
+    EXPECT_EQ(line,
+              "x_from_pushing_wall_m,top_normal_stress_Pa,top_shear_stress_Pa,bottom_normal_stress_Pa,"
+              "bottom_shear_stress_Pa");
+    const double d50 = 0.5e-3;
+    std::vector<double> strip_length{5 * d50, 5 * d50, 5 * d50, 1 * d50};
+    double top = 0.0, bottom = 0.0;
+    std::size_t k = 0;
+    for (; std::getline(ll, line); ++k) {
+      std::vector<double> v;
+      for (std::stringstream c(line); std::getline(c, previous, ',');) v.push_back(std::stod(previous));
+      ASSERT_EQ(v.size(), 5u) << line;
+      ASSERT_LT(k, strip_length.size());
+      top += v[1] * strip_length[k] * 5 * d50;
+      bottom += v[3] * strip_length[k] * 5 * d50;
+    }
+    EXPECT_EQ(k, strip_length.size());
+    EXPECT_NEAR(top, column("N_N"), 1e-7 * column("N_N"));
+    EXPECT_NEAR(bottom, column("N_bottom_N"), 1e-7 * column("N_bottom_N"));
+    const auto& end = analysed["analysis"]["end"];
+    for (const char* key : {"top_load_centre_over_length", "bottom_load_centre_over_length",
+                            "top_load_share_near_pushing_wall", "bottom_load_share_near_pushing_wall"}) {
+      EXPECT_GT(end[key].get<double>(), 0.0) << key;
+      EXPECT_LT(end[key].get<double>(), 1.0) << key;
+    }
+  }
+
   // The pictures: `sandwall plot` draws the run's and its analysis's, as PNG files.
   const std::string plot = std::string(SANDWALL_BINARY) + " plot " + dir + " > /dev/null 2>&1";
   ASSERT_EQ(std::system(plot.c_str()), 0);
   for (const char* name : {"wall_shear", "coordination", "profiles_end", "rotation_map_end", "fabric_peak",
-                           "network_end", "rotations_end"}) {
+                           "network_end", "rotations_end", "wall_load_end"}) {
     const std::string png = read_all(dir + "/plots/" + name + ".png");
     ASSERT_GT(png.size(), 1000u) << name;
     EXPECT_EQ(png.substr(1, 3), "PNG") << name;

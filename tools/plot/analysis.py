@@ -11,6 +11,8 @@ For every analysed snapshot <label>, into RUN_DIR/plots/:
   network_<label>.png    front view of the contact network, line width and colour by
                          normal force, and beside it by tangential force;
   rotations_<label>.png  front view of the spheres coloured by ω_z;
+  wall_load_<label>.png  the top and bottom walls' normal stress and the bottom wall's
+                         shear stress along the length, from the pushing wall;
 and coordination.png, the coordination number against u_x (from series.csv).
 Rotations are right-handed about +z (anticlockwise positive, the paper counts
 clockwise positive). Needs matplotlib (Debian's python3-matplotlib).
@@ -163,6 +165,25 @@ def rotations(path, out, label):
     plt.close(fig)
 
 
+def wall_load(path, out, label, normal_stress):
+    rs = rows(path)
+    x = col(rs, "x_from_pushing_wall_m", 1e3)
+    fig, ax = plt.subplots(figsize=(8, 4))
+    ax.step(x, col(rs, "top_normal_stress_Pa", 1e-3), where="mid", label="top wall, normal")
+    ax.step(x, col(rs, "bottom_normal_stress_Pa", 1e-3), where="mid", label="bottom wall, normal (vertical)")
+    ax.step(x, col(rs, "bottom_shear_stress_Pa", 1e-3), where="mid", label="bottom wall, shear (along x)")
+    if normal_stress is not None:
+        ax.axhline(normal_stress, color="k", lw=0.8, ls="--", label=f"σn = {normal_stress:g} kPa")
+    ax.set_xlabel("distance from the pushing wall [mm]")
+    ax.set_ylabel("stress on 5·d50 strips [kPa]")
+    ax.set_title(f"wall load along the length, snapshot '{label}'")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, f"wall_load_{label}.png"), dpi=110)
+    plt.close(fig)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("run_dir")
@@ -182,6 +203,9 @@ def main():
         fabric(os.path.join(src, f"fabric_{label}.csv"), out, label, orientation)
         network(os.path.join(src, f"contacts_{label}.csv"), out, label)
         rotations(os.path.join(src, f"spheres_{label}.csv"), out, label)
+        load = os.path.join(src, f"wall_load_{label}.csv")
+        if os.path.exists(load):  # analyses before the wall load profile have none
+            wall_load(load, out, label, summary.get("normal_stress_kPa"))
     series = rows(os.path.join(run, "series.csv"))
     fig, ax = plt.subplots(figsize=(6, 4))
     ax.plot(col(series, "u_x_m", 1e3), col(series, "coordination_number"))

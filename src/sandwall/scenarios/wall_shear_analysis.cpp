@@ -10,6 +10,7 @@
 
 #include "sandwall/analysis/cell_average.hpp"
 #include "sandwall/analysis/shear_zone.hpp"
+#include "sandwall/analysis/wall_load_profile.hpp"
 #include "sandwall/core/error.hpp"
 #include "sandwall/io/config.hpp"
 #include "sandwall/io/run_directory.hpp"
@@ -163,7 +164,11 @@ std::vector<std::string> analyze_wall_shear(const std::string& run_dir, const st
           fmt::format("{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e}\n", a.x, a.y, b.x, b.y, fn, norm(f - fn * n));
     }
     dir.write_text("analysis/contacts_" + label + ".csv", contacts_csv);
+    // Every wall contact, and the top and bottom walls' forces for their load along the
+    // box's length (strips of the cells' 5 d50 from the pushing, left, wall: the box
+    // moves along +x).
     std::string wall_csv = "wall,x_m,y_m,z_m,fx_N,fy_N,fz_N\n";
+    std::vector<WallForce> on_top, on_bottom;
     const WallContactTable& wt = world.wall_contacts;
     for (std::size_t c = 0; c < wt.candidate_count(); ++c)
       for (std::uint32_t slot = wt.slot_start[c]; slot < wt.slot_start[c + 1]; ++slot) {
@@ -171,8 +176,22 @@ std::vector<std::string> analyze_wall_shear(const std::string& run_dir, const st
         const Vec3 x = wt.contact_point[slot], f = wt.force_on_wall[slot];
         wall_csv += fmt::format("{},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e}\n", world.walls[wt.wall[c]].name, x.x,
                                 x.y, x.z, f.x, f.y, f.z);
+        if (wt.wall[c] == ShearBoxWall::top) on_top.push_back({x.x, f});
+        if (wt.wall[c] == ShearBoxWall::bottom) on_bottom.push_back({x.x, f});
       }
     dir.write_text("analysis/wall_contacts_" + label + ".csv", wall_csv);
+    WallStrips strips{x0, g.length, 5.0 * d50, g.width, {0.0, 1.0, 0.0}, 0.2 * g.length};
+    const WallLoadProfile top_load = wall_load_profile(on_top, strips);
+    strips.normal = {0.0, -1.0, 0.0};  // the saw-tooth's vertical load, over its plan area
+    const WallLoadProfile bottom_load = wall_load_profile(on_bottom, strips);
+    std::string load_csv =
+        "x_from_pushing_wall_m,top_normal_stress_Pa,top_shear_stress_Pa,bottom_normal_stress_Pa,"
+        "bottom_shear_stress_Pa\n";
+    for (std::size_t k = 0; k < top_load.strip_centre.size(); ++k)
+      load_csv +=
+          fmt::format("{:.6e},{:.9e},{:.9e},{:.9e},{:.9e}\n", top_load.strip_centre[k], top_load.normal_stress[k],
+                      top_load.shear_stress[k], bottom_load.normal_stress[k], bottom_load.shear_stress[k]);
+    dir.write_text("analysis/wall_load_" + label + ".csv", load_csv);
 
     const WallLoads loads = bottom_loads(world, mid - 2.5 * d50, mid + 2.5 * d50);
     nlohmann::json r = {
@@ -184,6 +203,10 @@ std::vector<std::string> analyze_wall_shear(const std::string& run_dir, const st
         {"wall_moment_Nm", loads.moment},
         {"wall_force_moment_ratio",
          loads.moment != 0.0 ? std::abs(loads.tangential) * d50 / std::abs(loads.moment) : 0.0},
+        {"top_load_centre_over_length", top_load.load_centre / g.length},
+        {"bottom_load_centre_over_length", bottom_load.load_centre / g.length},
+        {"top_load_share_near_pushing_wall", top_load.near_share},
+        {"bottom_load_share_near_pushing_wall", bottom_load.near_share},
         {"coordination_number", 2.0 * static_cast<double>(world.contact_count()) /
                                     static_cast<double>(std::max<std::size_t>(1, world.particles.size()))},
     };

@@ -8,12 +8,17 @@
 //       u_x, ω_z, e;
 //   analysis/fabric_<label>.csv   mean normal contact force per 10° of orientation in
 //       the x–y plane;
+//   analysis/wall_load_<label>.csv  the top wall's normal and shear stress and the
+//       bottom wall's vertical and shear stress on 5d50 strips of the box's length,
+//       from the pushing (left) wall (analysis/wall_load_profile.hpp);
 //   analysis/<label>.json         shear zone thickness t_s (5 % rule), wall slip
 //       fraction and A = ω·d50/u of the wall cell (the lowest profile cell above the
 //       groove peaks), bottom-wall forces n′ (vertical, compression positive), t′
 //       (along x) and moment m′ (the contact moments about z) over the mid 5d50 of
 //       the length, t′·d50/m′, σ12·d50/m23 of the wall cell, the fabric's principal
-//       orientation;
+//       orientation, the centre of the top and bottom walls' normal load from the
+//       pushing wall as a fraction of the length (0.5: spread evenly) and the share
+//       of it on the fifth of the length next to the pushing wall (0.2: evenly);
 // and the keys shear_zone_thickness_d50, wall_slip_fraction, rotation_slip_ratio,
 // wall_force_moment_ratio, contact_force_orientation_deg (of the "end" snapshot, or
 // the last one analysed) plus an "analysis" object per label are added to
