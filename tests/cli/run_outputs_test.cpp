@@ -155,8 +155,12 @@ TEST(RunOutputs, VtkFramesSnapshotsAndTheirAnalysis) {
   // The pictures: `sandwall plot` draws the run's and its analysis's, as PNG files.
   const std::string plot = std::string(SANDWALL_BINARY) + " plot " + dir + " > /dev/null 2>&1";
   ASSERT_EQ(std::system(plot.c_str()), 0);
+  // and tools/plot/wall_load.py its top wall's load along the length, peak and end.
+  const std::string compare = "/usr/bin/python3 " + std::string(SANDWALL_SOURCE_DIR) + "/tools/plot/wall_load.py " +
+                              dir + " --name wall_load_compared > /dev/null 2>&1";
+  ASSERT_EQ(std::system(compare.c_str()), 0);
   for (const char* name : {"wall_shear", "coordination", "profiles_end", "rotation_map_end", "fabric_peak",
-                           "network_end", "rotations_end", "wall_load_end"}) {
+                           "network_end", "rotations_end", "wall_load_end", "wall_load_compared"}) {
     const std::string png = read_all(dir + "/plots/" + name + ".png");
     ASSERT_GT(png.size(), 1000u) << name;
     EXPECT_EQ(png.substr(1, 3), "PNG") << name;
