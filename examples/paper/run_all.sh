@@ -21,3 +21,8 @@ $sandwall sweep examples/paper/wall_shear_dense.toml --vary shear.normal_stress=
 $sandwall sweep examples/paper/wall_shear_groove_type.toml --vary wall.groove_type=2,3,4,5 \
   --output runs/paper/groove_types
 $sandwall run examples/paper/wall_shear_2d.toml --output runs/paper/2d_Rn1_I1e-3
+# The micro-scale analysis of the single runs (the sweeps analyse their own variants):
+# profiles, maps, fabric, the walls' load along the length, and their pictures.
+for run in runs/paper/loose runs/paper/e0.55 runs/paper/2d_Rn1_I1e-3; do
+  $sandwall analyze "$run"
+done
