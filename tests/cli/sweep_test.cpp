@@ -44,6 +44,8 @@ TEST(Sweep, TwoValuesGiveATableWithBothRows) {
   EXPECT_DOUBLE_EQ(s["roughness_Rn"].get<double>(), 0.5);
   EXPECT_TRUE(s.contains("analysis"));
   EXPECT_NE(lines[0].find(",shear_zone_thickness_d50,wall_slip_fraction,"), std::string::npos) << lines[0];
+  EXPECT_NE(lines[0].find(",contact_force_orientation_deg,top_load_centre_over_length,"), std::string::npos)
+      << lines[0];
   EXPECT_EQ(lines[2].find(",,"), std::string::npos) << "no empty cell: " << lines[2];
   EXPECT_NE(read_all(dir + "/table.md").find("| 0.5 "), std::string::npos);
   // Run again: both variants are finished with the same configuration, so nothing reruns.

@@ -44,7 +44,7 @@ const std::map<std::string, std::vector<std::string>> kTableColumns{
     {"wall_shear",
      {"e0", "phi_w_max_deg", "u_x_at_peak_mm", "phi_w_res_deg", "eps_v_dilation_final_pct", "leaked", "inertial_number",
       "spheres", "shear_zone_thickness_d50", "wall_slip_fraction", "rotation_slip_ratio", "wall_force_moment_ratio",
-      "contact_force_orientation_deg"}},
+      "contact_force_orientation_deg", "top_load_centre_over_length"}},
     {"triaxial", {"e0", "E_MPa", "nu", "phi_max_deg", "psi_deg", "inertial_number", "spheres"}},
 };
 

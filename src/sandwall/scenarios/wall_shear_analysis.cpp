@@ -228,7 +228,7 @@ std::vector<std::string> analyze_wall_shear(const std::string& run_dir, const st
   nlohmann::json summary = std::filesystem::exists(dir.file("summary.json")) ? read_json(dir.file("summary.json"))
                                                                              : nlohmann::json::object();
   for (const char* key : {"shear_zone_thickness_d50", "wall_slip_fraction", "rotation_slip_ratio",
-                          "wall_force_moment_ratio", "contact_force_orientation_deg"})
+                          "wall_force_moment_ratio", "contact_force_orientation_deg", "top_load_centre_over_length"})
     if (results[main].contains(key)) summary[key] = results[main][key];
   summary["analysis"] = results;
   summary["analysis_snapshot"] = main;

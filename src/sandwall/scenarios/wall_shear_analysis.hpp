@@ -20,10 +20,10 @@
 //       pushing wall as a fraction of the length (0.5: spread evenly) and the share
 //       of it on the fifth of the length next to the pushing wall (0.2: evenly);
 // and the keys shear_zone_thickness_d50, wall_slip_fraction, rotation_slip_ratio,
-// wall_force_moment_ratio, contact_force_orientation_deg (of the "end" snapshot, or
-// the last one analysed) plus an "analysis" object per label are added to
-// summary.json. ω_z is the rotation about +z (right-handed: anticlockwise in the
-// x–y view; the paper's figures count clockwise as positive).
+// wall_force_moment_ratio, contact_force_orientation_deg, top_load_centre_over_length
+// (of the "end" snapshot, or the last one analysed) plus an "analysis" object per
+// label are added to summary.json. ω_z is the rotation about +z (right-handed:
+// anticlockwise in the x–y view; the paper's figures count clockwise as positive).
 #pragma once
 
 #include <string>
