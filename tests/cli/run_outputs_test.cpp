@@ -144,6 +144,25 @@ TEST(RunOutputs, VtkFramesSnapshotsAndTheirAnalysis) {
     EXPECT_EQ(k, strip_length.size());
     EXPECT_NEAR(top, column("N_N"), 1e-7 * column("N_N"));
     EXPECT_NEAR(bottom, column("N_bottom_N"), 1e-7 * column("N_bottom_N"));
+    // The fabric over the fifths of the length holds every pair of the whole fabric.
+    const auto count_column = [&](const std::string& csv_text, std::size_t column) {
+      std::stringstream in(csv_text);
+      std::string row, cell;
+      std::getline(in, row);
+      long total = 0, rows = 0;
+      while (std::getline(in, row)) {
+        std::stringstream cells(row);
+        for (std::size_t c = 0; c <= column; ++c) std::getline(cells, cell, ',');
+        total += std::stol(cell);
+        ++rows;
+      }
+      return std::pair<long, long>{total, rows};
+    };
+    const auto whole = count_column(read_all(dir + "/analysis/fabric_end.csv"), 2);
+    const auto along = count_column(read_all(dir + "/analysis/fabric_along_end.csv"), 2);
+    EXPECT_EQ(along.second, 5);
+    EXPECT_EQ(along.first, whole.first);
+    EXPECT_GT(whole.first, 0);
     const auto& end = analysed["analysis"]["end"];
     for (const char* key : {"top_load_centre_over_length", "bottom_load_centre_over_length",
                             "top_load_share_near_pushing_wall", "bottom_load_share_near_pushing_wall"}) {

@@ -54,4 +54,17 @@ TEST(ShearZone, PrincipalOrientationOfAKnownFabric) {
   EXPECT_EQ(f.count[15], 2);  // [150°, 160°)
   EXPECT_EQ(f.count[6], 1);   // [60°, 70°)
   EXPECT_NEAR(f.mean_normal_force[15], pair_stiffness(r, r) * 4e-6, 1e-3 * pair_stiffness(r, r) * 4e-6);
+  // Over a stretch of x, only the pairs whose midpoint lies in it: the 65° pair at
+  // x ≈ 20 mm alone, or the two 155° pairs near x = 0 (midpoints at x ≈ −0.9 mm).
+  const ForceFabric far = contact_force_fabric(w, 18, 10e-3, 30e-3);
+  EXPECT_NEAR(far.principal_orientation_deg, 65.0, 1e-6);
+  EXPECT_EQ(far.count[6], 1);
+  EXPECT_EQ(far.count[15], 0);
+  const ForceFabric near = contact_force_fabric(w, 18, -5e-3, 5e-3);
+  EXPECT_NEAR(near.principal_orientation_deg, 155.0, 1e-6);
+  EXPECT_EQ(near.count[15], 2);
+  EXPECT_EQ(near.count[6], 0);
+  const ForceFabric none = contact_force_fabric(w, 18, 40e-3, 50e-3);
+  EXPECT_EQ(none.principal_orientation_deg, 0.0);
+  for (int c : none.count) EXPECT_EQ(c, 0);
 }

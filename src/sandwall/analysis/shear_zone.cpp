@@ -18,7 +18,7 @@ double shear_zone_thickness(const std::vector<ProfilePoint>& profile, double cel
   return profile[hi].height - profile[lo].height + cell_height;
 }
 
-ForceFabric contact_force_fabric(const World& world, int bins) {
+ForceFabric contact_force_fabric(const World& world, int bins, double x_lo, double x_hi) {
   ForceFabric f;
   f.bin_centre_deg.resize(bins);
   f.mean_normal_force.assign(bins, 0.0);
@@ -31,6 +31,8 @@ ForceFabric contact_force_fabric(const World& world, int bins) {
   for (std::size_t k = 0; k < t.size(); ++k) {
     if (!t.touching[k]) continue;
     const Vec3 d = p.position[t.second[k]] + t.shift(k) - p.position[t.first[k]];
+    const double mid_x = p.position[t.first[k]].x + 0.5 * d.x;
+    if (mid_x < x_lo || mid_x >= x_hi) continue;
     const Vec3 n = (1.0 / norm(d)) * d;
     const double fn = std::abs(dot(t.force_on_second[k], n));
     const double planar = std::hypot(n.x, n.y);

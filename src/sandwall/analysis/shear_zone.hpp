@@ -9,6 +9,7 @@
 //     Σ |F_n|·n⊗n (x–y components), as an angle in [0°, 180°) from +x.
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include "sandwall/world/world.hpp"
@@ -30,6 +31,10 @@ struct ForceFabric {
   double principal_orientation_deg = 0.0;
 };
 
-ForceFabric contact_force_fabric(const World& world, int bins = 18);
+// Of the pairs whose centres' midpoint lies in x ∈ [x_lo, x_hi) — all by default; a
+// range with no pair has empty bins and orientation 0.
+ForceFabric contact_force_fabric(const World& world, int bins = 18,
+                                 double x_lo = -std::numeric_limits<double>::infinity(),
+                                 double x_hi = std::numeric_limits<double>::infinity());
 
 }  // namespace sandwall

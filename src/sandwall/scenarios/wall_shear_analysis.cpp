@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "sandwall/analysis/cell_average.hpp"
@@ -143,6 +144,25 @@ std::vector<std::string> analyze_wall_shear(const std::string& run_dir, const st
       fabric_csv +=
           fmt::format("{:.1f},{:.9e},{}\n", fabric.bin_centre_deg[b], fabric.mean_normal_force[b], fabric.count[b]);
     dir.write_text("analysis/fabric_" + label + ".csv", fabric_csv);
+    // The same fabric over each fifth of the length, from the pushing wall (the end
+    // fifths take the pairs under the side walls' gaps): where the load gathers at one
+    // end, the whole specimen's orientation is that end's.
+    std::string along_csv = "x_from_pushing_wall_m,principal_orientation_deg,contacts,mean_normal_force_N\n";
+    constexpr double kUnbounded = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 5; ++k) {
+      const double lo = k == 0 ? -kUnbounded : x0 + 0.2 * k * g.length;
+      const double hi = k == 4 ? kUnbounded : x0 + 0.2 * (k + 1) * g.length;
+      const ForceFabric part = contact_force_fabric(world, 18, lo, hi);
+      int contacts = 0;
+      double force = 0.0;
+      for (std::size_t b = 0; b < part.count.size(); ++b) {
+        contacts += part.count[b];
+        force += part.mean_normal_force[b] * part.count[b];
+      }
+      along_csv += fmt::format("{:.6e},{:.3f},{},{:.9e}\n", (0.2 * k + 0.1) * g.length, part.principal_orientation_deg,
+                               contacts, contacts > 0 ? force / contacts : 0.0);
+    }
+    dir.write_text("analysis/fabric_along_" + label + ".csv", along_csv);
 
     // For the front views (Figs. 10, 11, 17, 18): every sphere, and every touching pair
     // with its normal and tangential force.

@@ -8,6 +8,8 @@
 //       u_x, ω_z, e;
 //   analysis/fabric_<label>.csv   mean normal contact force per 10° of orientation in
 //       the x–y plane;
+//   analysis/fabric_along_<label>.csv  the fabric's principal orientation, pair count
+//       and mean normal force over each fifth of the length from the pushing wall;
 //   analysis/wall_load_<label>.csv  the top wall's normal and shear stress and the
 //       bottom wall's vertical and shear stress on 5d50 strips of the box's length,
 //       from the pushing (left) wall (analysis/wall_load_profile.hpp);
