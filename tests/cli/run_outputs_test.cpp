@@ -164,6 +164,8 @@ TEST(RunOutputs, VtkFramesSnapshotsAndTheirAnalysis) {
     EXPECT_EQ(along.first, whole.first);
     EXPECT_GT(whole.first, 0);
     const auto& end = analysed["analysis"]["end"];
+    EXPECT_GT(end["wall_contact_grains"].get<int>(), 0) << "grains rest on the saw-tooth";
+    EXPECT_TRUE(end["wall_contact_slip_fraction"].is_number());
     for (const char* key : {"top_load_centre_over_length", "bottom_load_centre_over_length",
                             "top_load_share_near_pushing_wall", "bottom_load_share_near_pushing_wall"}) {
       EXPECT_GT(end[key].get<double>(), 0.0) << key;

@@ -11,6 +11,7 @@
 
 #include "sandwall/analysis/cell_average.hpp"
 #include "sandwall/analysis/shear_zone.hpp"
+#include "sandwall/analysis/wall_contact_slip.hpp"
 #include "sandwall/analysis/wall_load_profile.hpp"
 #include "sandwall/core/error.hpp"
 #include "sandwall/io/config.hpp"
@@ -214,6 +215,10 @@ std::vector<std::string> analyze_wall_shear(const std::string& run_dir, const st
     dir.write_text("analysis/wall_load_" + label + ".csv", load_csv);
 
     const WallLoads loads = bottom_loads(world, mid - 2.5 * d50, mid + 2.5 * d50);
+    // The grains touching the saw-tooth over the middle three fifths of the length, away
+    // from the ends' heaps and gaps.
+    const TouchingGrains touching =
+        touching_grains(world, ShearBoxWall::bottom, x0 + 0.2 * g.length, x0 + 0.8 * g.length);
     nlohmann::json r = {
         {"u_x_m", u_box},
         {"shear_zone_thickness_d50", shear_zone_thickness(rotation_profile, d50) / d50},
@@ -223,6 +228,8 @@ std::vector<std::string> analyze_wall_shear(const std::string& run_dir, const st
         {"wall_moment_Nm", loads.moment},
         {"wall_force_moment_ratio",
          loads.moment != 0.0 ? std::abs(loads.tangential) * d50 / std::abs(loads.moment) : 0.0},
+        {"wall_contact_slip_fraction", u_box != 0.0 ? touching.mean_displacement_x / u_box : 0.0},
+        {"wall_contact_grains", touching.grains},
         {"top_load_centre_over_length", top_load.load_centre / g.length},
         {"bottom_load_centre_over_length", bottom_load.load_centre / g.length},
         {"top_load_share_near_pushing_wall", top_load.near_share},
