@@ -166,6 +166,7 @@ TEST(RunOutputs, VtkFramesSnapshotsAndTheirAnalysis) {
     const auto& end = analysed["analysis"]["end"];
     EXPECT_GT(end["wall_contact_grains"].get<int>(), 0) << "grains rest on the saw-tooth";
     EXPECT_TRUE(end["wall_contact_slip_fraction"].is_number());
+    EXPECT_GE(end["wall_contact_rotation_slip_ratio"].get<double>(), 0.0);
     for (const char* key : {"top_load_centre_over_length", "bottom_load_centre_over_length",
                             "top_load_share_near_pushing_wall", "bottom_load_share_near_pushing_wall"}) {
       EXPECT_GT(end[key].get<double>(), 0.0) << key;

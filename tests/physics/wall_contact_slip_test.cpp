@@ -1,5 +1,5 @@
 // The grains touching a wall, found from the wall's contacts: each once, those within
-// the stretch of x asked for, their mean displacement.
+// the stretch of x asked for, their mean displacement and rotation.
 #include "sandwall/analysis/wall_contact_slip.hpp"
 
 #include <gtest/gtest.h>
@@ -28,10 +28,14 @@ TEST(WallContactSlip, MeanDisplacementOfTheGrainsOnTheFloorWithinAStretch) {
   p.displacement[1].x = 3e-3;
   p.displacement[2].x = 50e-3;
   p.displacement[3].x = 90e-3;
+  p.rotation[0].z = -0.2;
+  p.rotation[1].z = -0.6;
+  p.rotation[2].z = 5.0;
 
   const TouchingGrains t = touching_grains(w, floor, 0.0, 10e-3);
   EXPECT_EQ(t.grains, 2u);
   EXPECT_DOUBLE_EQ(t.mean_displacement_x, 2e-3);
+  EXPECT_DOUBLE_EQ(t.mean_rotation_z, -0.4);
   const TouchingGrains all = touching_grains(w, floor, -1.0, 1.0);
   EXPECT_EQ(all.grains, 3u);
   EXPECT_DOUBLE_EQ(all.mean_displacement_x, (1e-3 + 3e-3 + 90e-3) / 3.0);

@@ -14,13 +14,17 @@ TouchingGrains touching_grains(const World& world, std::size_t wall, double x_lo
       if (w.feature[slot] != kNoFeature) touching[w.sphere[c]] = 1;
   }
   TouchingGrains t;
-  double sum = 0.0;
+  double displacement = 0.0, rotation = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (!touching[i] || p.position[i].x < x_lo || p.position[i].x >= x_hi) continue;
-    sum += p.displacement[i].x;
+    displacement += p.displacement[i].x;
+    rotation += p.rotation[i].z;
     ++t.grains;
   }
-  if (t.grains > 0) t.mean_displacement_x = sum / static_cast<double>(t.grains);
+  if (t.grains > 0) {
+    t.mean_displacement_x = displacement / static_cast<double>(t.grains);
+    t.mean_rotation_z = rotation / static_cast<double>(t.grains);
+  }
   return t;
 }
 

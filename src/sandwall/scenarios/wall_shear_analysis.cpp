@@ -230,6 +230,10 @@ std::vector<std::string> analyze_wall_shear(const std::string& run_dir, const st
          loads.moment != 0.0 ? std::abs(loads.tangential) * d50 / std::abs(loads.moment) : 0.0},
         {"wall_contact_slip_fraction", u_box != 0.0 ? touching.mean_displacement_x / u_box : 0.0},
         {"wall_contact_grains", touching.grains},
+        {"wall_contact_rotation_slip_ratio",
+         touching.mean_displacement_x != 0.0
+             ? std::abs(touching.mean_rotation_z) * d50 / std::abs(touching.mean_displacement_x)
+             : 0.0},
         {"top_load_centre_over_length", top_load.load_centre / g.length},
         {"bottom_load_centre_over_length", bottom_load.load_centre / g.length},
         {"top_load_share_near_pushing_wall", top_load.near_share},

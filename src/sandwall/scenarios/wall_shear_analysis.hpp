@@ -19,8 +19,8 @@
 //       (along x) and moment m′ (the contact moments about z) over the mid 5d50 of
 //       the length, t′·d50/m′, σ12·d50/m23 of the wall cell, the wall slip of the
 //       grains touching the bottom wall over the middle three fifths of the length
-//       (analysis/wall_contact_slip.hpp) and their number, the fabric's principal
-//       orientation, the centre of the top and bottom walls' normal load from the
+//       (analysis/wall_contact_slip.hpp), their number and their A, the fabric's
+//       principal orientation, the centre of the top and bottom walls' normal load from the
 //       pushing wall as a fraction of the length (0.5: spread evenly) and the share
 //       of it on the fifth of the length next to the pushing wall (0.2: evenly);
 // and the keys shear_zone_thickness_d50, wall_slip_fraction, rotation_slip_ratio,
