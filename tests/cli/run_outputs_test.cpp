@@ -31,6 +31,20 @@ std::string capture(const std::string& cmd) {
   return out;
 }
 
+// The rows of a CSV text, each split at its commas (the header first; blank lines skipped).
+std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::stringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.empty()) continue;
+    std::vector<std::string> cells;
+    std::stringstream in(line);
+    for (std::string cell; std::getline(in, cell, ',');) cells.push_back(cell);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
 }  // namespace
 
 TEST(RunOutputs, VtkFramesSnapshotsAndTheirAnalysis) {
@@ -109,60 +123,38 @@ TEST(RunOutputs, VtkFramesSnapshotsAndTheirAnalysis) {
   // digits); the centre lies within the length and the share near the pushing wall is
   // a fraction.
   {
-    const std::string series = read_all(dir + "/series.csv");
-    std::vector<std::string> head, last;
-    std::stringstream sl(series);
-    std::string line, previous;
-    std::getline(sl, line);
-    for (std::stringstream h(line); std::getline(h, previous, ',');) head.push_back(previous);
-    while (std::getline(sl, line))
-      if (!line.empty()) previous = line;
-    for (std::stringstream l(previous); std::getline(l, line, ',');) last.push_back(line);
+    const std::vector<std::vector<std::string>> series = csv_rows(read_all(dir + "/series.csv"));
     const auto column = [&](const std::string& name) {
-      const auto at = std::find(head.begin(), head.end(), name);
-      EXPECT_NE(at, head.end()) << name;
-      return std::stod(last.at(static_cast<std::size_t>(at - head.begin())));
+      const auto at = std::find(series.front().begin(), series.front().end(), name);
+      EXPECT_NE(at, series.front().end()) << name;
+      return std::stod(series.back().at(static_cast<std::size_t>(at - series.front().begin())));
     };
-    const std::string load = read_all(dir + "/analysis/wall_load_end.csv");
-    std::stringstream ll(load);
-    std::getline(ll, line);
-    EXPECT_EQ(line,
-              "x_from_pushing_wall_m,top_normal_stress_Pa,top_shear_stress_Pa,bottom_normal_stress_Pa,"
-              "bottom_shear_stress_Pa");
+    const std::vector<std::vector<std::string>> load = csv_rows(read_all(dir + "/analysis/wall_load_end.csv"));
+    EXPECT_EQ(load.front(),
+              (std::vector<std::string>{"x_from_pushing_wall_m", "top_normal_stress_Pa", "top_shear_stress_Pa",
+                                        "bottom_normal_stress_Pa", "bottom_shear_stress_Pa"}));
     const double d50 = 0.5e-3;
-    std::vector<double> strip_length{5 * d50, 5 * d50, 5 * d50, 1 * d50};
+    const std::vector<double> strip_length{5 * d50, 5 * d50, 5 * d50, 1 * d50};
+    ASSERT_EQ(load.size(), strip_length.size() + 1);
     double top = 0.0, bottom = 0.0;
-    std::size_t k = 0;
-    for (; std::getline(ll, line); ++k) {
-      std::vector<double> v;
-      for (std::stringstream c(line); std::getline(c, previous, ',');) v.push_back(std::stod(previous));
-      ASSERT_EQ(v.size(), 5u) << line;
-      ASSERT_LT(k, strip_length.size());
-      top += v[1] * strip_length[k] * 5 * d50;
-      bottom += v[3] * strip_length[k] * 5 * d50;
+    for (std::size_t k = 0; k < strip_length.size(); ++k) {
+      ASSERT_EQ(load[k + 1].size(), 5u);
+      top += std::stod(load[k + 1][1]) * strip_length[k] * 5 * d50;
+      bottom += std::stod(load[k + 1][3]) * strip_length[k] * 5 * d50;
     }
-    EXPECT_EQ(k, strip_length.size());
     EXPECT_NEAR(top, column("N_N"), 1e-7 * column("N_N"));
     EXPECT_NEAR(bottom, column("N_bottom_N"), 1e-7 * column("N_bottom_N"));
     // The fabric over the fifths of the length holds every pair of the whole fabric.
-    const auto count_column = [&](const std::string& csv_text, std::size_t column) {
-      std::stringstream in(csv_text);
-      std::string row, cell;
-      std::getline(in, row);
-      long total = 0, rows = 0;
-      while (std::getline(in, row)) {
-        std::stringstream cells(row);
-        for (std::size_t c = 0; c <= column; ++c) std::getline(cells, cell, ',');
-        total += std::stol(cell);
-        ++rows;
-      }
-      return std::pair<long, long>{total, rows};
+    const auto pairs = [](const std::vector<std::vector<std::string>>& rows) {
+      long total = 0;
+      for (std::size_t r = 1; r < rows.size(); ++r) total += std::stol(rows[r].at(2));
+      return total;
     };
-    const auto whole = count_column(read_all(dir + "/analysis/fabric_end.csv"), 2);
-    const auto along = count_column(read_all(dir + "/analysis/fabric_along_end.csv"), 2);
-    EXPECT_EQ(along.second, 5);
-    EXPECT_EQ(along.first, whole.first);
-    EXPECT_GT(whole.first, 0);
+    const auto whole = csv_rows(read_all(dir + "/analysis/fabric_end.csv"));
+    const auto along = csv_rows(read_all(dir + "/analysis/fabric_along_end.csv"));
+    EXPECT_EQ(along.size(), 6u);  // the header and five fifths
+    EXPECT_EQ(pairs(along), pairs(whole));
+    EXPECT_GT(pairs(whole), 0);
     const auto& end = analysed["analysis"]["end"];
     EXPECT_GT(end["wall_contact_grains"].get<int>(), 0) << "grains rest on the saw-tooth";
     EXPECT_TRUE(end["wall_contact_slip_fraction"].is_number());
