@@ -156,6 +156,24 @@ TEST(RunOutputs, VtkFramesSnapshotsAndTheirAnalysis) {
     EXPECT_EQ(pairs(along), pairs(whole));
     EXPECT_GT(pairs(whole), 0);
     const auto& end = analysed["analysis"]["end"];
+    // The fifths' grains are the specimen's, and their coordination numbers, weighted
+    // by their grains, the whole specimen's (1e-6: the CSV's six decimals).
+    const long specimen = static_cast<long>(csv_rows(read_all(dir + "/analysis/spheres_end.csv")).size()) - 1;
+    long grains = 0;
+    double contacts = 0.0;
+    for (std::size_t r = 1; r < along.size(); ++r) {
+      ASSERT_EQ(along[r].size(), 7u);
+      grains += std::stol(along[r][4]);
+      contacts += std::stol(along[r][4]) * std::stod(along[r][5]);
+    }
+    EXPECT_EQ(grains, specimen);
+    EXPECT_NEAR(contacts / static_cast<double>(grains), end["coordination_number"].get<double>(), 1e-6);
+    // Counting the walls' contacts adds; leaving the rattlers out raises the mean of a
+    // specimen whose grains hold one contact or more on average.
+    EXPECT_GT(end["coordination_number_with_walls"].get<double>(), end["coordination_number"].get<double>());
+    EXPECT_GE(end["mechanical_coordination_number"].get<double>(), end["coordination_number_with_walls"].get<double>());
+    EXPECT_GE(end["rattler_fraction"].get<double>(), 0.0);
+    EXPECT_LT(end["rattler_fraction"].get<double>(), 1.0);
     EXPECT_GT(end["wall_contact_grains"].get<int>(), 0) << "grains rest on the saw-tooth";
     EXPECT_TRUE(end["wall_contact_slip_fraction"].is_number());
     EXPECT_GE(end["wall_contact_rotation_slip_ratio"].get<double>(), 0.0);

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sandwall/analysis/cell_average.hpp"
+#include "sandwall/analysis/coordination.hpp"
 #include "sandwall/analysis/shear_zone.hpp"
 #include "sandwall/analysis/wall_contact_slip.hpp"
 #include "sandwall/analysis/wall_load_profile.hpp"
@@ -148,7 +149,10 @@ std::vector<std::string> analyze_wall_shear(const std::string& run_dir, const st
     // The same fabric over each fifth of the length, from the pushing wall (the end
     // fifths take the pairs under the side walls' gaps): where the load gathers at one
     // end, the whole specimen's orientation is that end's.
-    std::string along_csv = "x_from_pushing_wall_m,principal_orientation_deg,contacts,mean_normal_force_N\n";
+    // Each fifth's coordination counts the grains by their centres.
+    std::string along_csv =
+        "x_from_pushing_wall_m,principal_orientation_deg,contacts,mean_normal_force_N,grains,coordination_number,"
+        "mechanical_coordination_number\n";
     constexpr double kUnbounded = std::numeric_limits<double>::infinity();
     for (int k = 0; k < 5; ++k) {
       const double lo = k == 0 ? -kUnbounded : x0 + 0.2 * k * g.length;
@@ -160,8 +164,10 @@ std::vector<std::string> analyze_wall_shear(const std::string& run_dir, const st
         contacts += part.count[b];
         force += part.mean_normal_force[b] * part.count[b];
       }
-      along_csv += fmt::format("{:.6e},{:.3f},{},{:.9e}\n", (0.2 * k + 0.1) * g.length, part.principal_orientation_deg,
-                               contacts, contacts > 0 ? force / contacts : 0.0);
+      const Coordination fifth = coordination(world, lo, hi);
+      along_csv += fmt::format("{:.6e},{:.3f},{},{:.9e},{},{:.6f},{:.6f}\n", (0.2 * k + 0.1) * g.length,
+                               part.principal_orientation_deg, contacts, contacts > 0 ? force / contacts : 0.0,
+                               fifth.grains, fifth.number(), fifth.mechanical());
     }
     dir.write_text("analysis/fabric_along_" + label + ".csv", along_csv);
 
@@ -214,6 +220,7 @@ std::vector<std::string> analyze_wall_shear(const std::string& run_dir, const st
                       top_load.shear_stress[k], bottom_load.normal_stress[k], bottom_load.shear_stress[k]);
     dir.write_text("analysis/wall_load_" + label + ".csv", load_csv);
 
+    const Coordination grains = coordination(world);
     const WallLoads loads = bottom_loads(world, mid - 2.5 * d50, mid + 2.5 * d50);
     // The grains touching the saw-tooth over the middle three fifths of the length, away
     // from the ends' heaps and gaps.
@@ -238,8 +245,10 @@ std::vector<std::string> analyze_wall_shear(const std::string& run_dir, const st
         {"bottom_load_centre_over_length", bottom_load.load_centre / g.length},
         {"top_load_share_near_pushing_wall", top_load.near_share},
         {"bottom_load_share_near_pushing_wall", bottom_load.near_share},
-        {"coordination_number", 2.0 * static_cast<double>(world.contact_count()) /
-                                    static_cast<double>(std::max<std::size_t>(1, world.particles.size()))},
+        {"coordination_number", grains.number()},
+        {"coordination_number_with_walls", grains.with_walls()},
+        {"mechanical_coordination_number", grains.mechanical()},
+        {"rattler_fraction", grains.rattler_fraction()},
     };
     if (wall_cell < cells.size()) {
       const CellAverage& c = cells[wall_cell];
