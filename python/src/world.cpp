@@ -16,6 +16,7 @@
 
 #include "bindings.hpp"
 #include "sandwall/analysis/balance.hpp"
+#include "sandwall/analysis/cell_average.hpp"
 #include "sandwall/core/error.hpp"
 #include "sandwall/core/interrupt.hpp"
 #include "sandwall/walls/saw_tooth.hpp"
@@ -133,6 +134,31 @@ py::dict contacts_of(const World& w) {
   out["second"] = second;
   out["force_on_second"] = force;
   out["branch"] = branch;
+  return out;
+}
+
+py::array_t<double> to_matrix(const Tensor3& t) {
+  py::array_t<double> out({py::ssize_t{3}, py::ssize_t{3}});
+  auto o = out.mutable_unchecked<2>();
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) o(i, j) = t[i][j];
+  return out;
+}
+
+// The averages over a cell (analysis/cell_average.hpp) as a dict of numbers and arrays.
+py::dict cell_average_of(const World& w, const std::array<double, 3>& lower, const std::array<double, 3>& upper) {
+  for (int a = 0; a < 3; ++a)
+    if (!(lower[a] < upper[a])) throw InputError("cell_average: the cell's lower corner must lie below its upper one");
+  const CellAverage c = average_cell(w, to_vec3(lower), to_vec3(upper));
+  py::dict out;
+  out["spheres"] = c.spheres;
+  out["volume"] = c.volume;
+  out["solid_volume"] = c.solid_volume;
+  out["void_ratio"] = c.void_ratio;
+  out["displacement"] = to_array(c.displacement);
+  out["rotation"] = to_array(c.rotation);
+  out["stress"] = to_matrix(c.stress);
+  out["couple_stress"] = to_matrix(c.couple_stress);
   return out;
 }
 
@@ -359,6 +385,10 @@ void bind_world(py::module_& m) {
       .def("state_hash", &World::state_hash, "64-bit hash of the dynamic state (the determinism check)")
       .def("unbalanced_force_ratio", [](const World& w) { return unbalanced_force_ratio(w); })
       .def("coordination_number", [](const World& w) { return coordination_number(w); })
+      .def("cell_average", &cell_average_of, py::arg("lower"), py::arg("upper"),
+           "averages over the box [lower, upper] (m): spheres (by centre), volume (m³), solid_volume (m³, "
+           "exact), void_ratio, displacement (m), rotation (rad), stress (Pa, compression positive) and "
+           "couple_stress (N/m), 3 × 3 (docs/physics.md \"Micro-to-macro\")")
       .def("contacts", &contacts_of,
            "touching sphere pairs: first, second (indices), force_on_second (N), branch (m, first → second)")
       // Views of the World's own memory (writeable where a state variable).

@@ -1,6 +1,7 @@
 """The World from Python: numpy views of its own memory, stepping with callbacks and
-controllers, walls by handle, contacts, errors as exceptions."""
+controllers, walls by handle, contacts, cell averages, errors as exceptions."""
 
+import math
 import os
 import signal
 
@@ -103,6 +104,28 @@ def test_contacts_of_two_touching_spheres():
     # force the second sphere feels.
     assert c["force_on_second"][0, 0] > 0.0
     assert c["force_on_second"][0, 0] == pytest.approx(w.force[1, 0], rel=1e-12)
+
+
+def test_cell_average_counts_the_solid_inside_the_cell_exactly():
+    w = sw.World()
+    w.add_material(sw.Material())
+    r = 0.5e-3
+    w.add_spheres(np.array([[0.0, 0.0, 0.0], [5e-3, 0.0, 0.0]]), np.array([r, r]))
+    whole = w.cell_average([-2 * r, -2 * r, -2 * r], [2 * r, 2 * r, 2 * r])
+    solid = 4.0 / 3.0 * math.pi * r**3
+    assert whole["spheres"] == 1
+    assert whole["volume"] == pytest.approx((4 * r) ** 3, rel=1e-12)
+    assert whole["solid_volume"] == pytest.approx(solid, rel=1e-12)
+    assert whole["void_ratio"] == pytest.approx((4 * r) ** 3 / solid - 1.0, rel=1e-12)
+    # A cell through the centre holds half the sphere's solid (the closed form of the
+    # analysis's own tests, to its ~1e-12).
+    half = w.cell_average([0.0, -2 * r, -2 * r], [2 * r, 2 * r, 2 * r])
+    assert half["solid_volume"] == pytest.approx(0.5 * solid, rel=1e-10)
+    assert half["stress"].shape == (3, 3) and not half["stress"].any(), "no contact, no stress"
+    empty = w.cell_average([2e-3, 2e-3, 2e-3], [3e-3, 3e-3, 3e-3])
+    assert empty["spheres"] == 0 and empty["solid_volume"] == 0.0
+    with pytest.raises(sw.InputError, match="lower corner"):
+        w.cell_average([0.0, 0.0, 0.0], [0.0, 1e-3, 1e-3])
 
 
 def test_errors_are_exceptions_with_the_message():

@@ -58,6 +58,11 @@ TEST(Triaxial, DenseSpecimenPeaksSoftensAndDilatesWithLateralStressHeld) {
   // The servo holds σ3: a proportional controller lags a wall that must keep moving,
   // by (lateral wall speed · dt · K_wall / g); at this (fast) strain rate that is ~2 %.
   EXPECT_LT(summary["sigma3_max_relative_error"].get<double>(), 0.04);
+  // The cube 2 d50 inside the walls holds the packing without the layer next to them,
+  // which grains fill less densely (at 8,000 grains 0.507 inside against 0.567 over the
+  // whole box, docs/validation.md §2): denser than the whole box.
+  EXPECT_GT(summary["e0_inner"].get<double>(), 0.3);
+  EXPECT_LT(summary["e0_inner"].get<double>(), summary["e0"].get<double>());
   const double phi_max = summary["phi_max_deg"].get<double>();
   EXPECT_GT(phi_max, 25.0);
   EXPECT_LT(phi_max, 55.0);

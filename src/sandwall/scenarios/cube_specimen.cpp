@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "sandwall/analysis/cell_average.hpp"
 #include "sandwall/core/error.hpp"
 #include "sandwall/core/random.hpp"
 #include "sandwall/particles/random_placement.hpp"
@@ -123,6 +124,12 @@ Vec3 CubeSpecimen::size() const {
   return {wall_coordinate(world, CubeWall::x_plus, 0) - wall_coordinate(world, CubeWall::x_minus, 0),
           wall_coordinate(world, CubeWall::y_plus, 1) - wall_coordinate(world, CubeWall::y_minus, 1),
           wall_coordinate(world, CubeWall::z_plus, 2) - wall_coordinate(world, CubeWall::z_minus, 2)};
+}
+
+double CubeSpecimen::inner_void_ratio(double inset) const {
+  const Vec3 lower = lower_corner(), upper = lower + size();
+  const Vec3 in{inset, inset, inset};
+  return average_cell(world, lower + in, upper - in).void_ratio;
 }
 
 double CubeSpecimen::face_area(int axis) const {

@@ -120,11 +120,16 @@ TriaxialParams read_params(Config& c) {
   return p;
 }
 
+// The inset of the inner measuring cube from every wall, in d50 (by mass): past the
+// layer of a grain or two next to a flat wall that grains fill less densely.
+constexpr double kInnerInset = 2.0;
+
 // The shear stage's own state besides the World: what a checkpoint must hold for the
 // stage to continue exactly where it stopped.
 struct ShearState {
   double h0 = 0.0, v0 = 0.0;  // m, m³: height and volume when shearing began
   double e0 = 0.0;
+  double e0_inner = 0.0;      // -, of the cube kInnerInset d50 inside the walls (0 in older checkpoints)
   double solid_volume = 0.0;  // m³, of the grains being sheared
   double next_record = 0.0;   // -, axial strain of the next record
   double max_sigma3_error = 0.0;
@@ -141,9 +146,10 @@ struct ShearState {
 
 // Checkpoints carry it as JSON, one field list for both directions (fields missing
 // from an older checkpoint keep their defaults).
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(ShearState, h0, v0, e0, solid_volume, next_record, max_sigma3_error,
-                                                inertial_sum, inertial_count, step0, time0, compaction,
-                                                from_saved_specimen, order, preparation_wall_s, shear_wall_s)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(ShearState, h0, v0, e0, e0_inner, solid_volume, next_record,
+                                                max_sigma3_error, inertial_sum, inertial_count, step0, time0,
+                                                compaction, from_saved_specimen, order, preparation_wall_s,
+                                                shear_wall_s)
 
 // The series names the sign of each strain: ε1 compression (shortening) positive, εv
 // dilation positive, as in the wall shear test (docs/configuration.md "Signs").
@@ -443,9 +449,12 @@ void TriaxialTest::shear() {
   std::vector<double> diameters;
   for (double r : world.particles.radius) diameters.push_back(2.0 * r);
   const GrainSizeSummary grains = summarize(diameters);
+  if (!m.resumed) st.e0_inner = specimen.inner_void_ratio(kInnerInset * grains.d50);
   lab_.dir.log(fmt::format(
-      "specimen: {} grains, d50 = {:.3g} m, U_c = {:.2f}, e0 = {:.4f}, box {:.4g} × {:.4g} × {:.4g} m", grains.count,
-      grains.d50, grains.uniformity, st.e0, specimen.size().x, specimen.size().y, specimen.size().z));
+      "specimen: {} grains, d50 = {:.3g} m, U_c = {:.2f}, e0 = {:.4f} ({:.4f} {:g} d50 inside the walls), box {:.4g} × "
+      "{:.4g} × {:.4g} m",
+      grains.count, grains.d50, grains.uniformity, st.e0, st.e0_inner, kInnerInset, specimen.size().x,
+      specimen.size().y, specimen.size().z));
 
   world.controllers.clear();
   for (std::size_t wall : {CubeWall::x_minus, CubeWall::x_plus, CubeWall::z_minus, CubeWall::z_plus})
@@ -502,6 +511,8 @@ void TriaxialTest::summarise() {
         {"d_max_m", grains.d_max}}},
       {"confining_stress_kPa", p.confining_stress / 1e3},
       {"e0", st.e0},
+      {"e0_inner", st.e0_inner > 0.0 ? nlohmann::json(st.e0_inner) : nlohmann::json()},
+      {"e0_inner_inset_d50", kInnerInset},
       {"compaction", compaction_summary(st.compaction, st.from_saved_specimen, p.packing)},
       {"E_MPa", r.young_modulus / 1e6},
       {"nu", r.poisson_ratio},
