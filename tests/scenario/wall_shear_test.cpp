@@ -126,6 +126,7 @@ TEST(WallShear, ConfigurationRulesNameTheirKey) {
   rejects({"specimen.compaction_steps=50"}, "specimen.compaction_steps");              // fewer than one settling check
   rejects({"box.dimensions=2", "specimen.placement=\"grid\""}, "specimen.placement");  // a layer is grown
   rejects({"box.dimensions=4"}, "box.dimensions");
+  rejects({"box.top_segments=7"}, "box.top_segments");  // strips under 4 d50 in a box 24 d50 long
 }
 
 // Over the flat floors of groove type 3 an open gap drains the box while the top wall
@@ -244,4 +245,32 @@ TEST(WallShear, TwoDimensionalLayerStaysInItsPlane) {
   // unloaded): the oscillation of 2D runs that Fig. 4A shows, so σn is not bounded here.
   EXPECT_GT(rough.summary["phi_w_max_deg"].get<double>(), 40.0);
   EXPECT_GT(rough.summary["phi_w_max_deg"].get<double>() - rough.summary["phi_w_res_deg"].get<double>(), 5.0);
+}
+
+// The top wall as three strips along the length, each on its own servo: every strip
+// holds σn over its own third of the length (each servo's own target, within the
+// 10 % the servo's largest error is allowed in these fast runs), they stand at
+// heights of their own, and the box's N and h are theirs summed and averaged.
+TEST(WallShear, TopSegmentsEachHoldTheNormalStress) {
+  const ShearRun r = run_small("wall_shear_top_segments", {"box.top_segments=3", "shear.displacement=0.5e-3",
+                                                           "shear.residual_from=0.3e-3", "output.vtk_interval=0"});
+  const RunState end = load_run_state(temp_path("wall_shear_top_segments"), "end");
+  ASSERT_EQ(end.world.walls.size(), 6u);  // bottom, left, right and three strips
+  const double d50 = 0.5e-3, strip_area = 8 * d50 * 5 * d50, sigma_n = 100e3;
+  double n = 0.0, h = 0.0;
+  std::vector<double> heights;
+  for (std::size_t k = 3; k < 6; ++k) {
+    const Wall& w = end.world.walls[k];
+    EXPECT_NEAR(w.force.y / strip_area, sigma_n, 0.10 * sigma_n) << w.name;
+    n += w.force.y;
+    ASSERT_FALSE(w.is_plane()) << "a strip is a mesh, with edges";
+    heights.push_back(std::get<MeshShape>(w.shape).mesh.vertices.front().y + w.translation.y);
+    h += heights.back() / 3.0;
+  }
+  EXPECT_FALSE(heights[0] == heights[1] && heights[1] == heights[2]) << "each strip finds its own height";
+  const auto& last = r.series.back();
+  EXPECT_NEAR(last.at("N_N"), n, 1e-6 * n);  // the series' N is the strips' sum (its digits)
+  EXPECT_NEAR(last.at("h_m"), h, 1e-9 * h);
+  EXPECT_NEAR(end.upper.y, h, 1e-12);  // the run state's box reaches the mean height
+  EXPECT_GT(r.summary["phi_w_max_deg"].get<double>(), 30.0);
 }

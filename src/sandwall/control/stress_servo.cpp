@@ -7,17 +7,19 @@ namespace sandwall {
 
 namespace {
 // The wall's normal points into the sand; the sand pushes the wall along −n.
-const Vec3& inward_normal(const Wall& w) { return std::get<PlaneShape>(w.shape).normal; }
+Vec3 inward_normal(const Wall& w, const std::optional<Vec3>& normal) {
+  return normal ? *normal : std::get<PlaneShape>(w.shape).normal;
+}
 }  // namespace
 
 double StressServo::measured_stress(const World& world) const {
   const Wall& w = world.walls[wall];
-  return -dot(w.force, inward_normal(w)) / area(world);
+  return -dot(w.force, inward_normal(w, normal)) / area(world);
 }
 
 void StressServo::operator()(World& world) const {
   Wall& w = world.walls[wall];
-  const Vec3& n = inward_normal(w);
+  const Vec3 n = inward_normal(w, normal);
   const double dt = world.time_step();
   const double a = area(world);
   const double measured = -dot(w.force, n);

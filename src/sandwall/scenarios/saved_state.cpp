@@ -55,6 +55,7 @@ wall.stiffness = "facet"
 box.wall_rolling = true
 box.wall_stiffness = "facet"
 box.dimensions = 3
+box.top_segments = 1
 triaxial.wall_friction_deg = 0.0
 triaxial.wall_rolling = false
 triaxial.wall_stiffness = "facet"

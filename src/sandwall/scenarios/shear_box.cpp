@@ -91,7 +91,23 @@ void close_box(World& w, const ShearBoxGeometry& g, double y_top, double reach, 
   // (they extend far enough up to stay above the top wall after open_gap()).
   if (!g.gap_open_during_preparation)
     for (std::size_t wall : {ShearBoxWall::left, ShearBoxWall::right}) w.walls[wall].translation.y = -y0;
-  w.add_wall(make_plane_wall("top", {0.5 * g.length, y_top, 0.5 * g.width}, {0, -1, 0}, g.box_surface));
+  if (g.top_segments == 1) {
+    w.add_wall(make_plane_wall("top", {0.5 * g.length, y_top, 0.5 * g.width}, {0, -1, 0}, g.box_surface));
+  } else {
+    // Rectangles that tile the box's length, each a mesh of two triangles across the
+    // width and past it (as the side walls): a grain crossing from under one strip to
+    // under a lower one meets that strip's edge first, where a plane bounded by its
+    // centre's projection would take it on at once with the whole step in height as
+    // its overlap. Near a seam a grain touches both strips, the one's face and the
+    // other's edge (a narrow band of up to twice the contact, within a radius of it).
+    const double strip = g.length / static_cast<double>(g.top_segments);
+    for (std::size_t k = 0; k < g.top_segments; ++k) {
+      const double x0 = static_cast<double>(k) * strip, x1 = x0 + strip;
+      const Vec3 a{x0, y_top, z0}, b{x1, y_top, z0}, c{x1, y_top, z1}, d{x0, y_top, z1};
+      const std::string name = k == 0 ? std::string("top") : fmt::format("top_{}", k + 1);
+      w.add_wall(make_mesh_wall(name, TriMesh::from_triangles({{a, b, c}, {a, c, d}}, name + " wall"), g.box_surface));
+    }
+  }
   w.domain = {{profile.x_start, 0.0, 0.0}, {profile.x_start + profile.length, y1, g.width}, {false, false, !g.planar}};
   w.sort_spatially();
 }
@@ -260,8 +276,14 @@ void ShearBox::open_gap() {
 double ShearBox::shear_displacement() const { return world.walls[ShearBoxWall::left].translation.x; }
 
 double ShearBox::top() const {
-  const Wall& w = world.walls[ShearBoxWall::top];
-  return std::get<PlaneShape>(w.shape).point.y + w.translation.y;
+  double sum = 0.0;
+  for (std::size_t k = 0; k < geometry.top_segments; ++k) {
+    const Wall& w = world.walls[ShearBoxWall::top + k];
+    const double y0 = w.is_plane() ? std::get<PlaneShape>(w.shape).point.y
+                                   : std::get<MeshShape>(w.shape).mesh.vertices.front().y;  // a flat strip
+    sum += y0 + w.translation.y;
+  }
+  return sum / static_cast<double>(geometry.top_segments);
 }
 
 double ShearBox::left_edge() const { return world.walls[ShearBoxWall::left].translation.x; }
@@ -273,12 +295,17 @@ double ShearBox::enclosed_volume() const {
 
 double ShearBox::grain_solid(double r) const { return solid_of_grain(geometry, r); }
 
-double ShearBox::normal_force() const { return world.walls[ShearBoxWall::top].force.y; }
+double ShearBox::normal_force() const {
+  double n = 0.0;
+  for (std::size_t k = 0; k < geometry.top_segments; ++k) n += world.walls[ShearBoxWall::top + k].force.y;
+  return n;
+}
 
 double ShearBox::shear_force() const {
   // The sand resists the box moving along +x: its force on the box points along −x.
-  return -(world.walls[ShearBoxWall::left].force.x + world.walls[ShearBoxWall::right].force.x +
-           world.walls[ShearBoxWall::top].force.x);
+  double t = world.walls[ShearBoxWall::left].force.x + world.walls[ShearBoxWall::right].force.x;
+  for (std::size_t k = 0; k < geometry.top_segments; ++k) t += world.walls[ShearBoxWall::top + k].force.x;
+  return -t;
 }
 
 bool ShearBox::outside(double x, double r) const {
@@ -313,27 +340,38 @@ std::size_t ShearBox::remove_leaked() {
   return n;
 }
 
-StressServo ShearBox::top_servo(double stress, double gain, double max_speed) const {
-  StressServo s;
-  s.wall = ShearBoxWall::top;
-  s.target_stress = stress;
-  s.gain = gain;
-  s.max_speed = max_speed;
-  const double a = area();
-  s.area = [a](const World&) { return a; };
-  return s;
+std::vector<StressServo> ShearBox::top_servos(double stress, double gain, double max_speed) const {
+  std::vector<StressServo> servos(geometry.top_segments);
+  const double a = area() / static_cast<double>(geometry.top_segments);
+  for (std::size_t k = 0; k < servos.size(); ++k) {
+    StressServo& s = servos[k];
+    s.wall = ShearBoxWall::top + k;
+    s.target_stress = stress;
+    s.gain = gain;
+    s.max_speed = max_speed;
+    s.area = [a](const World&) { return a; };
+    s.normal = Vec3{0.0, -1.0, 0.0};  // into the sand, for the strips' meshes
+  }
+  return servos;
+}
+
+double ShearBox::top_stress_error(double stress) const {
+  double worst = 0.0;
+  for (const StressServo& s : top_servos(stress, 1.0, 1.0))
+    worst = std::max(worst, std::abs(s.measured_stress(world) / stress - 1.0));
+  return worst;
 }
 
 std::uint64_t ShearBox::settle(const CompactionParams& p, const std::string& stage, const ProgressReport& progress,
                                std::optional<std::uint64_t> phase_start, std::optional<std::uint64_t> end_after) {
   world.controllers.clear();
-  const StressServo servo = top_servo(p.stress, p.servo_gain, p.wall_max_speed);
-  world.controllers.push_back(servo);
+  for (const StressServo& servo : top_servos(p.stress, p.servo_gain, p.wall_max_speed))
+    world.controllers.push_back(servo);
   const std::uint64_t start = phase_start.value_or(world.step_count());
   SettlingHooks hooks;
   hooks.stress_error = [&] {
     remove_leaked();
-    return std::abs(servo.measured_stress(world) / p.stress - 1.0);
+    return top_stress_error(p.stress);
   };
   hooks.void_ratio = [&] { return void_ratio(); };
   hooks.error_name = "top stress error";
@@ -357,7 +395,9 @@ std::uint64_t ShearBox::compact(const CompactionParams& p, double friction, cons
   if (resume && resume->phase != "growth") growth.done = true;
   if (!growth.done) {
     world.controllers.clear();
-    if (!growth_top_wall_fixed) world.controllers.push_back(top_servo(p.stress, p.servo_gain, p.wall_max_speed));
+    if (!growth_top_wall_fixed)
+      for (const StressServo& servo : top_servos(p.stress, p.servo_gain, p.wall_max_speed))
+        world.controllers.push_back(servo);
     const std::uint64_t growth_start = resume ? resume->phase_start : world.step_count();
     if (resume) {
       growth.progress = resume->growth_progress;

@@ -4,7 +4,9 @@
 //           long enough for the box to travel the whole shear displacement;
 //   left, right  rigid walls at x = 0 and x = l (meshes), stopping a gap above the
 //           peaks, moving with the box;
-//   top     a rigid plane holding σn by servo control, moving with the box.
+//   top     a rigid plane holding σn by servo control, moving with the box — or
+//           `top_segments` rigid strips (meshes) side by side along the length, each
+//           on its own servo at σn (a load spread over the top as a uniform pressure);
 // The specimen is prepared in the box itself: grains placed at random at a reduced
 // size and grown in place (grain_growth.hpp) — or, the old route, on a grid above
 // the gap — while the top wall servo-compacts them to σn with the compaction
@@ -16,6 +18,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "sandwall/control/stress_servo.hpp"
 #include "sandwall/scenarios/common_config.hpp"
@@ -29,6 +32,7 @@ namespace sandwall {
 
 // Wall indices of the box, in the order they are added (scoped names, plain indices).
 struct ShearBoxWall {
+  // With top segments, `top` is the first (at the left wall) and the others follow it.
   static constexpr std::size_t bottom = 0, left = 1, right = 2, top = 3;
 };
 
@@ -56,6 +60,12 @@ struct ShearBoxGeometry {
   // layer's thickness for the stresses. A grain's solid is then its disc's prism,
   // π·r²·D, so that the void ratio is the layer's 2D one (docs/engine.md "2D mode").
   bool planar = false;
+  // The top wall as this many rigid strips of equal length side by side along x, each
+  // its own servo at σn (docs/engine.md "Shear box"): 1, the paper's rigid plate as
+  // this project reads it; more, a top boundary that keeps the load spread along the
+  // length, as a uniform pressure would, where the one plate rests on the sand
+  // standing highest.
+  std::size_t top_segments = 1;
 };
 
 class ShearBox {
@@ -89,8 +99,13 @@ class ShearBox {
   // writes the checkpoints of a long preparation (it may throw to stop).
   std::function<void(const std::string& phase, std::uint64_t phase_start)> preparation_check;
 
-  double shear_displacement() const;                                // m, u_x of the box
-  double top() const;                                               // m, y of the top wall
+  double shear_displacement() const;  // m, u_x of the box
+  // m, y of the top wall (the mean of its segments': the height that holds the same
+  // volume under one plane).
+  double top() const;
+  bool is_top(std::size_t wall) const {
+    return wall >= ShearBoxWall::top && wall < ShearBoxWall::top + geometry.top_segments;
+  }
   double left_edge() const;                                         // m, x of the left wall
   double area() const { return geometry.length * geometry.width; }  // m², top wall
   // m³, bounded by the actual wall surfaces: side walls, top wall and the saw-tooth
@@ -117,7 +132,10 @@ class ShearBox {
   bool outside(double x, double r) const;
   bool any_outside(const World& part) const;
 
-  StressServo top_servo(double stress, double gain, double max_speed) const;
+  // One servo per top segment, each holding `stress` over its own area.
+  std::vector<StressServo> top_servos(double stress, double gain, double max_speed) const;
+  // The largest relative error of a top segment's stress from `stress`.
+  double top_stress_error(double stress) const;
 
   // Compacts with friction `friction` (rad) until settled; returns the steps taken
   // since the box was placed. `resume`: the World is a checkpoint of this compaction,

@@ -133,6 +133,10 @@ WallShearParams read_params(Config& c) {
   // wall adds its own shear to T (docs/engine.md "Shear box").
   g.gap_open_during_preparation = c.boolean("box.gap_open_during_preparation", false);
   g.box_surface = read_wall_surface(c, "box.wall_", 0.0, true, "side and top walls");
+  // Strips of at least 4 d50: each holds a few grains' columns under its servo.
+  g.top_segments = static_cast<std::size_t>(
+      c.integer("box.top_segments", 1, 1,
+                std::max<std::int64_t>(1, static_cast<std::int64_t>(std::floor(g.length / (4.0 * d50) + 1e-9)))));
 
   const bool has_type = c.has("wall.groove_type");
   if (has_type && c.has("wall.roughness"))
@@ -694,15 +698,17 @@ void WallShearTest::shear() {
                   st.leaked_preparation));
 
   world.controllers.clear();
-  world.controllers.push_back(box.top_servo(p.normal_stress, p.servo_gain, p.servo_max_speed));
+  for (const StressServo& servo : box.top_servos(p.normal_stress, p.servo_gain, p.servo_max_speed))
+    world.controllers.push_back(servo);
   // The box speeds up linearly in time over the ramp (a sudden start would add the
   // specimen's inertia to T as a spurious early peak), then keeps its velocity.
   // The servo sets the top wall's normal velocity; the box carries it along x.
   const double ramp_time = 2.0 * p.ramp_displacement / p.velocity;
-  world.controllers.push_back([v = p.velocity, ramp_time, time0 = st.time0](World& w) {
+  world.controllers.push_back([v = p.velocity, ramp_time, time0 = st.time0, tops = p.geometry.top_segments](World& w) {
     const double ramp = ramp_time > 0.0 ? std::min(1.0, (w.time() - time0 + w.time_step()) / ramp_time) : 1.0;
-    for (std::size_t wall : {ShearBoxWall::left, ShearBoxWall::right, ShearBoxWall::top})
-      w.walls[wall].velocity.x = ramp * v;
+    w.walls[ShearBoxWall::left].velocity.x = ramp * v;
+    w.walls[ShearBoxWall::right].velocity.x = ramp * v;
+    for (std::size_t k = 0; k < tops; ++k) w.walls[ShearBoxWall::top + k].velocity.x = ramp * v;
   });
 
   RunOutputs outputs(lab_.dir, p.outputs);

@@ -203,7 +203,7 @@ std::vector<std::string> analyze_wall_shear(const std::string& run_dir, const st
         const Vec3 x = wt.contact_point[slot], f = wt.force_on_wall[slot];
         wall_csv += fmt::format("{},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e}\n", world.walls[wt.wall[c]].name, x.x,
                                 x.y, x.z, f.x, f.y, f.z);
-        if (wt.wall[c] == ShearBoxWall::top) on_top.push_back({x.x, f});
+        if (box.is_top(wt.wall[c])) on_top.push_back({x.x, f});
         if (wt.wall[c] == ShearBoxWall::bottom) on_bottom.push_back({x.x, f});
       }
     dir.write_text("analysis/wall_contacts_" + label + ".csv", wall_csv);
