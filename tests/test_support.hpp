@@ -20,6 +20,15 @@ inline Material table1(double friction_deg = 18.0, bool rolling = true) {
   return m;
 }
 
+// One thread, a 1 ns step and Table 1 without friction or rolling resistance: grains
+// placed touching barely move in one step, so after it the contacts are the ones they
+// were placed with (the analysis tests that count contacts).
+inline void settings_for_placed_contacts(World& w) {
+  w.settings.threads = 1;
+  w.settings.time_step = 1e-9;
+  w.add_material(table1(0.0, false));
+}
+
 // A cube of side `side` from the origin, walled in x and y, periodic in z: the box
 // of the growth and reordering tests.
 inline void wall_in_cube(World& w, double side) {

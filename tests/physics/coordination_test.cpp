@@ -12,9 +12,7 @@ using namespace sandwall::testing;
 
 TEST(Coordination, CountsGrainsWallsAndRattlersWithinARange) {
   World w;
-  w.settings.threads = 1;
-  w.settings.time_step = 1e-9;
-  w.add_material(table1(0.0, false));
+  settings_for_placed_contacts(w);
   const double r = 0.5e-3, sink = 1e-6;  // overlaps of 1 µm: touching, barely moving in 1 ns
   // A chain on the floor y = 0: grain 0 on the floor touching 1, 1 touching 0 and 2,
   // 2 touching 1 only, all three centres in x < 3 mm.
@@ -55,9 +53,7 @@ TEST(Coordination, CountsGrainsWallsAndRattlersWithinARange) {
 
 TEST(Coordination, GrainsWithOneContactAreRattlersInTheMechanicalNumber) {
   World w;
-  w.settings.threads = 1;
-  w.settings.time_step = 1e-9;
-  w.add_material(table1(0.0, false));
+  settings_for_placed_contacts(w);
   const double r = 0.5e-3, sink = 1e-6;
   // Two grains in the air touching each other only: N1 = 2, no loaded grain.
   w.add_sphere({0.0, 5e-3, 0.0}, r);

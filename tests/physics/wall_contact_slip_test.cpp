@@ -11,9 +11,7 @@ using namespace sandwall::testing;
 
 TEST(WallContactSlip, MeanDisplacementOfTheGrainsOnTheFloorWithinAStretch) {
   World w;
-  w.settings.threads = 1;
-  w.settings.time_step = 1e-9;
-  w.add_material(table1(0.0, false));
+  settings_for_placed_contacts(w);
   const double r = 0.5e-3, sink = 1e-6;     // resting on the floor y = 0 with a small overlap
   w.add_sphere({1e-3, r - sink, 0.0}, r);   // on the floor, in the stretch
   w.add_sphere({4e-3, r - sink, 0.0}, r);   // on the floor, in the stretch
