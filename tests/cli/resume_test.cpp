@@ -62,16 +62,17 @@ int run_to_end(const std::string& args) {
   return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
 }
 
-// Waits until the run has written a checkpoint and recorded some more of the series.
-bool wait_for_checkpoint(const std::string& dir) {
-  for (int i = 0; i < 1200; ++i) {
-    if (std::filesystem::exists(dir + "/checkpoint/driver.json")) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(300));
-      return true;
-    }
+// Waits until the run has written a checkpoint and recorded some more of the series;
+// false if the run ended first. No deadline of its own (ctest's timeout is the one): on
+// a loaded machine the run takes longer to get there, not a different path.
+bool wait_for_checkpoint(const std::string& dir, pid_t pid) {
+  const std::string path = dir + "/checkpoint/driver.json";
+  while (!std::filesystem::exists(path)) {
+    if (!sandwall::testing::running(pid)) return std::filesystem::exists(path);
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
-  return false;
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  return true;
 }
 
 struct Reference {
@@ -98,7 +99,7 @@ TEST(Resume, KilledRunResumesBitForBit) {
   const std::string dir = temp_path("resume_killed");
   std::filesystem::remove_all(dir);
   const pid_t pid = start_run(dir);
-  ASSERT_TRUE(wait_for_checkpoint(dir)) << "no checkpoint was written";
+  ASSERT_TRUE(wait_for_checkpoint(dir, pid)) << "no checkpoint was written";
   kill(pid, SIGKILL);
   EXPECT_EQ(wait_exit(pid), -SIGKILL) << "the run finished before it could be killed";
   ASSERT_FALSE(std::filesystem::exists(dir + "/summary.json"));
@@ -113,7 +114,7 @@ TEST(Resume, InterruptWritesACheckpointStopsCleanlyAndResumesBitForBit) {
   const std::string dir = temp_path("resume_interrupted");
   std::filesystem::remove_all(dir);
   const pid_t pid = start_run(dir);
-  ASSERT_TRUE(wait_for_checkpoint(dir));
+  ASSERT_TRUE(wait_for_checkpoint(dir, pid));
   kill(pid, SIGINT);
   EXPECT_EQ(wait_exit(pid), 130);
   ASSERT_TRUE(std::filesystem::exists(dir + "/checkpoint/driver.json"));
@@ -130,7 +131,7 @@ TEST(Resume, SeriesWithOtherColumnsIsRefused) {
   const std::string dir = temp_path("resume_other_columns");
   std::filesystem::remove_all(dir);
   const pid_t pid = start_run(dir);
-  ASSERT_TRUE(wait_for_checkpoint(dir));
+  ASSERT_TRUE(wait_for_checkpoint(dir, pid));
   kill(pid, SIGKILL);
   wait_exit(pid);
   std::string series = read_all(dir + "/series.csv");
@@ -161,7 +162,7 @@ TEST(Resume, KilledWallShearRunResumesBitForBit) {
   const std::string dir = temp_path("resume_wall_killed");
   std::filesystem::remove_all(dir);
   const pid_t pid = start_run(dir, run);
-  ASSERT_TRUE(wait_for_checkpoint(dir)) << "no checkpoint was written";
+  ASSERT_TRUE(wait_for_checkpoint(dir, pid)) << "no checkpoint was written";
   kill(pid, SIGKILL);
   EXPECT_EQ(wait_exit(pid), -SIGKILL) << "the run finished before it could be killed";
   ASSERT_EQ(run_to_end("resume " + dir + " --quiet"), 0);
@@ -185,14 +186,16 @@ std::string preparation_phase(const std::string& dir) {
   return j.is_object() ? j.value("phase", "") : "";
 }
 
-// Polls (every 2 ms, up to three minutes) until the preparation checkpoint is one `wanted` accepts.
-bool wait_for_preparation(const std::string& dir, const std::function<bool(const nlohmann::json&)>& wanted) {
-  for (int i = 0; i < 90000; ++i) {
+// Polls (every 2 ms) until the preparation checkpoint is one `wanted` accepts; false if
+// the run ended first. No deadline of its own, as wait_for_checkpoint.
+bool wait_for_preparation(const std::string& dir, pid_t pid, const std::function<bool(const nlohmann::json&)>& wanted) {
+  for (;;) {
+    const bool ended = !sandwall::testing::running(pid);
     const nlohmann::json j = preparation_checkpoint(dir);
     if (j.is_object() && wanted(j)) return true;
+    if (ended) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
-  return false;
 }
 
 // Runs `run` in `dir` (a checkpoint every 30 ms), stopping it in each of `phases` of
@@ -208,7 +211,7 @@ void expect_stopped_preparation_resumes(const std::vector<std::string>& run, con
   often.insert(often.end(), {"--set", "checkpoint.every_minutes=0.0005"});  // every 100 steps
   pid_t pid = start_run(dir, often);
   for (const std::string& phase : phases) {
-    ASSERT_TRUE(wait_for_preparation(dir, [&](const nlohmann::json& j) { return j.value("phase", "") == phase; }))
+    ASSERT_TRUE(wait_for_preparation(dir, pid, [&](const nlohmann::json& j) { return j.value("phase", "") == phase; }))
         << "no checkpoint in the phase " << phase;
     // The last phase is killed outright (a crash: its periodic checkpoint is resumed),
     // the others stopped with Ctrl-C (the checkpoint written at the stop).
@@ -268,7 +271,7 @@ TEST(Resume, StoppedWhileTheGrowthWaitsResumesBitForBit) {
   std::vector<std::string> often = run;
   often.insert(often.end(), {"--set", "checkpoint.every_minutes=0.0005"});  // every 30 ms
   const pid_t pid = start_run(dir, often);
-  ASSERT_TRUE(wait_for_preparation(dir, [](const nlohmann::json& j) {
+  ASSERT_TRUE(wait_for_preparation(dir, pid, [](const nlohmann::json& j) {
     return j.value("phase", "") == "growth" && j.value("growth_waiting", false);
   })) << "no checkpoint of a waiting growth";
   kill(pid, SIGINT);
@@ -324,7 +327,7 @@ TEST(Resume, StoppedSearchForMuCResumesBitForBit) {
   std::vector<std::string> often = run;
   often.insert(often.end(), {"--set", "checkpoint.every_minutes=0.0005"});
   const pid_t pid = start_run(dir, often);
-  ASSERT_TRUE(wait_for_preparation(dir, [](const nlohmann::json& j) {
+  ASSERT_TRUE(wait_for_preparation(dir, pid, [](const nlohmann::json& j) {
     return j.value("phase", "") == "compaction" && j["trials"].size() >= 2;
   })) << "no checkpoint in the third compaction";
   kill(pid, SIGINT);
@@ -355,7 +358,7 @@ TEST(Resume, CapSetAtAResumeGivesTheFreshCappedRun) {
   const auto settled_for = [](const nlohmann::json& j) {
     return j["step"].get<std::uint64_t>() - j["phase_start"].get<std::uint64_t>();
   };
-  ASSERT_TRUE(wait_for_preparation(dir, [&](const nlohmann::json& j) {
+  ASSERT_TRUE(wait_for_preparation(dir, pid, [&](const nlohmann::json& j) {
     return j.value("phase", "") == "compaction" && settled_for(j) >= 1000;
   })) << "no checkpoint 1,000 steps into the settling at μ_c";
   kill(pid, SIGINT);

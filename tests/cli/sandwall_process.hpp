@@ -42,6 +42,12 @@ inline pid_t start_sandwall(std::vector<std::string> args) {
   return pid;
 }
 
+// Whether a started process is still running; one that has ended is left to wait_exit.
+inline bool running(pid_t pid) {
+  siginfo_t info{};
+  return waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == 0;
+}
+
 // The exit status of a started process, or −signal if a signal ended it.
 inline int wait_exit(pid_t pid) {
   int status = 0;
