@@ -80,9 +80,10 @@ TEST(Cli, VersionNamesTheVersionAndTheCommit) {
 
 // Every tool the documentation runs directly is executable and prints its usage.
 TEST(Cli, ToolsRunAsTheDocsSay) {
-  for (const char* tool : {"tools/plot/wall_shear.py", "tools/plot/triaxial.py", "tools/plot/sweep.py",
-                           "tools/plot/analysis.py", "tools/plot/specimen_fabric.py", "tools/plot/wall_load.py",
-                           "tools/bench/scaling.py", "tools/fit/bilinear.py", "tools/fit/wall_friction.py"}) {
+  for (const char* tool :
+       {"tools/plot/wall_shear.py", "tools/plot/triaxial.py", "tools/plot/sweep.py", "tools/plot/analysis.py",
+        "tools/plot/specimen_fabric.py", "tools/plot/wall_load.py", "tools/plot/roughness_series.py",
+        "tools/bench/scaling.py", "tools/fit/bilinear.py", "tools/fit/wall_friction.py"}) {
     const std::string path = std::string(SANDWALL_SOURCE_DIR) + "/" + tool;
     const std::string cmd = "'" + path + "' --help 2>&1";
     FILE* pipe = popen(cmd.c_str(), "r");

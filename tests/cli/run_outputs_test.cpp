@@ -191,8 +191,13 @@ TEST(RunOutputs, VtkFramesSnapshotsAndTheirAnalysis) {
   const std::string compare = "/usr/bin/python3 " + std::string(SANDWALL_SOURCE_DIR) + "/tools/plot/wall_load.py " +
                               dir + " --name wall_load_compared > /dev/null 2>&1";
   ASSERT_EQ(std::system(compare.c_str()), 0);
+  // and tools/plot/roughness_series.py the paper's across-R_n pictures (here of one run).
+  const std::string series = "/usr/bin/python3 " + std::string(SANDWALL_SOURCE_DIR) +
+                             "/tools/plot/roughness_series.py " + dir + " --out " + dir + "/plots > /dev/null 2>&1";
+  ASSERT_EQ(std::system(series.c_str()), 0);
   for (const char* name : {"wall_shear", "coordination", "profiles_end", "rotation_map_end", "fabric_peak",
-                           "network_end", "rotations_end", "wall_load_end", "wall_load_compared"}) {
+                           "network_end", "rotations_end", "wall_load_end", "wall_load_compared",
+                           "roughness_series_profiles", "roughness_series_stresses", "roughness_series_trend"}) {
     const std::string png = read_all(dir + "/plots/" + name + ".png");
     ASSERT_GT(png.size(), 1000u) << name;
     EXPECT_EQ(png.substr(1, 3), "PNG") << name;
