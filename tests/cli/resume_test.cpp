@@ -63,14 +63,9 @@ int run_to_end(const std::string& args) {
 }
 
 // Waits until the run has written a checkpoint and recorded some more of the series;
-// false if the run ended first. No deadline of its own (ctest's timeout is the one): on
-// a loaded machine the run takes longer to get there, not a different path.
+// false if the run ended first.
 bool wait_for_checkpoint(const std::string& dir, pid_t pid) {
-  const std::string path = dir + "/checkpoint/driver.json";
-  while (!std::filesystem::exists(path)) {
-    if (!sandwall::testing::running(pid)) return std::filesystem::exists(path);
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
+  if (!sandwall::testing::wait_for_file(dir + "/checkpoint/driver.json", pid)) return false;
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   return true;
 }

@@ -10,10 +10,8 @@
 #include <unistd.h>
 
 #include <array>
-#include <chrono>
 #include <filesystem>
 #include <nlohmann/json.hpp>
-#include <thread>
 #include <vector>
 
 #include "cli/sandwall_process.hpp"
@@ -55,16 +53,6 @@ const std::string& prepared() {
 
 pid_t start(const std::vector<std::string>& args) { return sandwall::testing::start_sandwall(args); }
 
-// Waits until the run started as `pid` has written `path`; false if it ended first (no
-// deadline of its own: a loaded machine makes the run slower, not different).
-bool wait_for(const std::string& path, pid_t pid) {
-  while (!std::filesystem::exists(path)) {
-    if (!sandwall::testing::running(pid)) return std::filesystem::exists(path);
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
-  return true;
-}
-
 }  // namespace
 
 // Item 1: the material of a loaded specimen is the configuration's.
@@ -104,7 +92,7 @@ TEST(Resume, AnEditedOrEmptiedConfigurationIsRefused) {
   const pid_t pid =
       start({"run", std::string(SANDWALL_SOURCE_DIR) + "/examples/triaxial/quick.toml", "--quiet", "--threads", "1",
              "--set", "grains.count=300", "--set", "checkpoint.every_steps=2000", "--output", dir});
-  ASSERT_TRUE(wait_for(dir + "/checkpoint/driver.json", pid));
+  ASSERT_TRUE(sandwall::testing::wait_for_file(dir + "/checkpoint/driver.json", pid));
   kill(pid, SIGINT);
   ASSERT_EQ(wait_exit(pid), 130);
   const std::string file = dir + "/config.effective.toml";
@@ -149,7 +137,7 @@ TEST(RunDirectory, ASecondRunIntoADirectoryInUseIsRefused) {
   const std::string dir = fresh("safety_lock");
   const pid_t first = start({"run", std::string(SANDWALL_SOURCE_DIR) + "/examples/triaxial/quick.toml", "--quiet",
                              "--threads", "1", "--set", "grains.count=300", "--output", dir});
-  ASSERT_TRUE(wait_for(dir + "/log.txt", first));
+  ASSERT_TRUE(sandwall::testing::wait_for_file(dir + "/log.txt", first));
   const Outcome o = run("run " + kTriaxial + " --overwrite --output " + dir);
   const Outcome r = run("resume " + dir);
   kill(first, SIGINT);
@@ -178,7 +166,7 @@ TEST(Sweep, InterruptStopsItAndARerunContinues) {
                                       "--output",
                                       dir};
   const pid_t pid = start(args);
-  ASSERT_TRUE(wait_for(dir + "/friction_angle_deg=18/checkpoint/driver.json", pid));
+  ASSERT_TRUE(sandwall::testing::wait_for_file(dir + "/friction_angle_deg=18/checkpoint/driver.json", pid));
   kill(pid, SIGINT);  // the sweep alone, not its process group
   EXPECT_EQ(wait_exit(pid), 130);
   EXPECT_FALSE(std::filesystem::exists(dir + "/friction_angle_deg=20/log.txt")) << "a variant started after Ctrl-C";

@@ -6,8 +6,11 @@
 #include <unistd.h>
 
 #include <array>
+#include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace sandwall::testing {
@@ -46,6 +49,16 @@ inline pid_t start_sandwall(std::vector<std::string> args) {
 inline bool running(pid_t pid) {
   siginfo_t info{};
   return waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == 0;
+}
+
+// Waits until the started process has written `path`; false if it ended first. No deadline
+// of its own (ctest's is the one): a loaded machine makes the run slower, not different.
+inline bool wait_for_file(const std::string& path, pid_t pid) {
+  while (!std::filesystem::exists(path)) {
+    if (!running(pid)) return std::filesystem::exists(path);
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  return true;
 }
 
 // The exit status of a started process, or −signal if a signal ended it.
