@@ -2,7 +2,7 @@
 # Every wall shear experiment of the paper at its size (100 × 20 × 5 mm, ~80,000
 # grains, I = 1e-4): Table 2 / Fig. 8 (R_n series), the loose specimen (Fig. 7B), the
 # pressure series (Fig. 9), the groove types (Figs. 26–27), R_n = 1 from a specimen at
-# the paper's e0 = 0.55 (the μ_c search; the others start from the densest) and the 2D run of Fig. 4A
+# the paper's e0 = 0.55 (compacted at μ_c = 0.5°; the others start from the densest) and the 2D run of Fig. 4A
 # (one layer of grains, I = 1e-3 like the 3D run it is compared with). Each run takes many
 # hours on a small machine (docs/validation.md §3 gives the measured cost); a sweep
 # runs as many at once as there are cores, and running this script again continues
