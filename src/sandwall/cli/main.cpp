@@ -1,10 +1,11 @@
 // The sandwall command line: `sandwall` runs the quick wall shear test (R_n = 1),
 // `run`/`resume`/`check` a configuration file, `sweep` a list of variants of one,
-// `bench` the throughput benchmark, `settle` a small gravity settling demo. Input errors print one clear line and
-// exit with status 2; numerical failures exit with status 3.
+// `bench` the throughput benchmark, `settle` a small gravity settling demo. Every error
+// prints one clear line and exits with its own status (kInputError and below).
 #include <fmt/core.h>
 
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
@@ -32,6 +33,12 @@
 #endif
 
 namespace {
+
+// The exit statuses (docs/configuration.md "Exit statuses"). 1 is an unexpected error.
+constexpr int kInputError = 2;        // the input: a configuration, a packing, a run directory
+constexpr int kNumericalFailure = 3;  // the simulation broke down (the step, the sphere, the likely cause)
+constexpr int kIoFailure = 4;         // a file could not be written or read back (disk full, not writable)
+constexpr int kHelperFailure = 5;     // a helper program (a plotting script) failed
 
 std::string source_file(const std::string& relative) {
   if (std::filesystem::exists(relative)) return relative;
@@ -73,10 +80,14 @@ int run_on_ranks(const sandwall::Communicator& ranks, const std::function<void()
     return 0;
   } catch (const sandwall::Interrupted& e) {
     ranks.abort(e.what(), 130);
+  } catch (const sandwall::IoError& e) {
+    ranks.abort(std::string("I/O error: ") + e.what(), kIoFailure);
+  } catch (const std::filesystem::filesystem_error& e) {
+    ranks.abort(std::string("I/O error: ") + e.what(), kIoFailure);
   } catch (const sandwall::InputError& e) {
-    ranks.abort(std::string("error: ") + e.what(), 2);
+    ranks.abort(std::string("error: ") + e.what(), kInputError);
   } catch (const sandwall::NumericalError& e) {
-    ranks.abort(std::string("numerical failure: ") + e.what(), 3);
+    ranks.abort(std::string("numerical failure: ") + e.what(), kNumericalFailure);
   } catch (const std::exception& e) {
     ranks.abort(std::string("error: ") + e.what(), 1);
   }
@@ -113,6 +124,9 @@ void run_distributed_bench(const sandwall::Communicator& ranks, sandwall::BenchO
 }  // namespace
 
 int main(int argc, char** argv) try {
+  // A closed stdout (`sandwall run … | head`) must not end a long run: the writes to
+  // it fail quietly, the log and the run's files go on.
+  std::signal(SIGPIPE, SIG_IGN);
 #if SANDWALL_HAVE_MPI
   // Under mpirun every rank runs this program; MPI is started only then.
   std::unique_ptr<sandwall::Communicator> ranks;
@@ -123,7 +137,7 @@ int main(int argc, char** argv) try {
     std::fprintf(stderr,
                  "sandwall: error: this sandwall was built without MPI; running it on several ranks needs a build "
                  "with MPI (docs/engine.md \"Domain decomposition\")\n");
-    return 2;
+    return kInputError;
   }
 #endif
   CLI::App app{"sandwall: discrete element simulation of sand against structures"};
@@ -242,7 +256,7 @@ int main(int argc, char** argv) try {
   } catch (const CLI::ParseError& e) {
     // One line, and the status of every other input error.
     std::fprintf(stderr, "sandwall: error: %s (see sandwall --help)\n", e.what());
-    return 2;
+    return kInputError;
   }
   bench.force_row_stores = bench_force_rows == "cached"     ? sandwall::ForceRowStores::cached
                            : bench_force_rows == "streamed" ? sandwall::ForceRowStores::streamed
@@ -301,7 +315,9 @@ int main(int argc, char** argv) try {
       for (const auto& label : sandwall::analyze_wall_shear(analyze_dir, analyze_labels))
         fmt::print("analysis of snapshot '{}': {}/analysis/{}.json (profile, map, fabric CSVs beside it)\n", label,
                    analyze_dir, label);
-      fmt::print("{}\n", sandwall::run_plot_script("analysis.py", "'" + analyze_dir + "'"));
+      const sandwall::PlotOutcome plots = sandwall::run_plot_script("analysis.py", {analyze_dir});
+      if (plots.failed()) throw sandwall::HelperError(plots.line);
+      fmt::print("{}\n", plots.line);
       return 0;
     }
     if (export_cmd->parsed()) {
@@ -314,10 +330,16 @@ int main(int argc, char** argv) try {
       const bool triaxial = std::filesystem::exists(plot_dir + "/config.effective.toml") &&
                             sandwall::Config::from_file(plot_dir + "/config.effective.toml")
                                     .choice("scenario", "wall_shear", sandwall::kScenarios) == "triaxial";
-      fmt::print("{}\n", sandwall::run_plot_script(triaxial ? "triaxial.py" : "wall_shear.py", "'" + plot_dir + "'"));
-      if (std::filesystem::exists(plot_dir + "/analysis"))
-        fmt::print("{}\n", sandwall::run_plot_script("analysis.py", "'" + plot_dir + "'"));
-      fmt::print("pictures in {}/plots/\n", plot_dir);
+      std::vector<std::string> scripts{triaxial ? "triaxial.py" : "wall_shear.py"};
+      if (std::filesystem::exists(plot_dir + "/analysis")) scripts.emplace_back("analysis.py");
+      bool drawn = false;
+      for (const std::string& script : scripts) {
+        const sandwall::PlotOutcome plots = sandwall::run_plot_script(script, {plot_dir});
+        if (plots.failed()) throw sandwall::HelperError(plots.line);
+        fmt::print("{}\n", plots.line);
+        drawn = drawn || plots.kind == sandwall::PlotOutcome::Kind::drawn;
+      }
+      if (drawn) fmt::print("pictures in {}/plots/\n", plot_dir);
       return 0;
     }
     if (settle_cmd->parsed()) return run_settle(settle);
@@ -343,12 +365,21 @@ int main(int argc, char** argv) try {
   } catch (const sandwall::Interrupted& e) {
     std::fprintf(stderr, "sandwall: %s\n", e.what());
     return 130;
+  } catch (const sandwall::IoError& e) {
+    std::fprintf(stderr, "sandwall: I/O error: %s\n", e.what());
+    return kIoFailure;
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::fprintf(stderr, "sandwall: I/O error: %s\n", e.what());
+    return kIoFailure;
   } catch (const sandwall::InputError& e) {
     std::fprintf(stderr, "sandwall: error: %s\n", e.what());
-    return 2;
+    return kInputError;
   } catch (const sandwall::NumericalError& e) {
     std::fprintf(stderr, "sandwall: numerical failure: %s\n", e.what());
-    return 3;
+    return kNumericalFailure;
+  } catch (const sandwall::HelperError& e) {
+    std::fprintf(stderr, "sandwall: error: %s\n", e.what());
+    return kHelperFailure;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sandwall: error: %s\n", e.what());
     return 1;

@@ -7,19 +7,21 @@
 
 #include "sandwall/core/error.hpp"
 #include "sandwall/io/output_rank.hpp"
+#include "sandwall/io/sealed_json.hpp"
 
 namespace sandwall {
 
-void write_checkpoint(const RunDirectory& dir, const World& world, nlohmann::json driver, long series_bytes,
+void write_checkpoint(const RunDirectory& dir, const World& world, nlohmann::json driver, const SeriesMark& series,
                       const std::string& note) {
   if (!writes_run_files()) return;
   std::filesystem::create_directories(dir.file("checkpoint"));
   const std::string name = fmt::format("state-{:012d}.bin", world.step_count());
   world.save_state(dir.file("checkpoint/" + name), note);
   driver["state_file"] = name;
-  driver["series_bytes"] = series_bytes;
+  driver["series_bytes"] = series.bytes;
+  driver["series_digest"] = digest_hex(series.digest);
   driver["step"] = world.step_count();
-  dir.write_json("checkpoint/driver.json", driver);
+  dir.write_json("checkpoint/driver.json", sealed(std::move(driver)));
   for (const auto& entry : std::filesystem::directory_iterator(dir.file("checkpoint")))
     if (entry.path().filename().string().rfind("state-", 0) == 0 && entry.path().filename() != name)
       std::filesystem::remove(entry.path());
@@ -29,15 +31,34 @@ std::optional<nlohmann::json> read_checkpoint(const RunDirectory& dir) {
   const std::string path = dir.file("checkpoint/driver.json");
   if (!std::filesystem::exists(path)) return std::nullopt;
   std::ifstream in(path);
+  nlohmann::json driver;
   try {
-    return nlohmann::json::parse(in);
+    driver = nlohmann::json::parse(in);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(path + ": unreadable checkpoint (" + e.what() + ")");
   }
+  if (!driver.is_object() || !driver.contains("state_file"))
+    throw InputError(path + ": not a checkpoint of sandwall (no state_file)");
+  if (!unseal(driver, path))
+    dir.log("warning: " + path + " was written by an earlier version without a checksum; resumed unverified");
+  return driver;
+}
+
+CsvSeries resume_series(const std::string& path, const nlohmann::json& driver, const std::string& header) {
+  SeriesMark mark;
+  mark.bytes = driver.at("series_bytes").get<long>();
+  const bool digested = driver.contains("series_digest");
+  if (digested) mark.digest = std::stoull(driver.at("series_digest").get<std::string>(), nullptr, 16);
+  return CsvSeries::resume(path, mark, header, digested);
 }
 
 std::string load_checkpoint_state(const RunDirectory& dir, const nlohmann::json& driver, World& world) {
-  return world.load_state(dir.file("checkpoint/" + driver.at("state_file").get<std::string>()));
+  const std::string path = dir.file("checkpoint/" + driver.at("state_file").get<std::string>());
+  std::string note = world.load_state(path);
+  if (driver.contains("step") && driver.at("step").get<std::uint64_t>() != world.step_count())
+    throw InputError(fmt::format("{}: the state is of step {}, its checkpoint's driver.json of step {}", path,
+                                 world.step_count(), driver.at("step").get<std::uint64_t>()));
+  return note;
 }
 
 }  // namespace sandwall

@@ -15,16 +15,24 @@
 namespace sandwall {
 
 // Writes a checkpoint of `world` with `driver` (the stage's state; the keys
-// state_file, series_bytes and step are added); `note` goes into the state file
-// (World::save_state).
-void write_checkpoint(const RunDirectory& dir, const World& world, nlohmann::json driver, long series_bytes,
+// state_file, series_bytes, series_digest and step are added, and the whole sealed
+// with its checksum, sealed_json.hpp); `note` goes into the state file
+// (World::save_state). `series`: where the stage's series stood (none: {}).
+void write_checkpoint(const RunDirectory& dir, const World& world, nlohmann::json driver, const SeriesMark& series,
                       const std::string& note);
 
-// The driver state of the last checkpoint, if there is one.
+// The driver state of the last checkpoint, if there is one, its checksum verified
+// (an InputError if it does not match). A driver written before drivers were sealed
+// is read unverified and logged as such.
 std::optional<nlohmann::json> read_checkpoint(const RunDirectory& dir);
 
-// Loads the checkpoint's World state into `world` (built with the same walls);
-// returns the state's note.
+// The series at `path` continued from where the checkpoint `driver` left it
+// (CsvSeries::resume: cut back to its length, its rows checked against its digest —
+// not for a driver of before series were digested).
+CsvSeries resume_series(const std::string& path, const nlohmann::json& driver, const std::string& header);
+
+// Loads the checkpoint's World state into `world` (built with the same walls) and
+// checks it is the step the driver names; returns the state's note.
 std::string load_checkpoint_state(const RunDirectory& dir, const nlohmann::json& driver, World& world);
 
 }  // namespace sandwall

@@ -54,15 +54,15 @@ void read_sphere_line(const std::string& path, long line_no, const std::string& 
 void write_atomically(const std::string& path, const char* what, const std::function<bool(std::FILE*)>& body) {
   const std::string tmp = path + ".tmp";
   std::FILE* f = std::fopen(tmp.c_str(), "w");
-  if (!f) throw InputError(path + ": cannot open the " + what + " for writing");
+  if (!f) throw IoError(path + ": cannot open the " + what + " for writing");
   bool ok = body(f);
   ok = (std::fclose(f) == 0) && ok;
   if (!ok) {
     std::remove(tmp.c_str());
-    throw InputError(path + ": writing the " + std::string(what) + " failed (disk full or not writable?)");
+    throw IoError(path + ": writing the " + std::string(what) + " failed (disk full or not writable?)");
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw InputError(path + ": cannot rename the written " + std::string(what) + " into place");
+    throw IoError(path + ": cannot rename the written " + std::string(what) + " into place");
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "sandwall/core/error.hpp"
+#include "sandwall/core/fnv_hash.hpp"
 #include "sandwall/io/output_rank.hpp"
 
 namespace sandwall {
@@ -25,6 +26,16 @@ RunDirectory::RunDirectory(std::string path) : path_(std::move(path)) {
     throw InputError(path_ + ": cannot create the run directory (" + ec.message() + ")");
 }
 
+RunDirectory RunDirectory::existing(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(path, ec))
+    throw InputError(path + ": no such run directory" +
+                     std::string(std::filesystem::exists(path, ec) ? " (it is a file)" : ""));
+  if (!std::filesystem::exists(path + "/config.effective.toml", ec))
+    throw InputError(path + ": not a run directory (no config.effective.toml)");
+  return RunDirectory(path);
+}
+
 void write_file_atomically(const std::string& target, const std::string& text) {
   if (!writes_run_files()) return;
   const std::string tmp = target + ".tmp";
@@ -34,17 +45,63 @@ void write_file_atomically(const std::string& target, const std::string& text) {
     out.flush();
     if (!out) {
       std::filesystem::remove(tmp);
-      throw InputError(target + ": writing failed (disk full or not writable?)");
+      throw IoError(target + ": writing failed (disk full or not writable?)");
     }
   }
   std::error_code ec;
   std::filesystem::rename(tmp, target, ec);
-  if (ec) throw InputError(target + ": cannot rename into place (" + ec.message() + ")");
+  if (ec) throw IoError(target + ": cannot rename into place (" + ec.message() + ")");
 }
 
 const std::vector<std::string> kRunFiles{
-    "config.effective.toml", "log.txt",    "series.csv", "summary.json", "specimen.state", "specimen.state.json",
-    "failure.state",         "checkpoint", "snapshots",  "vtk",          "plots",          "analysis"};
+    // the run's own
+    "config.effective.toml", "log.txt", "series.csv", "summary.json", "specimen.state", "specimen.state.json",
+    "failure.state", "checkpoint/driver.json", "checkpoint/state-*.bin",
+    // snapshots and analysis are labelled peak, end or u_<mm>mm (run_outputs.hpp)
+    "snapshots/index.json", "snapshots/peak.state", "snapshots/end.state", "snapshots/u_*mm.state",
+    "vtk/spheres_*.vtu", "vtk/contacts_*.vtu", "vtk/walls_*.vtu", "vtk/spheres.pvd", "vtk/contacts.pvd",
+    "vtk/walls.pvd",
+    // `analyze`
+    "analysis/peak.json", "analysis/end.json", "analysis/u_*mm.json", "analysis/profile_*.csv", "analysis/map_*.csv",
+    "analysis/fabric_*.csv", "analysis/spheres_*.csv", "analysis/contacts_*.csv", "analysis/wall_contacts_*.csv",
+    "analysis/wall_load_*.csv",
+    // tools/plot/wall_shear.py, triaxial.py and analysis.py
+    "plots/wall_shear.png", "plots/triaxial.png", "plots/coordination.png", "plots/profiles_*.png",
+    "plots/rotation_map_*.png", "plots/fabric_*.png", "plots/network_*.png", "plots/rotations_*.png",
+    "plots/wall_load_*.png"};
+
+namespace {
+
+// Whether `name` matches `pattern`, whose '*' stands for any run of characters.
+bool matches(const std::string& pattern, const std::string& name) {
+  std::size_t p = 0, n = 0, star = std::string::npos, resume = 0;
+  while (n < name.size()) {
+    if (p < pattern.size() && pattern[p] == '*') {
+      star = p++;
+      resume = n;
+    } else if (p < pattern.size() && pattern[p] == name[n]) {
+      ++p;
+      ++n;
+    } else if (star != std::string::npos) {
+      p = star + 1;
+      n = ++resume;
+    } else {
+      return false;
+    }
+  }
+  while (p < pattern.size() && pattern[p] == '*') ++p;
+  return p == pattern.size();
+}
+
+// Whether the file `relative` (to the run directory) is one a run writes: kRunFiles,
+// or a temporary file of one of them being written when the run stopped.
+bool written_by_a_run(const std::string& relative) {
+  for (const std::string& pattern : kRunFiles)
+    if (matches(pattern, relative) || matches(pattern + ".tmp", relative)) return true;
+  return false;
+}
+
+}  // namespace
 
 void RunDirectory::lock(const std::string& command) {
   if (!writes_run_files()) return;  // the writer holds it for the run
@@ -76,9 +133,9 @@ void RunDirectory::lock(const std::string& command) {
   });
 }
 
-void RunDirectory::start_fresh(const std::string& effective_config, bool overwrite) const {
+std::vector<std::string> RunDirectory::start_fresh(const std::string& effective_config, bool overwrite) const {
   // The writer alone looks: the others would see what it writes meanwhile.
-  if (!writes_run_files()) return;
+  if (!writes_run_files()) return {};
   std::vector<std::string> present;
   for (const auto& entry : std::filesystem::directory_iterator(path_)) {
     // A run that stopped at an input error leaves only these: no result to keep.
@@ -95,8 +152,33 @@ void RunDirectory::start_fresh(const std::string& effective_config, bool overwri
                      "to continue it `sandwall resume " +
                      path_ + "`, or choose another --output");
   }
-  for (const std::string& name : kRunFiles) std::filesystem::remove_all(file(name));
+  std::vector<std::string> kept;
+  // The files of the run's own folders and the top level, one level deep as a run
+  // writes them; a folder left empty goes too. Anything else is the user's.
+  std::vector<std::filesystem::path> folders;
+  for (const auto& entry : std::filesystem::directory_iterator(path_)) {
+    const std::string name = entry.path().filename().string();
+    if (name == "run.lock") continue;
+    if (entry.is_directory() && !entry.is_symlink()) {
+      for (const auto& inner : std::filesystem::directory_iterator(entry.path())) {
+        const std::string relative = name + "/" + inner.path().filename().string();
+        if (!inner.is_directory() && written_by_a_run(relative))
+          std::filesystem::remove(inner.path());
+        else
+          kept.push_back(relative);
+      }
+      folders.push_back(entry.path());
+    } else if (written_by_a_run(name)) {
+      std::filesystem::remove(entry.path());
+    } else {
+      kept.push_back(name);
+    }
+  }
+  for (const auto& folder : folders)
+    if (std::filesystem::is_empty(folder)) std::filesystem::remove(folder);
+  std::sort(kept.begin(), kept.end());
   write_text("config.effective.toml", effective_config);
+  return kept;
 }
 
 void RunDirectory::write_text(const std::string& name, const std::string& text) const {
@@ -114,16 +196,19 @@ void RunDirectory::log(const std::string& line) const {
   std::ofstream(file("log.txt"), std::ios::app) << line << "\n";
 }
 
-CsvSeries::CsvSeries(const std::string& path, const std::string& header) : path_(path) {
+CsvSeries::CsvSeries() : digest_(kFnvOffsetBasis) {}
+
+CsvSeries::CsvSeries(const std::string& path, const std::string& header) : path_(path), digest_(kFnvOffsetBasis) {
   if (writes_run_files()) {
     file_ = std::fopen(path.c_str(), "w");
-    if (!file_) throw InputError(path + ": cannot open for writing");
+    if (!file_) throw IoError(path + ": cannot open for writing");
   }
   row(header);
 }
 
-CsvSeries CsvSeries::resume(const std::string& path, long bytes, const std::string& header) {
+CsvSeries CsvSeries::resume(const std::string& path, const SeriesMark& at, const std::string& header, bool verify) {
   std::error_code ec;
+  const long bytes = at.bytes;
   if (!std::filesystem::exists(path) || static_cast<long>(std::filesystem::file_size(path)) < bytes)
     throw InputError(path + ": the series is shorter than the checkpoint says; cannot resume");
   std::string first;
@@ -132,13 +217,19 @@ CsvSeries CsvSeries::resume(const std::string& path, long bytes, const std::stri
     throw InputError(path + ": its columns (" + first + ") are not this version's (" + header +
                      "); the run was started by another version of sandwall and cannot be resumed by this one");
   CsvSeries s;
+  std::string rows = read_text_file(path);
+  rows.resize(static_cast<std::size_t>(bytes));
+  fnv1a_bytes(s.digest_, rows.data(), rows.size());
+  if (verify && s.digest_ != at.digest)
+    throw InputError(path + ": its rows up to the checkpoint are not the ones the run wrote (the file was edited or "
+                            "damaged since); cannot resume — restore it, or start the run again");
   s.path_ = path;
   s.bytes_ = bytes;
   if (!writes_run_files()) return s;
   std::filesystem::resize_file(path, static_cast<std::uintmax_t>(bytes), ec);
-  if (ec) throw InputError(path + ": cannot cut the series back to the checkpoint (" + ec.message() + ")");
+  if (ec) throw IoError(path + ": cannot cut the series back to the checkpoint (" + ec.message() + ")");
   s.file_ = std::fopen(path.c_str(), "a");
-  if (!s.file_) throw InputError(path + ": cannot open for appending");
+  if (!s.file_) throw IoError(path + ": cannot open for appending");
   return s;
 }
 
@@ -148,9 +239,11 @@ CsvSeries::~CsvSeries() {
 
 void CsvSeries::row(const std::string& line) {
   bytes_ += static_cast<long>(line.size()) + 1;
+  fnv1a_bytes(digest_, line.data(), line.size());
+  fnv1a_bytes(digest_, "\n", 1);
   if (!file_) return;  // not the writing process
   if (std::fputs(line.c_str(), file_) < 0 || std::fputc('\n', file_) == EOF || std::fflush(file_) != 0)
-    throw InputError(path_ + ": writing failed (disk full?)");
+    throw IoError(path_ + ": writing failed (disk full?)");
 }
 
 std::string read_text_file(const std::string& path) {

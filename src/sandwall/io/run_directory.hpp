@@ -5,6 +5,7 @@
 // writes, logs and series rows do nothing.
 #pragma once
 
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -21,6 +22,10 @@ class RunDirectory {
  public:
   // Creates `path` (and parents); an InputError if that is impossible.
   explicit RunDirectory(std::string path);
+  // The run directory of a run that exists (for `analyze`, `export`, `plot`): an
+  // InputError, and nothing created, when `path` is not a directory holding a run's
+  // config.effective.toml.
+  static RunDirectory existing(const std::string& path);
 
   const std::string& path() const { return path_; }
   std::string file(const std::string& name) const { return path_ + "/" + name; }
@@ -34,9 +39,10 @@ class RunDirectory {
 
   // A new run in this directory: an InputError if it holds anything already (but
   // the configuration and log of a run that stopped at an input error), unless
-  // `overwrite`, which removes only what a run writes (kRunFiles); then writes the
-  // run's effective configuration.
-  void start_fresh(const std::string& effective_config, bool overwrite) const;
+  // `overwrite`, which removes only the files a run writes (kRunFiles); then writes
+  // the run's effective configuration. Returns what was kept (paths relative to the
+  // directory): the files a run does not write, for the log to say so.
+  std::vector<std::string> start_fresh(const std::string& effective_config, bool overwrite) const;
 
   void write_text(const std::string& name, const std::string& text) const;
   void write_json(const std::string& name, const nlohmann::json& value) const;
@@ -49,33 +55,49 @@ class RunDirectory {
   std::shared_ptr<int> lock_fd_;  // open while the lock is held; copies share it
 };
 
-// The files and folders a run writes into its directory (docs/configuration.md "The run
-// directory"); the only
-// ones `start_fresh(…, true)` removes.
+// The files a run (and `analyze`, `plot`) writes into its directory, as names or
+// patterns ('*': any run of characters) relative to it (docs/configuration.md "The run
+// directory"): the only ones `start_fresh(…, true)` removes, with their temporary
+// ".tmp" files.
 extern const std::vector<std::string> kRunFiles;
+
+// Where a series stood when a checkpoint was taken: its length and the FNV-1a digest
+// of those bytes, so that a resume appends only to the rows it wrote.
+struct SeriesMark {
+  long bytes = 0;
+  std::uint64_t digest = 0;  // of the first `bytes` bytes (0 with bytes = 0: no series)
+};
 
 // A CSV file written row by row and flushed every row, so that a crash loses nothing
 // that was recorded. The header carries the units.
 class CsvSeries {
  public:
   CsvSeries(const std::string& path, const std::string& header);
-  // Continues a series after a restart: the file is cut back to `bytes` (what had
+  // Continues a series after a restart: the file is cut back to `at.bytes` (what had
   // been written when the checkpoint was taken) and appended to. A file whose first
   // line is not `header` (a run started by a version with other columns) is refused:
-  // appending would put rows under the wrong names.
-  static CsvSeries resume(const std::string& path, long bytes, const std::string& header);
+  // appending would put rows under the wrong names; so is one whose first `at.bytes`
+  // are not the rows the checkpoint saw (`at.digest`; not checked where `verify` is
+  // false: a checkpoint written before series were digested).
+  static CsvSeries resume(const std::string& path, const SeriesMark& at, const std::string& header,
+                          bool verify = true);
   ~CsvSeries();
-  CsvSeries(CsvSeries&& o) noexcept : file_(o.file_), path_(std::move(o.path_)), bytes_(o.bytes_) { o.file_ = nullptr; }
+  CsvSeries(CsvSeries&& o) noexcept
+      : file_(o.file_), path_(std::move(o.path_)), bytes_(o.bytes_), digest_(o.digest_) {
+    o.file_ = nullptr;
+  }
   CsvSeries(const CsvSeries&) = delete;
   CsvSeries& operator=(const CsvSeries&) = delete;
   void row(const std::string& line);
   long bytes() const { return bytes_; }  // written so far (by the writing process, output_rank.hpp)
+  SeriesMark mark() const { return {bytes_, digest_}; }
 
  private:
-  CsvSeries() = default;
+  CsvSeries();
   std::FILE* file_ = nullptr;  // none in a process that does not write the run's files
   std::string path_;
   long bytes_ = 0;
+  std::uint64_t digest_;  // FNV-1a of the bytes written so far
 };
 
 // The whole of a text file; an InputError naming it when it cannot be read.

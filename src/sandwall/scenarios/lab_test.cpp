@@ -21,7 +21,13 @@ RunDirectory open_run_directory(const Config& config, const std::string& output,
   }
   RunDirectory dir(output);
   dir.lock("run");
-  dir.start_fresh(config.effective(), overwrite);
+  const std::vector<std::string> kept = dir.start_fresh(config.effective(), overwrite);
+  if (!kept.empty()) {
+    std::string listed;
+    for (std::size_t k = 0; k < kept.size() && k < 8; ++k) listed += (k ? ", " : "") + kept[k];
+    if (kept.size() > 8) listed += fmt::format(", … ({} in all)", kept.size());
+    dir.log("--overwrite kept what sandwall did not write: " + listed);
+  }
   return dir;
 }
 

@@ -100,7 +100,7 @@ LoadingResult run_loading_on_ranks(LabRun& run, World& world, LoadingStage& stag
       on_whole(false, [&] {
         nlohmann::json driver = stage.checkpoint_state(schedule.wall_before + seconds_since(start));
         driver["stage"] = "shear";
-        write_checkpoint(run.dir, world, driver, series.bytes(), run.state_note);
+        write_checkpoint(run.dir, world, driver, series.mark(), run.state_note);
       });
       ranks.barrier();  // written, before a stop ends the ranks
       last_checkpoint = now;
@@ -148,7 +148,7 @@ LoadingResult run_loading(LabRun& run, World& world, LoadingStage& stage, CsvSer
     if (due || interrupt_signal() != 0) {
       nlohmann::json driver = stage.checkpoint_state(schedule.wall_before + seconds_since(start));
       driver["stage"] = "shear";
-      write_checkpoint(run.dir, world, driver, series.bytes(), run.state_note);
+      write_checkpoint(run.dir, world, driver, series.mark(), run.state_note);
       last_checkpoint = now;
       if (interrupt_signal() != 0)
         throw Interrupted(

@@ -48,7 +48,7 @@ void PreparationCheckpoints::check(const World& world, const std::string& stage,
                  {"friction_deg", friction_now_},
                  {"trials", finished_},
                  {"preparation_wall_s", wall_s()}});
-  write_checkpoint(lab_->dir, world, driver, 0, lab_->state_note);
+  write_checkpoint(lab_->dir, world, driver, {}, lab_->state_note);
   last_checkpoint_ = now;
   if (stop)
     throw Interrupted(fmt::format(

@@ -13,7 +13,7 @@
 namespace sandwall {
 
 std::string run_state_file(const std::string& run_dir, const std::string& label) {
-  RunDirectory dir(run_dir);
+  const RunDirectory dir = RunDirectory::existing(run_dir);
   if (label == "specimen" || label == "failure") {
     const std::string path = dir.file(label + ".state");
     if (!std::filesystem::exists(path))
@@ -35,10 +35,8 @@ std::string run_state_file(const std::string& run_dir, const std::string& label)
 }
 
 RunState load_run_state(const std::string& run_dir, const std::string& label) {
-  RunDirectory dir(run_dir);
+  const RunDirectory dir = RunDirectory::existing(run_dir);
   const std::string config_path = dir.file("config.effective.toml");
-  if (!std::filesystem::exists(config_path))
-    throw InputError(run_dir + ": not a run directory (no config.effective.toml)");
   Config config = Config::from_file(config_path);
   const std::string state = run_state_file(run_dir, label);
   RunState r;

@@ -173,4 +173,8 @@ void load_specimen(World& world, const World& fresh, const std::string& path, bo
   apply_configured_materials(world, fresh);
 }
 
+void check_specimen_file(const std::string& path, const std::string& state_note, const KeySelection& specimen_keys) {
+  check_loaded_specimen(path, World::verified_state_note(path), state_note, specimen_keys);
+}
+
 }  // namespace sandwall

@@ -70,6 +70,11 @@ void check_effective_file(const std::string& run_dir, const std::string& file_te
 // changed density.
 void apply_configured_materials(World& loaded, const World& fresh);
 
+// What `check` verifies of a specimen.load: the state file's checksum (read through,
+// not loaded) and that it was prepared with this configuration's grains and box, as
+// load_specimen would at the start of the run.
+void check_specimen_file(const std::string& path, const std::string& state_note, const KeySelection& specimen_keys);
+
 // A specimen to start the test from: `world` (built by the configuration, `fresh` a
 // second such World) loads `path`, which is checked as the configuration's
 // specimen.load (`loaded_by_key`: the `specimen_keys` must match) or else as the run

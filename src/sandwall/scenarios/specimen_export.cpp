@@ -49,7 +49,7 @@ std::string export_specimen(const std::string& run_dir, const std::string& label
 
   std::string path = output;
   if (path.empty()) {
-    RunDirectory dir(run_dir);
+    const RunDirectory dir = RunDirectory::existing(run_dir);
     std::filesystem::create_directories(dir.file("export"));
     const char* ext = format == "lammps-data" ? ".data" : ".txt";
     path = dir.file("export/" + label + "_" + format + ext);

@@ -284,7 +284,7 @@ std::string run_sweep(const SweepOptions& o) {
   dir.write_text("table.csv", csv);
   dir.write_text("table.md", md);
   dir.write_json("sweep.json", {{"config", o.config_file}, {"scenario", scenario}, {"runs", runs}});
-  if (scenario == "wall_shear") dir.log(run_plot_script("sweep.py", "'" + root + "'"));
+  if (scenario == "wall_shear") dir.log(run_plot_script("sweep.py", {root}).line);
   dir.log(
       fmt::format("sweep: table in {}/table.md ({} of {} runs ok)", root, variants.size() - failed, variants.size()));
   if (failed > 0)

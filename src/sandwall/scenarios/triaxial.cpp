@@ -26,6 +26,7 @@
 #include "sandwall/scenarios/memory_estimate.hpp"
 #include "sandwall/scenarios/preparation_checkpoint.hpp"
 #include "sandwall/scenarios/saved_state.hpp"
+#include "sandwall/scenarios/specimen_record.hpp"
 #include "sandwall/scenarios/sphere_order.hpp"
 
 namespace sandwall {
@@ -307,7 +308,7 @@ LabRun TriaxialTest::Impl::open(Config& config, const LabTestOptions& options,
     // 0: a checkpoint of before 2026-12, without it.
     if (impl.st.solid_volume > 0.0) impl.specimen.solid_volume = impl.st.solid_volume;
     impl.series.emplace(
-        CsvSeries::resume(lab.dir.file("series.csv"), j->at("series_bytes").get<long>(), kSeriesHeader));
+        resume_series(lab.dir.file("series.csv"), *j, kSeriesHeader));
     lab.dir.log(fmt::format("resumed from checkpoint at step {}", impl.specimen.world.step_count()));
     impl.resumed = true;
   }
@@ -343,10 +344,18 @@ void TriaxialTest::place() {
   if (!saved.empty()) {
     // Built with the same walls as the run that saved it; the material is this
     // run's configuration's (saved_state.hpp).
+    const bool by_key = saved == p.specimen_file;
     m.specimen = make_cube(p);
-    load_specimen(m.specimen.world, make_cube(p).world, saved, saved == p.specimen_file, kSpecimenKeys, dir.path(),
-                  p.state_note);
-    m.st.from_saved_specimen = true;
+    load_specimen(m.specimen.world, make_cube(p).world, saved, by_key, kSpecimenKeys, dir.path(), p.state_note);
+    const std::optional<SpecimenRecord> record = read_specimen_record(saved, false);
+    restore_sphere_order(m.st.order, record, saved, dir);
+    // A run resumed from its own specimen is the run that prepared it (as far as its
+    // record tells: a specimen of before the record counts as prepared elsewhere).
+    m.st.from_saved_specimen = by_key || !record;
+    if (record) {
+      m.st.compaction = record->compaction;
+      if (!by_key) m.st.preparation_wall_s = record->preparation_wall_s;
+    }
     m.loaded = true;
     dir.log("loaded specimen " + saved);
   } else if (p.packing) {
@@ -424,6 +433,8 @@ void TriaxialTest::consolidate() {
                         m.st.preparation_wall_s));
   }
   if (writes_run_files()) m.specimen.world.save_state(dir.file("specimen.state"), p.state_note);
+  write_specimen_record(dir, {m.specimen.world.particles.solid_volume(), 0, m.st.compaction, m.st.order,
+                              m.st.preparation_wall_s});
   // The saved specimen supersedes the preparation's checkpoint.
   if (writes_run_files()) std::filesystem::remove_all(dir.file("checkpoint"));
 }
@@ -538,7 +549,7 @@ void TriaxialTest::summarise() {
   };
   dir.write_json("summary.json", summary);
   if (writes_run_files()) std::filesystem::remove_all(dir.file("checkpoint"));  // finished: nothing left to resume
-  if (lab_.options.plots) dir.log(run_plot_script("triaxial.py", "'" + dir.path() + "'"));
+  if (lab_.options.plots) dir.log(run_plot_script("triaxial.py", {dir.path()}).line);
   dir.log(fmt::format("E = {:.1f} MPa, ν = {:.3f}, φ_max = {:.1f}° at ε1 = {:.3f}, ψ = {:.1f}°; results in {}/",
                       r.young_modulus / 1e6, r.poisson_ratio, r.friction_angle_max * kRadToDeg, r.strain_at_peak,
                       r.dilatancy_angle * kRadToDeg, dir.path()));
@@ -550,6 +561,11 @@ std::string run_triaxial(Config& config, bool check_only, const LabTestOptions& 
   if (check_only) {
     const TriaxialParams p = read_params(config);
     if (p.packing) make_cube(p);  // a packing's fit in the box (and its overlaps) is refused by `check` too
+    // A saved specimen is verified as the run would: checksums, grains and box.
+    if (!p.specimen_file.empty()) {
+      check_specimen_file(p.specimen_file, state_note(config.effective()), kSpecimenKeys);
+      read_specimen_record(p.specimen_file, false);
+    }
     return p.run.output;
   }
   LabTestOptions fresh = options;

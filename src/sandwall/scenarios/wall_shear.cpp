@@ -29,6 +29,7 @@
 #include "sandwall/scenarios/run_outputs.hpp"
 #include "sandwall/scenarios/saved_state.hpp"
 #include "sandwall/scenarios/shear_box.hpp"
+#include "sandwall/scenarios/specimen_record.hpp"
 #include "sandwall/scenarios/sphere_order.hpp"
 
 namespace sandwall {
@@ -390,11 +391,9 @@ class Shearing : public LoadingStage {
   const RunDirectory& dir_;
 };
 
-// The saved specimen's companion file: what the World state does not hold.
+// The saved specimen's record: what the World state does not hold.
 void write_specimen_meta(const RunDirectory& dir, const ShearBox& box, const ShearState& st) {
-  dir.write_json(
-      "specimen.state.json",
-      {{"solid_volume", box.solid_volume}, {"leaked", st.leaked_preparation}, {"compaction", st.compaction}});
+  write_specimen_record(dir, {box.solid_volume, st.leaked_preparation, st.compaction, st.order, st.preparation_wall_s});
 }
 
 // A cap on the settling at μ_c set at a resume gives the run a fresh run with the cap
@@ -527,7 +526,7 @@ LabRun WallShearTest::Impl::open(Config& config, const LabTestOptions& options,
                         p.resumed_note);
     m.box.solid_volume = m.checkpoint->at("solid_volume");
     m.series.emplace(
-        CsvSeries::resume(lab.dir.file("series.csv"), m.checkpoint->at("series_bytes").get<long>(), kSeriesHeader));
+        resume_series(lab.dir.file("series.csv"), *m.checkpoint, kSeriesHeader));
     lab.dir.log(fmt::format("resumed from checkpoint at step {}", m.box.world.step_count()));
   }
   return lab;
@@ -565,20 +564,18 @@ void WallShearTest::place() {
     // material and the walls' surfaces as they were; this run's configuration
     // decides them (e.g. a specimen reused with another friction). The solid
     // volume is the specimen's own (its JSON).
+    const bool by_key = saved == p.specimen_file;
     m.box = make_box(p);
-    load_specimen(m.box.world, make_box(p).world, saved, saved == p.specimen_file, kSpecimenKeys, dir.path(),
-                  p.state_note);
-    std::ifstream in(saved + ".json");
-    if (!in) throw InputError(saved + ".json: missing (the specimen's solid volume, leak count and compaction)");
-    try {
-      const nlohmann::json meta = nlohmann::json::parse(in);
-      m.box.solid_volume = meta.at("solid_volume");
-      m.st.leaked_preparation = meta.at("leaked");
-      m.st.compaction = meta.at("compaction").get<CompactionResult>();
-    } catch (const nlohmann::json::exception& e) {
-      throw InputError(saved + ".json: unreadable (" + std::string(e.what()) + ")");
-    }
-    m.st.from_saved_specimen = true;
+    load_specimen(m.box.world, make_box(p).world, saved, by_key, kSpecimenKeys, dir.path(), p.state_note);
+    const SpecimenRecord record = *read_specimen_record(saved, true);
+    m.box.solid_volume = record.solid_volume;
+    m.st.leaked_preparation = record.leaked;
+    m.st.compaction = record.compaction;
+    restore_sphere_order(m.st.order, record, saved, dir);
+    // A run resumed from its own specimen is the run that prepared it; a specimen
+    // loaded by specimen.load was prepared elsewhere.
+    m.st.from_saved_specimen = by_key;
+    if (!by_key) m.st.preparation_wall_s = record.preparation_wall_s;
     m.loaded = true;
     dir.log("loaded specimen " + saved);
   } else if (p.packing) {
@@ -786,7 +783,7 @@ void WallShearTest::summarise() {
   };
   dir.write_json("summary.json", summary);
   if (writes_run_files()) std::filesystem::remove_all(dir.file("checkpoint"));  // finished: nothing left to resume
-  if (lab_.options.plots) dir.log(run_plot_script("wall_shear.py", "'" + dir.path() + "'"));
+  if (lab_.options.plots) dir.log(run_plot_script("wall_shear.py", {dir.path()}).line);
   const nlohmann::json& bottom = summary["bottom_wall"];
   const std::string on_bottom =
       bottom.is_null() ? std::string()
@@ -805,6 +802,11 @@ std::string run_wall_shear(Config& config, bool check_only, const LabTestOptions
   if (check_only) {
     const WallShearParams p = read_params(config);
     if (p.packing) make_box(p);  // a packing's fit in the box (and its overlaps) is refused by `check` too
+    // A saved specimen is verified as the run would: checksums, grains and box.
+    if (!p.specimen_file.empty()) {
+      check_specimen_file(p.specimen_file, state_note(config.effective()), kSpecimenKeys);
+      read_specimen_record(p.specimen_file, true);
+    }
     return p.run.output;
   }
   LabTestOptions fresh = options;

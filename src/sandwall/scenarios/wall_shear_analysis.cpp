@@ -18,6 +18,7 @@
 #include "sandwall/io/config.hpp"
 #include "sandwall/io/run_directory.hpp"
 #include "sandwall/scenarios/saved_state.hpp"
+#include "sandwall/scenarios/scenario.hpp"
 #include "sandwall/scenarios/wall_shear.hpp"
 
 namespace sandwall {
@@ -54,7 +55,12 @@ WallLoads bottom_loads(const World& world, double x0, double x1) {
 }  // namespace
 
 std::vector<std::string> analyze_wall_shear(const std::string& run_dir, const std::vector<std::string>& wanted) {
-  RunDirectory dir(run_dir);
+  RunDirectory dir = RunDirectory::existing(run_dir);
+  Config config = Config::from_file(dir.file("config.effective.toml"));
+  const std::string scenario = config.choice("scenario", "wall_shear", kScenarios);
+  if (scenario != "wall_shear")
+    throw InputError(run_dir + ": `analyze` is the micro-scale analysis of a wall shear run; this run is a " +
+                     scenario + " test (its results are series.csv and summary.json)");
   dir.lock("analyze");
   const std::string index_path = dir.file("snapshots/index.json");
   if (!std::filesystem::exists(index_path))
@@ -66,7 +72,6 @@ std::vector<std::string> analyze_wall_shear(const std::string& run_dir, const st
   for (const std::string& l : labels)
     if (!index.contains(l)) throw InputError(run_dir + ": no snapshot '" + l + "' (see snapshots/index.json)");
 
-  Config config = Config::from_file(dir.file("config.effective.toml"));
   std::filesystem::create_directories(dir.file("analysis"));
   nlohmann::json results = nlohmann::json::object();
   for (const std::string& label : labels) {

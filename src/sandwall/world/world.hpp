@@ -115,6 +115,9 @@ class World {
   // to check a loading configuration against (empty in files of format version 1).
   void save_state(const std::string& path, const std::string& note = {}) const;
   std::string load_state(const std::string& path);
+  // The note of the state file at `path` after its checksum is verified, without
+  // loading it (an InputError for a file that is not a state, damaged or truncated).
+  static std::string verified_state_note(const std::string& path);
 
   // m, the skin prepare() takes when settings.skin is 0: a tenth of the mean radius.
   double automatic_skin() const;

@@ -171,6 +171,8 @@ class Reader {
     array(rows);
     c.set_rows(rows);
   }
+ public:
+  // Bytes of the file after the read position; reading through checksums them.
   std::uint64_t remaining() {
     const auto at = in_.tellg();
     return at < 0 ? 0 : file_size_ - static_cast<std::uint64_t>(at);
@@ -180,6 +182,8 @@ class Reader {
     if (!in_) throw InputError(path_ + ": state file is truncated or unreadable");
     checksum_.add(data, n);
   }
+
+ private:
   std::ifstream& in_;
   const std::string& path_;
   std::uint64_t file_size_;
@@ -308,7 +312,7 @@ void World::save_state(const std::string& path, const std::string& note) const {
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path + ": cannot open the state file for writing");
+    if (!out) throw IoError(path + ": cannot open the state file for writing");
     Writer w(out);
     out.write(kMagic, sizeof kMagic);
     w.value(kVersion);
@@ -322,11 +326,11 @@ void World::save_state(const std::string& path, const std::string& note) const {
     out.flush();
     if (!out) {
       std::remove(tmp.c_str());
-      throw InputError(path + ": writing the state file failed (disk full or not writable?)");
+      throw IoError(path + ": writing the state file failed (disk full or not writable?)");
     }
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw InputError(path + ": cannot rename the written state file into place");
+    throw IoError(path + ": cannot rename the written state file into place");
 }
 
 namespace {
@@ -468,6 +472,39 @@ std::string World::load_state(const std::string& path) {
   if (settings.threads > 0) omp_set_num_threads(settings.threads);
 #endif
   prepared_ = true;
+  return note;
+}
+
+// The file read through once for its checksum, its records not parsed: what `check`
+// can afford for a specimen of any size.
+std::string World::verified_state_note(const std::string& path) {
+  std::error_code ec;
+  const std::uint64_t size = std::filesystem::file_size(path, ec);
+  std::ifstream in(path, std::ios::binary);
+  if (!in || ec) throw InputError(path + ": cannot open the state file for reading");
+  Reader r(in, path, size);
+  char magic[16] = {};
+  in.read(magic, sizeof magic);
+  if (!in || std::memcmp(magic, kMagic, sizeof kMagic) != 0) throw InputError(path + ": not a sandwall state file");
+  std::uint32_t version = 0;
+  r.value(version);
+  if (version < kOldestVersion || version > kVersion)
+    throw InputError(path + ": state file version " + std::to_string(version) + ", this build reads " +
+                     std::to_string(kOldestVersion) + " to " + std::to_string(kVersion));
+  if (version < 2) return {};  // no note and no checksum to check
+  std::string note;
+  r.text(note, kNoteLimit);
+  constexpr std::uint64_t kChecksumBytes = sizeof(std::uint64_t);
+  std::uint64_t left = r.remaining();
+  if (left < kChecksumBytes) throw InputError(path + ": state file is truncated (no checksum)");
+  left -= kChecksumBytes;
+  std::vector<char> chunk(1 << 20);
+  while (left > 0) {
+    const std::size_t n = static_cast<std::size_t>(std::min<std::uint64_t>(left, chunk.size()));
+    r.bytes(chunk.data(), n);
+    left -= n;
+  }
+  r.verify_checksum();
   return note;
 }
 
