@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 #include "sandwall/core/error.hpp"
@@ -226,6 +227,17 @@ std::string Config::text(const std::string& key, const std::string& fallback) {
     if (!n->is_string()) fail(key, "expected a string");
     v = n->as_string()->get();
   }
+  remember(key, toml::value<std::string>(v));
+  return v;
+}
+
+std::string Config::path(const std::string& key) {
+  std::string v = text(key, "");
+  if (v.empty() || std::filesystem::path(v).is_absolute()) return v;
+  std::error_code ec;
+  const std::filesystem::path absolute = std::filesystem::absolute(v, ec);
+  if (ec) fail(key, "'" + v + "' cannot be made an absolute path (" + ec.message() + ")");
+  v = absolute.lexically_normal().string();
   remember(key, toml::value<std::string>(v));
   return v;
 }

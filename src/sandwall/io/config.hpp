@@ -52,6 +52,10 @@ class Config {
   bool boolean(const std::string& key, bool fallback);
   std::string choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& allowed);
   std::string text(const std::string& key, const std::string& fallback);
+  // A string key naming a file to read: a relative path is taken from the current
+  // directory, as the shell would, and recorded absolute in the effective
+  // configuration, so that a resume from any directory reads the same file.
+  std::string path(const std::string& key);
   std::vector<double> reals(const std::string& key, const std::vector<double>& fallback, Bounds bounds,
                             const std::string& unit);
 

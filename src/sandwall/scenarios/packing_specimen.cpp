@@ -41,7 +41,7 @@ const char* const kPreparationKeys[] = {
 }  // namespace
 
 std::optional<PackingSpecimen> read_packing_specimen(Config& c, bool shear_box) {
-  const std::string path = c.text("specimen.packing", "");
+  const std::string path = c.path("specimen.packing");
   if (path.empty()) {
     for (const char* key : {"specimen.packing_consolidate", "specimen.packing_max_overlap", "specimen.packing_lift",
                             "specimen.packing_d50"})

@@ -88,7 +88,7 @@ TriaxialParams read_params(Config& c) {
   p.compaction = read_compaction(c, p.confining_stress, p.material.friction_angle, CompactionParams{}, !p.packing);
   if (!p.packing) {
     p.placement = read_placement(c, false);
-    p.specimen_file = c.text("specimen.load", "");
+    p.specimen_file = c.path("specimen.load");
   }
   if (!p.specimen_file.empty() && !std::filesystem::exists(p.specimen_file))
     c.fail("specimen.load", "'" + p.specimen_file + "' does not exist (a specimen.state of an earlier triaxial run)");

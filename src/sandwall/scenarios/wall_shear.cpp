@@ -175,7 +175,7 @@ WallShearParams read_params(Config& c) {
     p.placement = read_placement(c, true, placement_defaults);
     if (g.planar && p.placement.method != PlacementMethod::growth)
       c.fail("specimen.placement", "box.dimensions = 2: the layer of grains is placed by growth (\"growth\")");
-    p.specimen_file = c.text("specimen.load", "");
+    p.specimen_file = c.path("specimen.load");
   }
   if (!p.specimen_file.empty() &&
       (!std::filesystem::exists(p.specimen_file) || !std::filesystem::exists(p.specimen_file + ".json")))
