@@ -76,7 +76,7 @@ TEST(FullDisk, RunIntoAFullDiskIsAClearErrorNotACrash) {
                           "/run > " + temp_path("full_disk.log") + " 2>&1";
   const int raw = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(raw));
-  EXPECT_EQ(WEXITSTATUS(raw), 2);
+  EXPECT_EQ(WEXITSTATUS(raw), 4) << "the status of an I/O failure";
   std::ifstream log(temp_path("full_disk.log"));
   const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("disk full"), std::string::npos) << text;

@@ -1,6 +1,7 @@
-// Nothing lost: a triaxial or wall shear run killed with SIGKILL mid-shear, or
-// stopped with SIGINT, and resumed ends with the same series.csv (byte for byte) and
-// the same state hash as a run that was never interrupted.
+// Nothing lost: a triaxial or wall shear run killed with SIGKILL mid-shear, in its
+// preparation, between the two, or stopped with SIGINT, and resumed ends with the same
+// files (series.csv byte for byte, the same state hash) as a run that was never
+// interrupted; what a resume reads is checked before it is trusted.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -10,7 +11,9 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <sstream>
 #include <thread>
 #include <vector>
@@ -381,4 +384,166 @@ TEST(Resume, CapSetAtAResumeGivesTheFreshCappedRun) {
   const std::string log = read_all(ref_dir + "/log.txt");
   EXPECT_NE(log.find(", " + std::to_string(10000 + cap) + " steps,"), std::string::npos) << log;
   EXPECT_NE(read_all(dir + "/log.txt").find("resumed with " + set_cap), std::string::npos);
+}
+
+namespace {
+
+// The files of a finished run directory a resume must give again, by path: every file
+// but the log, the lock and the pictures (drawn from series.csv), the JSON records
+// without their wall-clock fields (and the checksum that covers them).
+std::map<std::string, std::string> run_files(const std::string& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
+    if (!entry.is_regular_file()) continue;
+    const std::string relative = std::filesystem::relative(entry.path(), dir).string();
+    if (relative == "log.txt" || relative == "run.lock" || relative.rfind("plots/", 0) == 0) continue;
+    std::string content = read_all(entry.path().string());
+    // The configuration names the run directory itself.
+    if (relative == "config.effective.toml") {
+      const auto output = content.find("\noutput = ");
+      if (output != std::string::npos) content.erase(output, content.find('\n', output + 1) - output);
+    }
+    if (entry.path().extension() == ".json") {
+      nlohmann::json j = nlohmann::json::parse(content);
+      for (const char* clock : {"preparation_wall_s", "shear_wall_s", "particle_steps_per_s", "checksum"}) j.erase(clock);
+      content = j.dump(1);
+    }
+    files[relative] = content;
+  }
+  return files;
+}
+
+// Every file of `dir` as the uninterrupted run's in `ref_dir`, the same files in both.
+void expect_same_run_files(const std::string& dir, const std::string& ref_dir) {
+  const auto ours = run_files(dir), theirs = run_files(ref_dir);
+  std::vector<std::string> names, ref_names;
+  for (const auto& [name, content] : ours) names.push_back(name);
+  for (const auto& [name, content] : theirs) ref_names.push_back(name);
+  EXPECT_EQ(names, ref_names);
+  for (const auto& [name, content] : ours) {
+    const auto other = theirs.find(name);
+    if (other == theirs.end()) continue;
+    EXPECT_TRUE(content == other->second) << name << " differs from the uninterrupted run's";
+  }
+}
+
+// `sandwall run` of `run` into `dir` without a checkpoint of the shear (every 10^9
+// steps, every 10^4 minutes): a crash after the preparation resumes from the saved
+// specimen, the common case of a quick run.
+pid_t start_without_shear_checkpoints(const std::string& dir, const std::vector<std::string>& run) {
+  std::vector<std::string> args{"run"};
+  args.insert(args.end(), run.begin(), run.end());
+  args.insert(args.end(), {"--output", dir, "--quiet", "--threads", "2", "--set", "checkpoint.every_steps=1000000000",
+                           "--set", "checkpoint.every_minutes=10000"});
+  return sandwall::testing::start_sandwall(args);
+}
+
+// Killed once its specimen is saved and before any checkpoint of the shear, then
+// resumed: the run's files are the uninterrupted run's, the shear re-sorting its
+// spheres where that run did (the order travels with the specimen).
+void expect_killed_after_preparation_resumes(const std::vector<std::string>& run, const std::string& name) {
+  const std::string ref_dir = temp_path(name + "_reference"), dir = temp_path(name);
+  std::filesystem::remove_all(ref_dir);
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(wait_exit(start_without_shear_checkpoints(ref_dir, run)), 0);
+  const pid_t pid = start_without_shear_checkpoints(dir, run);
+  ASSERT_TRUE(sandwall::testing::wait_for_file(dir + "/specimen.state.json", pid));
+  kill(pid, SIGKILL);
+  EXPECT_EQ(wait_exit(pid), -SIGKILL) << "the run finished before it could be killed";
+  ASSERT_FALSE(std::filesystem::exists(dir + "/checkpoint")) << "a checkpoint was written: not the case under test";
+  ASSERT_FALSE(std::filesystem::exists(dir + "/summary.json"));
+  ASSERT_EQ(run_to_end("resume " + dir + " --quiet"), 0);
+  expect_same_run_files(dir, ref_dir);
+  // The case is the one that differed: a shear long enough for its order to be checked.
+  const auto summary = nlohmann::json::parse(read_all(ref_dir + "/summary.json"));
+  EXPECT_GE(summary["shear_steps"].get<std::uint64_t>(), 10'000u);
+}
+
+}  // namespace
+
+TEST(Resume, TriaxialKilledAfterItsPreparationResumesToTheSameFiles) {
+  expect_killed_after_preparation_resumes({kQuick, "--set", "grains.count=200"}, "resume_after_preparation_triaxial");
+}
+
+// The case of the report: a wall shear run prepared in its box, 0.15 mm of shear
+// (14,000 steps: past the first check of the spheres' order at 10,000).
+TEST(Resume, WallShearKilledAfterItsPreparationResumesToTheSameFiles) {
+  std::vector<std::string> run = wall_shear_from("");
+  run.resize(run.size() - 2);  // no specimen.load: prepare one
+  run.insert(run.end(), {"--set", "shear.displacement=0.15e-3", "--set", "shear.residual_from=0"});
+  expect_killed_after_preparation_resumes(run, "resume_after_preparation_wall_shear");
+}
+
+// A property: killed at random moments of a small run (checkpoints every 30 ms, so the
+// kills fall in the preparation, between it and the first shear checkpoint, and after
+// it), each resumed to the end gives the uninterrupted run's files. The moments are
+// drawn from a fixed seed as fractions of the reference's wall time; a run killed while
+// it draws its pictures has finished, and its files are compared as they are.
+TEST(Resume, KilledAtRandomMomentsResumesToTheSameFiles) {
+  const std::vector<std::string> run{kQuick, "--set", "grains.count=200", "--set", "checkpoint.every_minutes=0.0005"};
+  const std::string ref_dir = temp_path("resume_random_reference");
+  std::filesystem::remove_all(ref_dir);
+  // The moments are drawn over the run up to its summary (its pictures take a second more).
+  const auto started = std::chrono::steady_clock::now();
+  const pid_t ref = start_run(ref_dir, run);
+  ASSERT_TRUE(sandwall::testing::wait_for_file(ref_dir + "/summary.json", ref));
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  ASSERT_EQ(wait_exit(ref), 0);
+  std::mt19937 draw(20261222);
+  std::uniform_real_distribution<double> fraction(0.05, 0.95);
+  for (int trial = 0; trial < 6; ++trial) {
+    const double at = fraction(draw);
+    SCOPED_TRACE(::testing::Message() << "trial " << trial << ": killed at " << at << " of the run's " << wall_s
+                                      << " s");
+    const std::string dir = temp_path("resume_random_" + std::to_string(trial));
+    std::filesystem::remove_all(dir);
+    const pid_t pid = start_run(dir, run);
+    std::this_thread::sleep_for(std::chrono::duration<double>(at * wall_s));
+    kill(pid, SIGKILL);
+    if (wait_exit(pid) == 0) continue;  // it finished first: nothing to resume
+    if (!std::filesystem::exists(dir + "/summary.json")) {
+      const sandwall::testing::Outcome resumed = sandwall::testing::run_sandwall("resume " + dir + " --quiet");
+      ASSERT_EQ(resumed.status, 0) << resumed.output;
+    }
+    expect_same_run_files(dir, ref_dir);
+  }
+}
+
+// Everything a resume reads is checked: a digit changed in the checkpoint's driver
+// (it ran, with εv 0.54 % for 4.38 %), or in a row of the series written before the
+// checkpoint, is refused with the file named, and nothing is changed.
+TEST(Resume, EditedCheckpointOrSeriesIsRefused) {
+  const std::string dir = temp_path("resume_edited");
+  std::filesystem::remove_all(dir);
+  const pid_t pid = start_run(dir);
+  ASSERT_TRUE(wait_for_checkpoint(dir, pid)) << "no checkpoint was written";
+  kill(pid, SIGKILL);
+  wait_exit(pid);
+  const std::string driver_path = dir + "/checkpoint/driver.json";
+  const std::string driver = read_all(driver_path);
+  auto j = nlohmann::json::parse(driver);
+  ASSERT_TRUE(j.contains("checksum"));
+  ASSERT_TRUE(j.contains("v0"));
+  j["v0"] = j["v0"].get<double>() * 1.1;
+  write_text(driver_path, j.dump(2));
+  sandwall::testing::Outcome o = sandwall::testing::run_sandwall("resume " + dir + " --quiet");
+  EXPECT_EQ(o.status, 2) << o.output;
+  EXPECT_NE(o.output.find("driver.json: its checksum does not match"), std::string::npos) << o.output;
+  write_text(driver_path, driver);
+
+  const std::string series = read_all(dir + "/series.csv");
+  const long checkpointed = j["series_bytes"].get<long>();
+  const auto second_row = series.find('\n', series.find('\n') + 1) + 1;
+  ASSERT_LT(static_cast<long>(second_row) + 3, checkpointed) << "the checkpoint holds fewer than two rows";
+  std::string edited = series;
+  edited[second_row + 2] = edited[second_row + 2] == '7' ? '8' : '7';
+  write_text(dir + "/series.csv", edited);
+  o = sandwall::testing::run_sandwall("resume " + dir + " --quiet");
+  EXPECT_EQ(o.status, 2) << o.output;
+  EXPECT_NE(o.output.find("series.csv: its rows up to the checkpoint are not the ones the run wrote"),
+            std::string::npos)
+      << o.output;
+  EXPECT_EQ(read_all(dir + "/series.csv"), edited) << "the refused series was changed";
+  write_text(dir + "/series.csv", series);
+  EXPECT_EQ(run_to_end("resume " + dir + " --quiet"), 0) << "the restored files resume";
 }

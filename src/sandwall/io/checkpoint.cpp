@@ -27,6 +27,18 @@ void write_checkpoint(const RunDirectory& dir, const World& world, nlohmann::jso
       std::filesystem::remove(entry.path());
 }
 
+void remove_checkpoint(const RunDirectory& dir) {
+  if (!writes_run_files()) return;
+  const std::string folder = dir.file("checkpoint");
+  std::error_code ec;
+  if (!std::filesystem::is_directory(folder, ec)) return;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("driver.json", 0) == 0 || name.rfind("state-", 0) == 0) std::filesystem::remove(entry.path());
+  }
+  if (std::filesystem::is_empty(folder)) std::filesystem::remove(folder);
+}
+
 std::optional<nlohmann::json> read_checkpoint(const RunDirectory& dir) {
   const std::string path = dir.file("checkpoint/driver.json");
   if (!std::filesystem::exists(path)) return std::nullopt;

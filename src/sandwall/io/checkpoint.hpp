@@ -31,6 +31,10 @@ std::optional<nlohmann::json> read_checkpoint(const RunDirectory& dir);
 // not for a driver of before series were digested).
 CsvSeries resume_series(const std::string& path, const nlohmann::json& driver, const std::string& header);
 
+// Removes the checkpoint (its driver and state files; the folder too when nothing
+// else is in it): the run finished, or its saved specimen supersedes it.
+void remove_checkpoint(const RunDirectory& dir);
+
 // Loads the checkpoint's World state into `world` (built with the same walls) and
 // checks it is the step the driver names; returns the state's note.
 std::string load_checkpoint_state(const RunDirectory& dir, const nlohmann::json& driver, World& world);

@@ -436,7 +436,7 @@ void TriaxialTest::consolidate() {
   write_specimen_record(dir, {m.specimen.world.particles.solid_volume(), 0, m.st.compaction, m.st.order,
                               m.st.preparation_wall_s});
   // The saved specimen supersedes the preparation's checkpoint.
-  if (writes_run_files()) std::filesystem::remove_all(dir.file("checkpoint"));
+  remove_checkpoint(dir);
 }
 
 void TriaxialTest::shear() {
@@ -547,8 +547,10 @@ void TriaxialTest::summarise() {
       {"final_axial_strain", p.final_strain},
       {"state_hash", hash},
   };
+  // The checkpoint first: a run stopped between the two resumes from its specimen to
+  // the same files; one stopped after has finished.
+  remove_checkpoint(dir);
   dir.write_json("summary.json", summary);
-  if (writes_run_files()) std::filesystem::remove_all(dir.file("checkpoint"));  // finished: nothing left to resume
   if (lab_.options.plots) dir.log(run_plot_script("triaxial.py", {dir.path()}).line);
   dir.log(fmt::format("E = {:.1f} MPa, ν = {:.3f}, φ_max = {:.1f}° at ε1 = {:.3f}, ψ = {:.1f}°; results in {}/",
                       r.young_modulus / 1e6, r.poisson_ratio, r.friction_angle_max * kRadToDeg, r.strain_at_peak,

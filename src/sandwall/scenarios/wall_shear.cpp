@@ -660,7 +660,7 @@ void WallShearTest::consolidate() {
   if (writes_run_files()) m.box.world.save_state(dir.file("specimen.state"), p.state_note);
   write_specimen_meta(dir, m.box, m.st);
   // The saved specimen supersedes the preparation's checkpoint.
-  if (writes_run_files()) std::filesystem::remove_all(dir.file("checkpoint"));
+  remove_checkpoint(dir);
 }
 
 void WallShearTest::shear() {
@@ -781,8 +781,10 @@ void WallShearTest::summarise() {
                                    static_cast<double>(world.particles.size()) /
                                    std::max(1e-9, m.shearing.process_seconds)},
   };
+  // The checkpoint first: a run stopped between the two resumes from its specimen to
+  // the same files; one stopped after has finished.
+  remove_checkpoint(dir);
   dir.write_json("summary.json", summary);
-  if (writes_run_files()) std::filesystem::remove_all(dir.file("checkpoint"));  // finished: nothing left to resume
   if (lab_.options.plots) dir.log(run_plot_script("wall_shear.py", {dir.path()}).line);
   const nlohmann::json& bottom = summary["bottom_wall"];
   const std::string on_bottom =
