@@ -4,7 +4,17 @@
 
 #include <pybind11/pybind11.h>
 
+#include <string>
+
+namespace sandwall {
+class World;
+}
+
 namespace sandwall::python {
+
+// Refuses `what` (an InputError naming it) while Python holds views of the World's
+// sphere arrays (World.position and the others): it would move the memory they read.
+void refuse_while_viewed(const World& world, const std::string& what);
 
 void bind_errors(pybind11::module_& m);
 void bind_world(pybind11::module_& m);

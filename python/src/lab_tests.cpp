@@ -29,6 +29,19 @@ Config configuration(const std::optional<std::string>& path, const std::optional
   return c;
 }
 
+// progress=False: no progress lines and no stage lines on stdout for the call (the
+// run's log.txt has them all).
+class QuietLog {
+ public:
+  explicit QuietLog(bool progress) : before_(set_log_echo(progress)) {}
+  ~QuietLog() { set_log_echo(before_); }
+  QuietLog(const QuietLog&) = delete;
+  QuietLog& operator=(const QuietLog&) = delete;
+
+ private:
+  bool before_;
+};
+
 }  // namespace
 
 void bind_lab_tests(py::module_& m) {
@@ -36,7 +49,8 @@ void bind_lab_tests(py::module_& m) {
       "_run_configuration",
       [](const std::optional<std::string>& path, const std::optional<std::string>& text,
          const std::vector<std::string>& assignments, bool check_only, bool progress, bool plots, bool overwrite) {
-        Config c = configuration(path, text, assignments);
+        Config c = configuration(path, text, assignments, check_only ? "sandwall.check" : "sandwall.run");
+        const QuietLog quiet(progress);
         InterruptScope interrupts;
         py::gil_scoped_release release;
         return run_scenario(c, check_only, progress, plots, overwrite);
@@ -46,6 +60,7 @@ void bind_lab_tests(py::module_& m) {
   m.def(
       "_resume",
       [](const std::string& run_dir, bool progress, bool plots, int threads, const std::vector<std::string>& set) {
+        const QuietLog quiet(progress);
         InterruptScope interrupts;
         py::gil_scoped_release release;
         return resume_scenario(run_dir, progress, plots, threads, set);
@@ -68,6 +83,8 @@ void bind_lab_tests(py::module_& m) {
       .def(
           "run_stage",
           [](LabTest& t, const std::string& stage) {
+            if (stage != "summarise") refuse_while_viewed(t.world(), "LabTest.run_stage('" + stage + "')");
+            const QuietLog quiet(t.shows_progress());
             InterruptScope interrupts;
             py::gil_scoped_release release;
             t.run_stage(stage);
@@ -76,6 +93,8 @@ void bind_lab_tests(py::module_& m) {
       .def(
           "run",
           [](LabTest& t) {
+            refuse_while_viewed(t.world(), "LabTest.run");
+            const QuietLog quiet(t.shows_progress());
             InterruptScope interrupts;
             py::gil_scoped_release release;
             return t.run();
@@ -88,6 +107,8 @@ void bind_lab_tests(py::module_& m) {
     lab_test.def(
         kLabStages[i],
         [name = std::string(kLabStages[i])](LabTest& t) {
+          if (name != "summarise") refuse_while_viewed(t.world(), "LabTest." + name);
+          const QuietLog quiet(t.shows_progress());
           InterruptScope interrupts;
           py::gil_scoped_release release;
           t.run_stage(name);
@@ -123,13 +144,18 @@ void bind_lab_tests(py::module_& m) {
           "open_gap", [](WallShearTest& t) { t.box().open_gap(); },
           "raises the side walls to the gap above the peaks (the shear stage does it first)")
       .def(
-          "remove_leaked", [](WallShearTest& t) { return t.box().remove_leaked(); },
+          "remove_leaked",
+          [](WallShearTest& t) {
+            refuse_while_viewed(t.world(), "WallShearTest.remove_leaked");
+            return t.box().remove_leaked();
+          },
           "removes the grains wholly outside the box; returns how many");
   m.def(
       "_open_lab_test",
       [](const std::optional<std::string>& path, const std::vector<std::string>& assignments, bool progress, bool plots,
          bool overwrite) {
         Config c = configuration(path, std::nullopt, assignments, "sandwall.lab_test");
+        const QuietLog quiet(progress);
         return open_lab_test(c, {progress, plots, false, overwrite});
       },
       py::arg("path"), py::arg("assignments"), py::arg("progress"), py::arg("plots"), py::arg("overwrite"));

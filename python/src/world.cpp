@@ -2,17 +2,22 @@
 // as numpy views of the World's own memory (docs/python.md "The World").
 //
 // A view is valid while the number and order of the spheres stay as they are: adding
-// or removing spheres, or sorting them, moves the arrays, so take a fresh view after
-// (each property access makes one; it is cheap). Walls are reached through handles
+// or removing spheres, sorting them, loading a state or running a lab-test stage
+// moves the arrays, so each of these is refused while a view is held (del it, or keep
+// a .copy()); take a fresh view after (each property access makes one; it is cheap). Walls are reached through handles
 // that look their wall up on every access, so they stay valid as walls are added.
 #include "sandwall/world/world.hpp"
 
+#include <fmt/core.h>
 #include <pybind11/functional.h>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <array>
 #include <cstring>
+#include <numbers>
+#include <unordered_map>
 
 #include "bindings.hpp"
 #include "sandwall/analysis/balance.hpp"
@@ -29,25 +34,58 @@ namespace {
 
 static_assert(sizeof(Vec3) == 3 * sizeof(double), "a Vec3 array is an (N, 3) array of doubles");
 
+// A friction angle set from Python, in radians: one of 90° or more is no friction
+// angle (tan ≥ ∞), and most likely degrees.
+double friction_in_radians(double radians, const char* what) {
+  if (radians >= 0.0 && radians < std::numbers::pi / 2) return radians;
+  throw InputError(fmt::format("{} = {:g}: a friction angle in radians, from 0 to below π/2 (for degrees: "
+                               "math.radians({:g}))",
+                               what, radians, radians));
+}
+
 Vec3 to_vec3(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
 std::array<double, 3> to_array(const Vec3& v) { return {v.x, v.y, v.z}; }
 
-// An (N, 3) float64 view of a column of Vec3, kept alive with the World `owner`.
-py::array vec3_view(std::vector<Vec3>& column, const py::object& owner, bool writeable) {
+// What every view of a World's sphere arrays hangs on (its numpy base): the World,
+// kept alive, and the array's name. A view's slices hang on the view, so the keeper
+// lives exactly as long as some array reads the World's memory.
+struct ViewKeeper {
+  py::object world;
+  std::string name;
+};
+
+// The keepers of each World's views, as weak references (dead ones pruned on use).
+// Never destroyed: its references must not be released after the interpreter is.
+std::unordered_map<const World*, std::vector<py::weakref>>& live_views() {
+  static auto* views = new std::unordered_map<const World*, std::vector<py::weakref>>;
+  return *views;
+}
+
+py::object keeper_for(const py::object& owner, const char* name) {
+  py::object keeper = py::cast(ViewKeeper{owner, name});
+  std::vector<py::weakref>& views = live_views()[&owner.cast<const World&>()];
+  std::erase_if(views, [](const py::weakref& ref) { return ref().is_none(); });
+  views.emplace_back(keeper);
+  return keeper;
+}
+
+// An (N, 3) float64 view of a column of Vec3 of the World `owner`.
+py::array vec3_view(std::vector<Vec3>& column, const py::object& owner, const char* name, bool writeable) {
   static double none[3];
   void* data = column.empty() ? static_cast<void*>(none) : static_cast<void*>(column.data());
   py::array a(py::dtype::of<double>(), {static_cast<py::ssize_t>(column.size()), py::ssize_t{3}},
-              {static_cast<py::ssize_t>(sizeof(Vec3)), static_cast<py::ssize_t>(sizeof(double))}, data, owner);
+              {static_cast<py::ssize_t>(sizeof(Vec3)), static_cast<py::ssize_t>(sizeof(double))}, data,
+              keeper_for(owner, name));
   if (!writeable) a.attr("flags").attr("writeable") = false;
   return a;
 }
 
 template <class T>
-py::array column_view(std::vector<T>& column, const py::object& owner) {
+py::array column_view(std::vector<T>& column, const py::object& owner, const char* name) {
   static T none[1];
   void* data = column.empty() ? static_cast<void*>(none) : static_cast<void*>(column.data());
   py::array a(py::dtype::of<T>(), {static_cast<py::ssize_t>(column.size())}, {static_cast<py::ssize_t>(sizeof(T))},
-              data, owner);
+              data, keeper_for(owner, name));
   a.attr("flags").attr("writeable") = false;  // derived quantities: set through methods
   return a;
 }
@@ -164,6 +202,28 @@ py::dict cell_average_of(const World& w, const std::array<double, 3>& lower, con
 
 }  // namespace
 
+void refuse_while_viewed(const World& world, const std::string& what) {
+  auto found = live_views().find(&world);
+  if (found == live_views().end()) return;
+  std::vector<py::weakref>& views = found->second;
+  std::vector<std::string> held;
+  std::erase_if(views, [&](const py::weakref& ref) {
+    const py::object keeper = ref();
+    if (keeper.is_none()) return true;
+    held.push_back(keeper.cast<const ViewKeeper&>().name);
+    return false;
+  });
+  if (views.empty()) live_views().erase(found);
+  if (held.empty()) return;
+  std::sort(held.begin(), held.end());
+  held.erase(std::unique(held.begin(), held.end()), held.end());
+  std::string names;
+  for (const std::string& n : held) names += (names.empty() ? "" : ", ") + n;
+  throw InputError(what + ": views of the World's sphere arrays (" + names +
+                   ") are still held, and this moves the arrays they read; delete them (del) or keep copies "
+                   "(.copy()) first, and take fresh views after");
+}
+
 void bind_world(py::module_& m) {
   py::enum_<NormalModel>(m, "NormalModel")
       .value("linear", NormalModel::linear)
@@ -178,7 +238,10 @@ void bind_world(py::module_& m) {
       .def_readwrite("density", &Material::density, "kg/m³")
       .def_readwrite("contact_modulus", &Material::contact_modulus, "Pa, E_c")
       .def_readwrite("stiffness_ratio", &Material::stiffness_ratio, "-, ν_c = K_s/K_n")
-      .def_readwrite("friction_angle", &Material::friction_angle, "rad, μ")
+      .def_property(
+          "friction_angle", [](const Material& m) { return m.friction_angle; },
+          [](Material& m, double radians) { m.friction_angle = friction_in_radians(radians, "Material.friction_angle"); },
+          "rad, μ, in [0, π/2)")
       .def_readwrite("rolling", &Material::rolling)
       .def_readwrite("rolling_stiffness", &Material::rolling_stiffness, "-, β")
       .def_readwrite("rolling_limit", &Material::rolling_limit, "-, η")
@@ -191,7 +254,12 @@ void bind_world(py::module_& m) {
 
   py::class_<WallSurface>(m, "WallSurface", "A wall's contact surface (angles in radians)")
       .def(py::init<>())
-      .def_readwrite("friction_angle", &WallSurface::friction_angle, "rad, μ_w")
+      .def_property(
+          "friction_angle", [](const WallSurface& w) { return w.friction_angle; },
+          [](WallSurface& w, double radians) {
+            w.friction_angle = friction_in_radians(radians, "WallSurface.friction_angle");
+          },
+          "rad, μ_w, in [0, π/2)")
       .def_readwrite("rolling", &WallSurface::rolling)
       .def_readwrite("radius_ratio", &WallSurface::radius_ratio,
                      "-, k: the wall acts as a sphere of radius k·R (k = 2: K_n = 4/3·E_c·R; docs/physics.md)")
@@ -250,6 +318,8 @@ void bind_world(py::module_& m) {
       py::arg("width"), py::arg("x_start") = 0.0, py::arg("overhang") = 0.0, py::arg("surface") = WallSurface{},
       "The paper's saw-tooth wall (m, rad): teeth of height h_g every s_g along x, flanks at α_g, grooves along z");
 
+  py::class_<ViewKeeper>(m, "_ViewKeeper", "what a view of a World's sphere arrays hangs on");
+
   py::class_<WallHandle>(m, "WallHandle", "A wall in a World: its motion and the resultants of the last step")
       .def_property_readonly("name", [](const WallHandle& h) { return h.wall().name; })
       .def_property_readonly("index", [](const WallHandle& h) { return h.index; })
@@ -298,6 +368,7 @@ void bind_world(py::module_& m) {
       .def(
           "add_sphere",
           [](World& w, const std::array<double, 3>& centre, double radius, std::uint16_t material) {
+            refuse_while_viewed(w, "World.add_sphere");
             return w.add_sphere(to_vec3(centre), radius, material);
           },
           py::arg("centre"), py::arg("radius"), py::arg("material") = 0, "m; returns its index")
@@ -305,6 +376,7 @@ void bind_world(py::module_& m) {
           "add_spheres",
           [](World& w, py::array_t<double, py::array::c_style | py::array::forcecast> centres,
              py::array_t<double, py::array::c_style | py::array::forcecast> radii, std::uint16_t material) {
+            refuse_while_viewed(w, "World.add_spheres");
             if (centres.ndim() != 2 || centres.shape(1) != 3)
               throw InputError("add_spheres: centres must have shape (N, 3), m");
             if (radii.ndim() != 1 || radii.shape(0) != centres.shape(0))
@@ -326,9 +398,15 @@ void bind_world(py::module_& m) {
                 if (w.walls[i].name == name) return WallHandle{&w, i, self};
               throw InputError("World.wall: no wall named '" + name + "'");
             }
-            const auto i = key.cast<std::size_t>();
-            if (i >= w.walls.size()) throw InputError("World.wall: no wall " + std::to_string(i));
-            return WallHandle{&w, i, self};
+            const std::string indices =
+                w.walls.empty() ? std::string("it has no walls") : fmt::format("indices 0 to {}", w.walls.size() - 1);
+            if (!py::isinstance<py::int_>(key))
+              throw InputError("World.wall: give a wall's name or its index (" + indices + "), not a " +
+                               std::string(py::str(key.get_type().attr("__name__"))));
+            const auto i = key.cast<long long>();
+            if (i < 0 || static_cast<std::size_t>(i) >= w.walls.size())
+              throw InputError(fmt::format("World.wall: no wall {} ({})", i, indices));
+            return WallHandle{&w, static_cast<std::size_t>(i), self};
           },
           py::arg("name_or_index"))
       .def_property_readonly("wall_count", [](const World& w) { return w.walls.size(); })
@@ -354,7 +432,11 @@ void bind_world(py::module_& m) {
       .def("run", &run_world, py::arg("steps"), py::arg("callback") = py::none(), py::arg("every") = 1,
            "steps the World; callback(world) every `every` steps, False from it ends the run; returns the steps "
            "taken")
-      .def("sort_spatially", &World::sort_spatially)
+      .def("sort_spatially",
+           [](World& w) {
+             refuse_while_viewed(w, "World.sort_spatially");
+             w.sort_spatially();
+           })
       .def("invalidate_neighbors", &World::invalidate_neighbors)
       .def(
           "set_radii",
@@ -367,6 +449,7 @@ void bind_world(py::module_& m) {
       .def(
           "remove_spheres",
           [](World& w, py::array_t<bool, py::array::c_style | py::array::forcecast> mask) {
+            refuse_while_viewed(w, "World.remove_spheres");
             if (mask.ndim() != 1 || static_cast<std::size_t>(mask.shape(0)) != w.particles.size())
               throw InputError("remove_spheres: one flag per sphere");
             std::vector<std::uint8_t> remove(mask.data(), mask.data() + mask.shape(0));
@@ -374,7 +457,13 @@ void bind_world(py::module_& m) {
           },
           py::arg("mask"))
       .def("save_state", &World::save_state, py::arg("path"), py::arg("note") = std::string())
-      .def("load_state", &World::load_state, py::arg("path"), "returns the note stored with the state")
+      .def(
+          "load_state",
+          [](World& w, const std::string& path) {
+            refuse_while_viewed(w, "World.load_state");
+            return w.load_state(path);
+          },
+          py::arg("path"), "returns the note stored with the state")
       .def_property_readonly("sphere_count", [](const World& w) { return w.particles.size(); })
       .def_property_readonly("time", &World::time, "s")
       .def_property_readonly("step_count", &World::step_count)
@@ -393,31 +482,31 @@ void bind_world(py::module_& m) {
            "touching sphere pairs: first, second (indices), force_on_second (N), branch (m, first → second)")
       // Views of the World's own memory (writeable where a state variable).
       .def_property_readonly(
-          "position", [](py::object s) { return vec3_view(s.cast<World&>().particles.position, s, true); }, "m, (N, 3)")
+          "position", [](py::object s) { return vec3_view(s.cast<World&>().particles.position, s, "position", true); }, "m, (N, 3)")
       .def_property_readonly(
-          "velocity", [](py::object s) { return vec3_view(s.cast<World&>().particles.velocity, s, true); },
+          "velocity", [](py::object s) { return vec3_view(s.cast<World&>().particles.velocity, s, "velocity", true); },
           "m/s, (N, 3), at the half step")
       .def_property_readonly(
           "angular_velocity",
-          [](py::object s) { return vec3_view(s.cast<World&>().particles.angular_velocity, s, true); }, "rad/s, (N, 3)")
+          [](py::object s) { return vec3_view(s.cast<World&>().particles.angular_velocity, s, "angular_velocity", true); }, "rad/s, (N, 3)")
       .def_property_readonly(
-          "force", [](py::object s) { return vec3_view(s.cast<World&>().particles.force, s, false); },
+          "force", [](py::object s) { return vec3_view(s.cast<World&>().particles.force, s, "force", false); },
           "N, (N, 3), of the last step")
       .def_property_readonly(
-          "torque", [](py::object s) { return vec3_view(s.cast<World&>().particles.torque, s, false); },
+          "torque", [](py::object s) { return vec3_view(s.cast<World&>().particles.torque, s, "torque", false); },
           "N·m, (N, 3), of the last step")
       .def_property_readonly(
-          "rotation", [](py::object s) { return vec3_view(s.cast<World&>().particles.rotation, s, false); },
+          "rotation", [](py::object s) { return vec3_view(s.cast<World&>().particles.rotation, s, "rotation", false); },
           "rad, (N, 3), ∫ω dt")
       .def_property_readonly(
-          "displacement", [](py::object s) { return vec3_view(s.cast<World&>().particles.displacement, s, false); },
+          "displacement", [](py::object s) { return vec3_view(s.cast<World&>().particles.displacement, s, "displacement", false); },
           "m, (N, 3), ∫v dt since the stage began")
       .def_property_readonly(
-          "radius", [](py::object s) { return column_view(s.cast<World&>().particles.radius, s); }, "m, (N,)")
+          "radius", [](py::object s) { return column_view(s.cast<World&>().particles.radius, s, "radius"); }, "m, (N,)")
       .def_property_readonly(
-          "mass", [](py::object s) { return column_view(s.cast<World&>().particles.mass, s); }, "kg, (N,)")
+          "mass", [](py::object s) { return column_view(s.cast<World&>().particles.mass, s, "mass"); }, "kg, (N,)")
       .def_property_readonly(
-          "id", [](py::object s) { return column_view(s.cast<World&>().particles.id, s); },
+          "id", [](py::object s) { return column_view(s.cast<World&>().particles.id, s, "id"); },
           "(N,), the order in which the spheres were added");
 }
 

@@ -41,6 +41,9 @@ def test_python_run_gives_the_command_lines_bits(config, sections, run_dir):
     assert world.sphere_count == run.summary["spheres"] + run.summary.get("leaked", 0)
     assert world.step_count == run.summary["preparation_steps"]
     assert box["scenario"] == ("triaxial" if "triaxial" in config else "wall_shear")
+    # The size unit the summary names (the triaxial's said 0.0).
+    d50 = run.summary["grains"]["d50_m"] if box["scenario"] == "triaxial" else run.summary["d50_m"]
+    assert box["d50"] == pytest.approx(d50, rel=1e-12) and d50 > 0.0
     assert "specimen" in run.snapshots
     if box["scenario"] == "wall_shear":
         check_rotation_example(run)
@@ -66,7 +69,7 @@ def check_rotation_example(run):
 def test_keyword_configuration_errors_name_the_argument(run_dir):
     with pytest.raises(sw.InputError) as e:
         sw.check(example("quick/wall_shear_Rn1.toml"), shear={"inertial_number": -1.0})
-    assert "argument shear.inertial_number of sandwall.run" in str(e.value)
+    assert "argument shear.inertial_number of sandwall.check" in str(e.value)
     assert "must be > 0" in str(e.value)
     # The command line's message for the same key, but for where the value came from.
     status, _, err = run_cli("check", example("quick/wall_shear_Rn1.toml"), "--set", "shear.inertial_number=-1.0")
@@ -75,6 +78,15 @@ def test_keyword_configuration_errors_name_the_argument(run_dir):
     assert str(e.value).split("key 'shear.inertial_number'", 1)[1] == cli_message
     with pytest.raises(sw.InputError, match="unknown"):
         sw.check(example("quick/wall_shear_Rn1.toml"), shear={"no_such_key": 1})
+
+
+def test_progress_false_prints_nothing(run_dir, capfd):
+    # The stage lines were printed however progress was set; the log has them all.
+    run = sw.run(example("triaxial/quick.toml"), progress=False, **with_output(SMALL_TRIAXIAL, run_dir("quiet")))
+    out, _ = capfd.readouterr()
+    assert out == ""
+    with open(os.path.join(run.path, "log.txt"), encoding="utf-8") as f:
+        assert "φ_max" in f.read()
 
 
 def test_configuration_from_keywords_alone(run_dir):

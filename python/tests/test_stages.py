@@ -79,6 +79,10 @@ def test_the_world_between_stages_is_the_one_the_next_stage_continues(run_dir):
     radius = b.world.radius  # a view of the World's own radii (read-only)
     assert radius.shape == (SMALL_TRIAXIAL["grains"]["count"],)
     b.world.position[0, 0] += 0.5 * radius[0] * 1e-3  # a nudge, well inside the grain's own gap
+    # A stage may move the arrays a view reads: it is refused while one is held.
+    with pytest.raises(sw.InputError, match=r"LabTest.compact: views of the World's sphere arrays \(radius\)"):
+        b.compact()
+    del radius
     b.compact()
     assert a.world.state_hash() != b.world.state_hash()
 

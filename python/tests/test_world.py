@@ -45,6 +45,45 @@ def test_views_are_the_worlds_memory():
     assert w.mass[0] == pytest.approx(w.mass[1] * 0.8**3, rel=1e-12)
 
 
+def test_what_would_move_the_arrays_is_refused_while_a_view_is_held():
+    # A view read after remove_spheres read freed memory, and writes to it succeeded.
+    w = two_spheres_on_a_floor()
+    position = w.position
+    corner = position[1:, :2]  # a slice hangs on the view
+    del position
+    for change in (lambda: w.remove_spheres(np.array([True, False])),
+                   lambda: w.add_sphere((0.0, 5e-3, 0.0), 0.5e-3),
+                   lambda: w.add_spheres(np.array([[0.0, 5e-3, 0.0]]), np.array([0.5e-3])),
+                   w.sort_spatially):
+        with pytest.raises(sw.InputError, match=r"views of the World's sphere arrays \(position\) are still held"):
+            change()
+    assert w.sphere_count == 2
+    del corner
+    assert w.remove_spheres(np.array([True, False])) == 1
+    assert w.position.shape == (1, 3)  # a fresh view after
+
+
+def test_angles_and_wall_indices_are_checked():
+    m = sw.Material()
+    with pytest.raises(sw.InputError, match=r"friction angle in radians.*math.radians\(30\)"):
+        m.friction_angle = 30
+    with pytest.raises(sw.InputError):
+        m.friction_angle = -0.1
+    m.friction_angle = math.radians(30)
+    assert m.friction_angle == math.radians(30)
+    surface = sw.WallSurface()
+    with pytest.raises(sw.InputError, match="WallSurface.friction_angle"):
+        surface.friction_angle = math.pi / 2
+    w = two_spheres_on_a_floor()
+    with pytest.raises(sw.InputError, match=r"no wall -1 \(indices 0 to 0\)"):
+        w.wall(-1)
+    with pytest.raises(sw.InputError, match=r"no wall 1 \(indices 0 to 0\)"):
+        w.wall(1)
+    with pytest.raises(sw.InputError, match="not a float"):
+        w.wall(0.5)
+    assert w.wall(0).name == "floor"
+
+
 def test_run_calls_back_every_n_steps_and_stops_on_false():
     w = two_spheres_on_a_floor()
     seen = []

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
@@ -189,10 +190,18 @@ void RunDirectory::write_json(const std::string& name, const nlohmann::json& val
   write_text(name, value.dump(2) + "\n");
 }
 
+namespace {
+std::atomic<bool> g_log_echo{true};
+}  // namespace
+
+bool set_log_echo(bool echo) { return g_log_echo.exchange(echo); }
+
 void RunDirectory::log(const std::string& line) const {
   if (!writes_run_files()) return;
-  std::printf("%s\n", line.c_str());
-  std::fflush(stdout);
+  if (g_log_echo) {
+    std::printf("%s\n", line.c_str());
+    std::fflush(stdout);
+  }
   std::ofstream(file("log.txt"), std::ios::app) << line << "\n";
 }
 

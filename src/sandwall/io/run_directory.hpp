@@ -47,13 +47,18 @@ class RunDirectory {
   void write_text(const std::string& name, const std::string& text) const;
   void write_json(const std::string& name, const nlohmann::json& value) const;
 
-  // Appends a line to log.txt and echoes it on stdout.
+  // Appends a line to log.txt and echoes it on stdout (unless set_log_echo(false)).
   void log(const std::string& line) const;
 
  private:
   std::string path_;
   std::shared_ptr<int> lock_fd_;  // open while the lock is held; copies share it
 };
+
+// Whether the run directories' log lines are echoed on stdout (default: yes): the
+// Python module turns it off for a call made with progress=False. Returns the setting
+// it replaces.
+bool set_log_echo(bool echo);
 
 // The files a run (and `analyze`, `plot`) writes into its directory, as names or
 // patterns ('*': any run of characters) relative to it (docs/configuration.md "The run

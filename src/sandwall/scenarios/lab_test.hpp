@@ -88,6 +88,8 @@ class LabTest {
   // The next stage due, or "" when the test has finished.
   std::string next_stage() const;
   const std::string& run_directory() const { return lab_.dir.path(); }
+  // Whether the test shows its progress (LabTestOptions::progress).
+  bool shows_progress() const { return lab_.options.progress; }
 
   // The specimen's World (the same object through all stages; its arrays are
   // replaced where a stage places a fresh specimen).

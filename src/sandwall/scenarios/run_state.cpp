@@ -5,6 +5,7 @@
 #include "sandwall/core/error.hpp"
 #include "sandwall/io/config.hpp"
 #include "sandwall/io/run_directory.hpp"
+#include "sandwall/particles/grain_size_distribution.hpp"
 #include "sandwall/scenarios/saved_state.hpp"
 #include "sandwall/scenarios/scenario.hpp"
 #include "sandwall/scenarios/triaxial.hpp"
@@ -50,6 +51,9 @@ RunState load_run_state(const std::string& run_dir, const std::string& label) {
     load(cube.world);
     r.lower = cube.lower_corner();
     r.upper = r.lower + cube.size();
+    std::vector<double> diameters;
+    for (double radius : cube.world.particles.radius) diameters.push_back(2.0 * radius);
+    r.d50 = summarize(diameters).d50;  // by mass, as the summary's d50_m
     r.world = std::move(cube.world);
   } else {
     ShearBox box = wall_shear_box(config);

@@ -19,7 +19,7 @@ struct RunState {
   // (the layer's thickness in the 2D mode) up to its top wall.
   Vec3 lower, upper;
   std::array<bool, 3> periodic{false, false, false};
-  double d50 = 0.0;  // m, the shear box's size unit (0 for the triaxial cube)
+  double d50 = 0.0;  // m, the shear box's size unit; of the triaxial cube its grains' d50 by mass (summary d50_m)
 };
 
 // The file of state `label` in the run directory `run_dir`: "specimen"
