@@ -186,6 +186,10 @@ TEST(Check, AConfigurationBeyondTheMachinesMemoryIsRefused) {
   o = run("check " + std::string(SANDWALL_SOURCE_DIR) + "/examples/quick/wall_shear_Rn1.toml --set box.length_d50=1e9");
   EXPECT_EQ(o.status, 2) << o.output;
   EXPECT_NE(o.output.find("box.length_d50"), std::string::npos) << o.output;
+  // The dimension that makes the box too large is the one named (it blamed box.length_d50).
+  o = run("check " + std::string(SANDWALL_SOURCE_DIR) + "/examples/quick/wall_shear_Rn1.toml --set box.width_d50=1e9");
+  EXPECT_EQ(o.status, 2) << o.output;
+  EXPECT_NE(o.output.find("key 'box.width_d50'"), std::string::npos) << o.output;
 }
 
 // Item 9: a path with a quote and a backslash is the directory the run writes into.

@@ -30,7 +30,11 @@ const std::string kTiny = std::string(SANDWALL_SOURCE_DIR) +
 TEST(Sweep, TwoValuesGiveATableWithBothRows) {
   const std::string dir = temp_path("sweep_two");
   std::filesystem::remove_all(dir);
-  ASSERT_EQ(run("sweep " + kTiny + " --vary wall.roughness=1.0,0.5 --output " + dir + " --quiet"), 0);
+  ASSERT_EQ(run("sweep " + kTiny + " --set run.threads=1 --vary wall.roughness=1.0,0.5 --output " + dir + " --quiet"),
+            0);
+  // The threads the runs use are their run.threads (it said "2 thread(s) each").
+  EXPECT_NE(read_all(dir + "/log.txt").find("at a time with 1 thread(s) each (run.threads)"), std::string::npos)
+      << read_all(dir + "/log.txt");
   std::stringstream csv(read_all(dir + "/table.csv"));
   std::vector<std::string> lines;
   for (std::string line; std::getline(csv, line);) lines.push_back(line);
@@ -50,7 +54,8 @@ TEST(Sweep, TwoValuesGiveATableWithBothRows) {
   EXPECT_NE(read_all(dir + "/table.md").find("| 0.5 "), std::string::npos);
   // Run again: both variants are finished with the same configuration, so nothing reruns.
   const auto before = std::filesystem::last_write_time(dir + "/roughness=1.0/summary.json");
-  ASSERT_EQ(run("sweep " + kTiny + " --vary wall.roughness=1.0,0.5 --output " + dir + " --quiet"), 0);
+  ASSERT_EQ(run("sweep " + kTiny + " --set run.threads=1 --vary wall.roughness=1.0,0.5 --output " + dir + " --quiet"),
+            0);
   EXPECT_EQ(std::filesystem::last_write_time(dir + "/roughness=1.0/summary.json"), before);
 }
 

@@ -37,6 +37,14 @@ TEST(Config, UnknownKeyIsNamedWithItsLineAndASuggestion) {
   EXPECT_NE(msg.find("did you mean 'triaxial.confining_stress'"), std::string::npos) << msg;
 }
 
+// A YADE study sets the servo with the test's own keys: the name exists in another
+// section, which the message names.
+TEST(Config, AKeyOfAnotherSectionNamesThatSection) {
+  const auto msg = rejection("scenario = \"triaxial\"\n[triaxial]\nservo_gain = 0.3\n");
+  EXPECT_NE(msg.find("'servo_gain' is a key of [specimen]: did you mean 'specimen.servo_gain'?"), std::string::npos)
+      << msg;
+}
+
 TEST(Config, UnknownSectionIsRejected) {
   const auto msg = rejection(kValid + "[specimn]\ntarget_void_ratio = 0.6\n");
   EXPECT_NE(msg.find("specimn.target_void_ratio"), std::string::npos) << msg;

@@ -279,9 +279,20 @@ void Config::reject_unknown() const {
         best = known;
       }
     }
-    std::string hint = best_d <= 3 ? " (did you mean '" + best + "'?)" : "";
     const auto dot = k.rfind('.');
     const std::string section = dot == std::string::npos ? "" : k.substr(0, dot);
+    const std::string name = dot == std::string::npos ? k : k.substr(dot + 1);
+    // The same name in another section is the likeliest slip (triaxial.servo_gain for
+    // specimen.servo_gain); else the closest spelling.
+    std::string elsewhere;
+    for (const std::string& known : known_) {
+      const auto kd = known.rfind('.');
+      if (kd != std::string::npos && known.substr(kd + 1) == name) elsewhere = known;
+    }
+    std::string hint = !elsewhere.empty() ? " ('" + name + "' is a key of [" + elsewhere.substr(0, elsewhere.rfind('.')) +
+                                                "]: did you mean '" + elsewhere + "'?)"
+                       : best_d <= 3      ? " (did you mean '" + best + "'?)"
+                                          : "";
     std::string known_here;
     for (const std::string& known : known_) {
       const auto kd = known.rfind('.');

@@ -37,6 +37,7 @@ struct Variant {
   bool done = false;       // finished before, with the same configuration
   bool resumable = false;  // stopped before, with the same configuration, after its preparation
   int status = 0;          // exit status of its run
+  int threads = 0;         // its run.threads (0: the share of the cores the sweep gives it)
 };
 
 // The summary keys of each scenario that go into the table, in order.
@@ -165,6 +166,7 @@ std::string run_sweep(const SweepOptions& o) {
       throw InputError("sweep variant " + v.name + ": " + e.what());
     }
     scenario = config.choice("scenario", "wall_shear", kScenarios);
+    v.threads = static_cast<int>(config.integer("run.threads", 0, 0, 1024));
     v.effective = config.effective();
     std::filesystem::create_directories(v.directory);
     const std::string effective_file = v.directory + "/config.effective.toml";
@@ -182,8 +184,16 @@ std::string run_sweep(const SweepOptions& o) {
       static_cast<int>(std::count_if(variants.begin(), variants.end(), [](const Variant& v) { return !v.done; }));
   const int jobs = std::max(1, std::min(o.jobs > 0 ? o.jobs : cores, std::max(pending, 1)));
   const int threads = std::max(1, cores / jobs);
-  dir.log(fmt::format("sweep: {} variants ({} to run, {} finished before), {} at a time with {} thread(s) each",
-                      variants.size(), pending, variants.size() - pending, jobs, threads));
+  // A run's run.threads, where set, is what it uses (the share goes through the
+  // environment, which run.threads overrides).
+  const bool all_set = std::all_of(variants.begin(), variants.end(), [](const Variant& v) { return v.threads > 0; });
+  const bool one_count = std::all_of(variants.begin(), variants.end(),
+                                     [&](const Variant& v) { return v.threads == variants.front().threads; });
+  const std::string each = all_set && one_count ? fmt::format("{} thread(s) each (run.threads)", variants.front().threads)
+                           : all_set            ? std::string("the threads of each one's run.threads")
+                                                : fmt::format("{} thread(s) each where run.threads is 0", threads);
+  dir.log(fmt::format("sweep: {} variants ({} to run, {} finished before), {} at a time with {}", variants.size(),
+                      pending, variants.size() - pending, jobs, each));
   const std::string exe = self_executable();
   std::map<pid_t, std::size_t> running;
   std::size_t next = 0;

@@ -363,6 +363,7 @@ void TriaxialTest::place() {
     dir.log(fmt::format("packing {}: {} grains, box {:.4g} × {:.4g} × {:.4g} m, e = {:.4f}", p.packing->packing.path,
                         m.specimen.world.particles.size(), m.specimen.size().x, m.specimen.size().y,
                         m.specimen.size().z, m.specimen.void_ratio()));
+    if (const std::string w = unread_header_warning(*p.packing); !w.empty()) dir.log(w);
     m.st.order.sort(m.specimen.world);
   } else {
     dir.log(fmt::format("preparing {} grains ({}, d = {:.3g}–{:.3g} m) at σc = {:.0f} kPa", p.grains.count,
@@ -460,12 +461,22 @@ void TriaxialTest::shear() {
   std::vector<double> diameters;
   for (double r : world.particles.radius) diameters.push_back(2.0 * r);
   const GrainSizeSummary grains = summarize(diameters);
-  if (!m.resumed) st.e0_inner = specimen.inner_void_ratio(kInnerInset * grains.d50);
-  lab_.dir.log(fmt::format(
-      "specimen: {} grains, d50 = {:.3g} m, U_c = {:.2f}, e0 = {:.4f} ({:.4f} {:g} d50 inside the walls), box {:.4g} × "
-      "{:.4g} × {:.4g} m",
-      grains.count, grains.d50, grains.uniformity, st.e0, st.e0_inner, kInnerInset, specimen.size().x,
-      specimen.size().y, specimen.size().z));
+  // The measuring cube needs a cube inside the walls: none in a specimen narrower than
+  // 2·kInnerInset d50 (0: not measured, null in the summary).
+  const Vec3 size = specimen.size();
+  const bool has_inner = std::min({size.x, size.y, size.z}) > 2.0 * kInnerInset * grains.d50;
+  if (!m.resumed) st.e0_inner = has_inner ? specimen.inner_void_ratio(kInnerInset * grains.d50) : 0.0;
+  const std::string inner = has_inner ? fmt::format("{:.4f} {:g} d50 inside the walls", st.e0_inner, kInnerInset)
+                                      : fmt::format("not measured inside the walls: the specimen is narrower than "
+                                                    "{:g} d50",
+                                                    2.0 * kInnerInset);
+  // Two d50s, each named: the grains' by mass (the sieve's, the summary's d50_m) and
+  // the size unit of the inertial number (the distribution's nominal, or the packing's).
+  const double rate_d50 = p.packing ? p.packing->d50 : p.grains.distribution.nominal_d50();
+  lab_.dir.log(fmt::format("specimen: {} grains, d50 = {:.3g} m (by mass), U_c = {:.2f}, e0 = {:.4f} ({}), box {:.4g} "
+                           "× {:.4g} × {:.4g} m; the inertial number's d50 = {:.3g} m ({})",
+                           grains.count, grains.d50, grains.uniformity, st.e0, inner, size.x, size.y, size.z,
+                           rate_d50, p.packing ? "the packing's, specimen.packing_d50" : "the distribution's nominal"));
 
   world.controllers.clear();
   for (std::size_t wall : {CubeWall::x_minus, CubeWall::x_plus, CubeWall::z_minus, CubeWall::z_plus})

@@ -196,8 +196,42 @@ void World::prepare() {
 #endif
   prepared_ = true;
   rebuild_needed_ = true;
+  check_sizes();
   rebuild_neighbors();
+  check_first_overlaps();
   update_time_step();
+}
+
+// SI units everywhere: a radius below a nanometre is no grain but a size in another
+// unit or a typing slip, and would be blamed on the time step a few steps later.
+void World::check_sizes() const {
+  constexpr double kSmallestRadius = 1e-9;  // m
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    if (!(particles.radius[i] >= kSmallestRadius && std::isfinite(particles.radius[i])))
+      throw InputError(fmt::format("sphere {} has a radius of {:.3g} m: radii are in metres, from 1 nm up "
+                                   "(a grain of 0.5 mm is 0.5e-3)",
+                                   i, particles.radius[i]));
+}
+
+// Spheres placed on top of each other have no contact normal (the first step's
+// forces are not numbers) or are past the blow-up guard before they move: said here,
+// naming them, rather than as a numerical failure of the step.
+void World::check_first_overlaps() const {
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    const std::uint32_t a = pairs.first[p], b = pairs.second[p];
+    const double ra = particles.radius[a], rb = particles.radius[b];
+    const double distance = norm(particles.position[b] + pairs.shift(p) - particles.position[a]);
+    const Vec3 x = particles.position[a];
+    if (distance <= 1e-9 * (ra + rb))
+      throw InputError(fmt::format("spheres {} and {} have the same centre ({:.6g}, {:.6g}, {:.6g}) m: place them apart",
+                                   a, b, x.x, x.y, x.z));
+    const double overlap = (ra + rb - distance) / std::min(ra, rb);
+    if (overlap > settings.max_overlap_fraction)
+      throw InputError(fmt::format(
+          "spheres {} and {} overlap by {:.0f} % of the smaller radius before the first step (centres {:.3g} m "
+          "apart, radii {:.3g} and {:.3g} m); the run stops above {:.0f} % (max_overlap_fraction): place them apart",
+          a, b, 100.0 * overlap, distance, ra, rb, 100.0 * settings.max_overlap_fraction));
+  }
 }
 
 void World::rebuild_neighbors() {

@@ -195,6 +195,10 @@ class World {
   DomainExchange* exchange_ = nullptr;
 
   void validate() const;
+  // Before the first step (prepare): every radius a size in metres; no two spheres
+  // on one centre or past the blow-up guard (InputErrors naming them).
+  void check_sizes() const;
+  void check_first_overlaps() const;
   // A state read from a file is consistent before anything indexes with it
   // (world_state.cpp); an InputError naming `path` if not.
   void check_loaded_state(const std::string& path) const;
