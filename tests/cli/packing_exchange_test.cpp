@@ -179,3 +179,41 @@ TEST(PackingExchange, BadPackingsStopBeforeTheFirstStepNamingFileAndLine) {
           " --set specimen.packing_lift=true");
   EXPECT_EQ(o.status, 0) << o.output;
 }
+
+// Where a study moved from YADE trips: its header's own fields are named as not read,
+// a grain in the gap under a side wall (legal in YADE's box) can be left out and
+// counted instead of refusing the packing, the log names which d50 sizes the box, and
+// a packing tested as it is records from its first step with forces (its first row
+// said σn = −0.0 kPa and I = 3e14).
+TEST(PackingExchange, AYadeStudysPackingIsReadWithWhatItLeavesSaid) {
+  const std::string path = own("yade_box.txt");
+  write_text(path,
+             "# box 0.008 0.004 0.0025\n# top_wall_y 0.004 groove_h 0.0005\n"
+             "0.0001 0.0015 0.001 0.0003\n0.003 0.0015 0.001 0.0003\n0.005 0.0015 0.001 0.0003\n");
+  Outcome o = run("check " + packing_wall_shear_file() + " --set specimen.packing=" + path);
+  EXPECT_EQ(o.status, 2) << o.output;
+  EXPECT_NE(o.output.find("yade_box.txt:3: the grain reaches"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("specimen.packing_drop_outside = true"), std::string::npos) << o.output;
+
+  const std::string dir = fresh("exchange_yade");
+  o = run("run " + packing_wall_shear_file() + " --quiet --threads 1 --set specimen.packing=" + path +
+          " --set specimen.packing_drop_outside=true --set specimen.packing_consolidate=false "
+          "--set shear.displacement=0.02e-3 --set shear.residual_from=0 --set output.vtk_interval=0 --output " + dir);
+  ASSERT_EQ(o.status, 0) << o.output;
+  const std::string log = read_all(dir + "/log.txt");
+  EXPECT_NE(log.find("1 grains reaching through a side wall or the top left out"), std::string::npos) << log;
+  EXPECT_NE(log.find("its header's fields top_wall_y, groove_h are not read"), std::string::npos) << log;
+  EXPECT_NE(log.find("the grains' median diameter by number; set specimen.packing_d50"), std::string::npos) << log;
+  EXPECT_EQ(summary(dir)["spheres"].get<int>() + summary(dir)["leaked"].get<int>(), 2);
+  // The first row is of the first step: forces on the walls, a finite inertial number.
+  std::istringstream series(read_all(dir + "/series.csv"));
+  std::string header, first;
+  std::getline(series, header);
+  std::getline(series, first);
+  EXPECT_NE(first.rfind("1,", 0), std::string::npos) << first;
+  // εv over the height from the mean groove line: the same Δh over h0 − h_g/2.
+  const nlohmann::json s = summary(dir);
+  const double h0 = s["h0_m"], hg = s["groove"]["height_m"];
+  EXPECT_DOUBLE_EQ(s["eps_v_dilation_final_pct_from_mean_groove_line"].get<double>(),
+                   s["eps_v_dilation_final_pct"].get<double>() * h0 / (h0 - 0.5 * hg));
+}

@@ -3,8 +3,10 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <limits>
@@ -71,6 +73,26 @@ std::string Packing::where(std::size_t i) const {
   return i < lines.size() ? path + ":" + std::to_string(lines[i]) : fmt::format("sphere {}", i + 1);
 }
 
+namespace {
+// The names of a header comment line of name–value pairs ("# top_wall_y 0.02
+// groove_h 5e-4", as other codes write their setup), each once; a line of prose is
+// not such a line.
+void note_header_fields(const std::string& line, std::vector<std::string>& fields) {
+  std::istringstream words(line.substr(line.find('#') + 1));
+  std::vector<std::string> tokens;
+  for (std::string word; words >> word;) tokens.push_back(word);
+  if (tokens.empty() || tokens.size() % 2 != 0) return;
+  for (std::size_t k = 0; k < tokens.size(); k += 2) {
+    char* end = nullptr;
+    std::strtod(tokens[k + 1].c_str(), &end);
+    const bool number = end != tokens[k + 1].c_str() && *end == '\0';
+    if (!number || !std::isalpha(static_cast<unsigned char>(tokens[k][0]))) return;
+  }
+  for (std::size_t k = 0; k < tokens.size(); k += 2)
+    if (std::find(fields.begin(), fields.end(), tokens[k]) == fields.end()) fields.push_back(tokens[k]);
+}
+}  // namespace
+
 Packing read_packing(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open the packing file for reading");
@@ -117,6 +139,8 @@ Packing read_packing(const std::string& path) {
       } else if (first == "#d50" || (first == "#" && key == "d50")) {
         if (!(words >> p.d50) || !(p.d50 > 0.0) || !std::isfinite(p.d50))
           throw input_error_at(path, line_no, "the d50 line needs a positive length: '# d50 D' (m)");
+      } else if (p.centres.empty()) {
+        note_header_fields(line, p.unread_header_fields);
       }
       continue;
     }

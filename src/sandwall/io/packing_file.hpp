@@ -31,6 +31,9 @@ struct Packing {
   // wall shear test are sized in it. 0: not given.
   double d50 = 0.0;
   std::string path;  // the file it was read from (empty for one built in memory)
+  // Names given a value in the header's comment lines that sandwall does not read
+  // (another code's `top_wall_y 0.02`, `groove_h 5e-4`): the test says it ignores them.
+  std::vector<std::string> unread_header_fields;
 
   Vec3 upper() const { return lower + box; }
   // "<file>:<line>" of sphere i, for messages.

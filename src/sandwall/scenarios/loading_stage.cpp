@@ -69,7 +69,9 @@ LoadingResult run_loading_on_ranks(LabRun& run, World& world, LoadingStage& stag
   };
   for (;;) {
     const double x = stage.measure();
-    if (stage.record_due(x) || x >= final_measure) {
+    // A specimen that has not stepped (a packing tested as it is) has no forces yet:
+    // its first record is that of its first step.
+    if (world.step_count() > 0 && (stage.record_due(x) || x >= final_measure)) {
       // The record reads the parts (analysis/balance.hpp); the whole is put together
       // only for a snapshot or frame.
       std::optional<World> whole;
@@ -131,7 +133,9 @@ LoadingResult run_loading(LabRun& run, World& world, LoadingStage& stage, CsvSer
   const double final_measure = stage.final_measure();
   for (;;) {
     const double x = stage.measure();
-    if (stage.record_due(x) || x >= final_measure) {
+    // A specimen that has not stepped (a packing tested as it is) has no forces yet:
+    // its first record is that of its first step.
+    if (world.step_count() > 0 && (stage.record_due(x) || x >= final_measure)) {
       const std::string numbers = stage.record(x, [&]() -> const World& { return world; });
       const double steps_per_s =
           static_cast<double>(world.step_count() - resumed_at) / std::max(seconds_since(start), 1e-9);

@@ -44,7 +44,7 @@ std::optional<PackingSpecimen> read_packing_specimen(Config& c, bool shear_box) 
   const std::string path = c.path("specimen.packing");
   if (path.empty()) {
     for (const char* key : {"specimen.packing_consolidate", "specimen.packing_max_overlap", "specimen.packing_lift",
-                            "specimen.packing_d50"})
+                            "specimen.packing_d50", "specimen.packing_drop_outside"})
       if (c.has(key)) c.fail(key, "applies to a specimen from a packing file: set specimen.packing");
     return std::nullopt;
   }
@@ -61,8 +61,12 @@ std::optional<PackingSpecimen> read_packing_specimen(Config& c, bool shear_box) 
                          "of the smaller radius, between grains or a grain and a wall");
   if (shear_box) {
     s.lift = c.boolean("specimen.packing_lift", false);
-  } else if (c.has("specimen.packing_lift")) {
-    c.fail("specimen.packing_lift", "applies to the wall shear box only (the cube has no grooves to clear)");
+    s.drop_outside = c.boolean("specimen.packing_drop_outside", false);
+  } else {
+    if (c.has("specimen.packing_lift"))
+      c.fail("specimen.packing_lift", "applies to the wall shear box only (the cube has no grooves to clear)");
+    if (c.has("specimen.packing_drop_outside"))
+      c.fail("specimen.packing_drop_outside", "applies to the wall shear box only (the cube is the packing's box)");
   }
   s.packing = read_packing(path);
   std::vector<double> d(s.packing.radii.size());
@@ -70,10 +74,24 @@ std::optional<PackingSpecimen> read_packing_specimen(Config& c, bool shear_box) 
   std::sort(d.begin(), d.end());
   const std::size_t n = d.size();
   const double median = n % 2 == 1 ? d[n / 2] : 0.5 * (d[n / 2 - 1] + d[n / 2]);
+  s.d50_source = c.has("specimen.packing_d50") ? "specimen.packing_d50"
+                 : s.packing.d50 > 0.0              ? "the file's '# d50' line"
+                                                    : "the grains' median diameter by number; set specimen.packing_d50 "
+                                                      "for a nominal one";
   s.d50 = c.real("specimen.packing_d50", s.packing.d50 > 0.0 ? s.packing.d50 : median, Bounds::positive(),
                  "m, the size unit (default: the file's '# d50' line, or the grains' median diameter)");
   s.d_max = d.back();
   return s;
+}
+
+std::string unread_header_warning(const PackingSpecimen& packing) {
+  const std::vector<std::string>& fields = packing.packing.unread_header_fields;
+  if (fields.empty()) return {};
+  std::string names;
+  for (const std::string& f : fields) names += (names.empty() ? "" : ", ") + f;
+  return "warning: " + packing.packing.path + ": its header's fields " + names +
+         " are not read: the box, the walls and the grooves are this configuration's (docs/configuration.md "
+         "\"Packings in and out\")";
 }
 
 void check_grain_overlaps(const Packing& p, double max_overlap, const std::array<bool, 3>& periodic) {

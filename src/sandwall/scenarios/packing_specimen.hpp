@@ -30,18 +30,27 @@ struct PackingSpecimen {
   // Wall shear: raise the packing by the least height at which every grain clears the
   // groove profile (a packing with a flat floor); false: its heights as they are.
   bool lift = false;
+  // Wall shear: drop the grains that reach through a side wall or the top of the box
+  // further than max_overlap (YADE's box lets grains into the gap under its side walls)
+  // instead of refusing the packing; the log counts them.
+  bool drop_outside = false;
   // m, the size unit of the test (box and grooves in d50, the shear rate from I):
   // specimen.packing_d50, else the file's `# d50` line, else the grains' median
   // diameter by number (the nominal d50 of a linear distribution).
   double d50 = 0.0;
+  std::string d50_source;  // which of the three, for the log
   double d_max = 0.0;  // m, the largest grain's diameter
 };
 
 // Reads `specimen.packing` and its keys (`packing_consolidate`, `packing_max_overlap`,
-// `packing_d50`, and in the shear box `packing_lift`) and the packing itself; none when the key is
+// `packing_d50`, and in the shear box `packing_lift`, `packing_drop_outside`) and the packing itself; none when the key is
 // absent or empty. With a packing, the keys that describe a preparation or the grains
 // and the box it would make are refused, naming the key.
 std::optional<PackingSpecimen> read_packing_specimen(Config& c, bool shear_box);
+
+// The log's warning about the name–value fields of the packing's header that sandwall
+// does not read (Packing::unread_header_fields), or "" when there are none.
+std::string unread_header_warning(const PackingSpecimen& packing);
 
 // Refuses (InputError naming both lines) two grains that overlap by more than
 // `max_overlap` × the smaller radius; `periodic` axes wrap at the packing's box.

@@ -239,6 +239,7 @@ ShearBox ShearBox::from_packing(const ShearBoxGeometry& geometry, const PackingS
   }
   // The top wall on the top of the packing's box (raised with it).
   const double y_top = p.box.y + lift;
+  std::vector<std::uint8_t> outside(p.centres.size(), 0);
   for (std::size_t i = 0; i < p.centres.size(); ++i) {
     const double r = p.radii[i], allowed = packing.max_overlap * r;
     if (depth_in_profile(i, 0.0) > allowed)
@@ -247,14 +248,36 @@ ShearBox ShearBox::from_packing(const ShearBoxGeometry& geometry, const PackingS
           "{:.3g}); raise the packing, or set specimen.packing_lift = true",
           p.where(i), depth_in_profile(i, 0.0) / r, packing.max_overlap));
     const double out = std::max(-(p.centres[i].x - r), p.centres[i].x + r - g.length);
+    const double above = p.centres[i].y + r - y_top;
+    if ((out > allowed || above > allowed) && packing.drop_outside) {
+      outside[i] = 1;
+      continue;
+    }
     if (out > allowed)
       throw InputError(
           fmt::format("{}: the grain reaches {:.3g} of its radius through a side wall (the box is "
-                      "the packing's, {:.4g} m long)",
+                      "the packing's, {:.4g} m long); to leave such grains out, set specimen.packing_drop_outside "
+                      "= true",
                       p.where(i), out / r, g.length));
-    if (p.centres[i].y + r - y_top > allowed)
-      throw InputError(fmt::format("{}: the grain reaches {:.3g} of its radius through the top of the packing's box",
-                                   p.where(i), (p.centres[i].y + r - y_top) / r));
+    if (above > allowed)
+      throw InputError(fmt::format("{}: the grain reaches {:.3g} of its radius through the top of the packing's box; "
+                                   "to leave such grains out, set specimen.packing_drop_outside = true",
+                                   p.where(i), above / r));
+  }
+  if (packing.drop_outside) {
+    Packing kept = p;
+    kept.centres.clear();
+    kept.radii.clear();
+    kept.lines.clear();
+    for (std::size_t i = 0; i < p.centres.size(); ++i) {
+      if (outside[i]) continue;
+      kept.centres.push_back(p.centres[i]);
+      kept.radii.push_back(p.radii[i]);
+      if (i < p.lines.size()) kept.lines.push_back(p.lines[i]);
+    }
+    s.dropped = p.centres.size() - kept.centres.size();
+    if (kept.centres.empty()) throw InputError(p.path + ": every grain of the packing lies outside the box");
+    p = std::move(kept);
   }
   p.box.y = y_top;
   check_grain_overlaps(p, packing.max_overlap, {false, false, true});

@@ -82,7 +82,8 @@ class ShearBox {
   // packing's box (set by the caller), its grains above the groove profile — as
   // they are, or raised to clear it (`packing.lift`) — and the top wall on the
   // top of its box. An InputError names the line of a grain that reaches through the
-  // profile, a side wall or another grain by more than the allowed overlap.
+  // profile, a side wall or another grain by more than the allowed overlap (through a
+  // side wall or the top: dropped and counted instead with `packing.drop_outside`).
   static ShearBox from_packing(const ShearBoxGeometry& geometry, const PackingSpecimen& packing,
                                const Material& material, const WorldSettings& settings);
 
@@ -90,6 +91,7 @@ class ShearBox {
   ShearBoxGeometry geometry;
   double solid_volume = 0.0;  // m³, of the grains still in the box
   std::size_t leaked = 0;     // grains removed since the last reset_leaked()
+  std::size_t dropped = 0;    // grains of a packing left out (PackingSpecimen::drop_outside)
   GrainGrowth growth;         // the grains' growth still to come in compact()
   std::uint64_t growth_steps = PlacementSettings{}.growth_steps;
   bool growth_top_wall_fixed = false;        // PlacementSettings::growth_top_wall_fixed

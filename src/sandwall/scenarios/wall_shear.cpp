@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -38,6 +39,12 @@ namespace {
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 // A normal stress this far (relative) from σn during shearing is worth a warning.
 constexpr double kServoWarning = 0.05;
+// The paper's box in d50 (100 × 20 × 5 mm at d50 = 0.5 mm): the default box; a 2D
+// layer is one d50 thick.
+constexpr double kPaperLengthD50 = 200.0;
+constexpr double kPaperHeightD50 = 40.0;
+constexpr double kPaperWidthD50 = 10.0;
+constexpr double kLayerWidthD50 = 1.0;
 // Steps between checks for grains that left the box.
 constexpr std::uint64_t kLeakCheckSteps = 100;
 
@@ -78,6 +85,24 @@ const KeySelection kSpecimenKeys{{"scenario", "grains.", "box.", "wall."},
                                  {"box.wall_friction_deg", "box.wall_rolling", "box.wall_stiffness",
                                   "wall.friction_deg", "wall.rolling", "wall.stiffness"}};
 
+// The key a box too large for the machine is blamed on: of the box's dimensions set
+// in the configuration, the one furthest above its default (the paper's box); none
+// set, the grain size.
+std::string largest_box_key(const Config& c, const ShearBoxGeometry& g) {
+  const std::array<std::pair<const char*, double>, 3> dimensions{
+      {{"box.length_d50", g.length / (kPaperLengthD50 * g.d50)},
+       {"box.height_d50", g.height / (kPaperHeightD50 * g.d50)},
+       {"box.width_d50", g.width / ((g.planar ? kLayerWidthD50 : kPaperWidthD50) * g.d50)}}};
+  std::string key = "grains.d_min";
+  double largest = 0.0;
+  for (const auto& [name, ratio] : dimensions)
+    if (c.has(name) && ratio > largest) {
+      key = name;
+      largest = ratio;
+    }
+  return key;
+}
+
 WallShearParams read_params(Config& c) {
   WallShearParams p;
   const WallShearParams defaults;  // the getters' fallbacks: each default written once, above
@@ -107,11 +132,11 @@ WallShearParams read_params(Config& c) {
     g.height = p.packing->packing.box.y;
     g.width = p.packing->packing.box.z;
   } else {
-    g.length = d50 * c.real("box.length_d50", 200.0, Bounds::positive(), "d50 (paper: 100 mm = 200·d50)");
-    g.height = d50 * c.real("box.height_d50", 40.0, Bounds::positive(), "d50 (paper: 20 mm = 40·d50)");
-    g.width = g.planar
-                  ? d50 * c.real("box.width_d50", 1.0, Bounds::positive(), "d50, the 2D layer's thickness")
-                  : d50 * c.real("box.width_d50", 10.0, Bounds::positive(), "d50, periodic (paper: 5 mm = 10·d50)");
+    g.length = d50 * c.real("box.length_d50", kPaperLengthD50, Bounds::positive(), "d50 (paper: 100 mm = 200·d50)");
+    g.height = d50 * c.real("box.height_d50", kPaperHeightD50, Bounds::positive(), "d50 (paper: 20 mm = 40·d50)");
+    g.width = g.planar ? d50 * c.real("box.width_d50", kLayerWidthD50, Bounds::positive(), "d50, the 2D layer's thickness")
+                       : d50 * c.real("box.width_d50", kPaperWidthD50, Bounds::positive(),
+                                      "d50, periodic (paper: 5 mm = 10·d50)");
   }
   // The neighbour grid needs three cells across a periodic width (cells of
   // 2·R_max + skin; the skin defaults to a tenth of the mean radius ≈ d50/20).
@@ -199,10 +224,7 @@ WallShearParams read_params(Config& c) {
   g.travel = p.displacement;
   // The grains that fill the box, and the saw-tooth mesh (4 triangles a period)
   // over the box's length, its travel and the margins.
-  check_memory(c,
-               p.packing                 ? "specimen.packing"
-               : c.has("box.length_d50") ? "box.length_d50"
-                                         : "grains.d_min",
+  check_memory(c, p.packing ? std::string("specimen.packing") : largest_box_key(c, g),
                p.packing ? static_cast<double>(p.packing->packing.centres.size())
                          : g.length * g.height * g.width / (1.0 + g.estimated_void_ratio) /
                                mean_grain_volume(p.grains.distribution),
@@ -580,9 +602,16 @@ void WallShearTest::place() {
     dir.log("loaded specimen " + saved);
   } else if (p.packing) {
     m.box = make_box(p);
-    dir.log(fmt::format("packing {}: {} grains, d50 = {:.4g} m, box {:.4g} × {:.4g} × {:.4g} m, e = {:.4f}",
-                        p.packing->packing.path, m.box.world.particles.size(), p.geometry.d50, p.geometry.length,
-                        m.box.height(), p.geometry.width, m.box.void_ratio()));
+    dir.log(fmt::format("packing {}: {} grains, d50 = {:.4g} m (the size unit of the box, the grooves and I: {}), "
+                        "box {:.4g} × {:.4g} × {:.4g} m, e = {:.4f}",
+                        p.packing->packing.path, m.box.world.particles.size(), p.geometry.d50,
+                        p.packing->d50_source, p.geometry.length, m.box.height(), p.geometry.width,
+                        m.box.void_ratio()));
+    if (const std::string w = unread_header_warning(*p.packing); !w.empty()) dir.log(w);
+    if (p.packing->drop_outside)
+      dir.log(fmt::format("packing: {} grains reaching through a side wall or the top left out "
+                          "(specimen.packing_drop_outside)",
+                          m.box.dropped));
     m.st.order.sort(m.box.world);
   } else {
     dir.log(
@@ -761,6 +790,11 @@ void WallShearTest::summarise() {
       {"residual_from_mm", 1e3 * r.residual_from},
       {"bottom_wall", bottom_wall_summary(dir.file("series.csv"), p)},
       {"eps_v_dilation_final_pct", 100.0 * r.final_volumetric_strain},
+      // εv is Δh over h0 measured from the valley floor of the grooves; over the height
+      // from the mean groove line (h0 − h_g/2, as YADE scripts measure it) the same Δh
+      // is this much larger (docs/configuration.md "Wall shear outputs").
+      {"eps_v_dilation_final_pct_from_mean_groove_line",
+       100.0 * r.final_volumetric_strain * st.h0 / (st.h0 - 0.5 * p.geometry.bottom.height)},
       {"leaked", st.leaked_shear},
       {"leaked_preparation", st.leaked_preparation},
       {"shear_velocity_m_per_s", p.velocity},
