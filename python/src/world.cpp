@@ -38,9 +38,10 @@ static_assert(sizeof(Vec3) == 3 * sizeof(double), "a Vec3 array is an (N, 3) arr
 // angle (tan ≥ ∞), and most likely degrees.
 double friction_in_radians(double radians, const char* what) {
   if (radians >= 0.0 && radians < std::numbers::pi / 2) return radians;
-  throw InputError(fmt::format("{} = {:g}: a friction angle in radians, from 0 to below π/2 (for degrees: "
-                               "math.radians({:g}))",
-                               what, radians, radians));
+  throw InputError(
+      fmt::format("{} = {:g}: a friction angle in radians, from 0 to below π/2 (for degrees: "
+                  "math.radians({:g}))",
+                  what, radians, radians));
 }
 
 Vec3 to_vec3(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
@@ -240,7 +241,9 @@ void bind_world(py::module_& m) {
       .def_readwrite("stiffness_ratio", &Material::stiffness_ratio, "-, ν_c = K_s/K_n")
       .def_property(
           "friction_angle", [](const Material& m) { return m.friction_angle; },
-          [](Material& m, double radians) { m.friction_angle = friction_in_radians(radians, "Material.friction_angle"); },
+          [](Material& m, double radians) {
+            m.friction_angle = friction_in_radians(radians, "Material.friction_angle");
+          },
           "rad, μ, in [0, π/2)")
       .def_readwrite("rolling", &Material::rolling)
       .def_readwrite("rolling_stiffness", &Material::rolling_stiffness, "-, β")
@@ -482,13 +485,17 @@ void bind_world(py::module_& m) {
            "touching sphere pairs: first, second (indices), force_on_second (N), branch (m, first → second)")
       // Views of the World's own memory (writeable where a state variable).
       .def_property_readonly(
-          "position", [](py::object s) { return vec3_view(s.cast<World&>().particles.position, s, "position", true); }, "m, (N, 3)")
+          "position", [](py::object s) { return vec3_view(s.cast<World&>().particles.position, s, "position", true); },
+          "m, (N, 3)")
       .def_property_readonly(
           "velocity", [](py::object s) { return vec3_view(s.cast<World&>().particles.velocity, s, "velocity", true); },
           "m/s, (N, 3), at the half step")
       .def_property_readonly(
           "angular_velocity",
-          [](py::object s) { return vec3_view(s.cast<World&>().particles.angular_velocity, s, "angular_velocity", true); }, "rad/s, (N, 3)")
+          [](py::object s) {
+            return vec3_view(s.cast<World&>().particles.angular_velocity, s, "angular_velocity", true);
+          },
+          "rad/s, (N, 3)")
       .def_property_readonly(
           "force", [](py::object s) { return vec3_view(s.cast<World&>().particles.force, s, "force", false); },
           "N, (N, 3), of the last step")
@@ -499,7 +506,8 @@ void bind_world(py::module_& m) {
           "rotation", [](py::object s) { return vec3_view(s.cast<World&>().particles.rotation, s, "rotation", false); },
           "rad, (N, 3), ∫ω dt")
       .def_property_readonly(
-          "displacement", [](py::object s) { return vec3_view(s.cast<World&>().particles.displacement, s, "displacement", false); },
+          "displacement",
+          [](py::object s) { return vec3_view(s.cast<World&>().particles.displacement, s, "displacement", false); },
           "m, (N, 3), ∫v dt since the stage began")
       .def_property_readonly(
           "radius", [](py::object s) { return column_view(s.cast<World&>().particles.radius, s, "radius"); }, "m, (N,)")

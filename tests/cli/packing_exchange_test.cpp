@@ -198,7 +198,8 @@ TEST(PackingExchange, AYadeStudysPackingIsReadWithWhatItLeavesSaid) {
   const std::string dir = fresh("exchange_yade");
   o = run("run " + packing_wall_shear_file() + " --quiet --threads 1 --set specimen.packing=" + path +
           " --set specimen.packing_drop_outside=true --set specimen.packing_consolidate=false "
-          "--set shear.displacement=0.02e-3 --set shear.residual_from=0 --set output.vtk_interval=0 --output " + dir);
+          "--set shear.displacement=0.02e-3 --set shear.residual_from=0 --set output.vtk_interval=0 --output " +
+          dir);
   ASSERT_EQ(o.status, 0) << o.output;
   const std::string log = read_all(dir + "/log.txt");
   EXPECT_NE(log.find("1 grains reaching through a side wall or the top left out"), std::string::npos) << log;

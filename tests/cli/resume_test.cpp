@@ -405,7 +405,8 @@ std::map<std::string, std::string> run_files(const std::string& dir) {
     }
     if (entry.path().extension() == ".json") {
       nlohmann::json j = nlohmann::json::parse(content);
-      for (const char* clock : {"preparation_wall_s", "shear_wall_s", "particle_steps_per_s", "checksum"}) j.erase(clock);
+      for (const char* clock : {"preparation_wall_s", "shear_wall_s", "particle_steps_per_s", "checksum"})
+        j.erase(clock);
       content = j.dump(1);
     }
     files[relative] = content;

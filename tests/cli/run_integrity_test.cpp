@@ -28,9 +28,9 @@ Outcome run(const std::string& args) { return sandwall::testing::run_sandwall(ar
 
 const std::string kTriaxialFile = std::string(SANDWALL_SOURCE_DIR) + "/examples/triaxial/quick.toml";
 // A 200-grain triaxial to 0.2 % axial strain: a few seconds.
-const std::vector<std::string> kTriaxial{kTriaxialFile,         "--quiet", "--threads",
-                                         "1",                   "--set",   "grains.count=200",
-                                         "--set",               "triaxial.final_axial_strain=0.002"};
+const std::vector<std::string> kTriaxial{
+    kTriaxialFile, "--quiet",          "--threads", "1",
+    "--set",       "grains.count=200", "--set",     "triaxial.final_axial_strain=0.002"};
 
 std::string fresh(const std::string& name) {
   const std::string dir = temp_path(name);
@@ -116,15 +116,19 @@ TEST(Plots, AFailedPlotIsAnErrorWithItsReason) {
 TEST(RunDirectory, OverwriteKeepsEveryFileSandwallDidNotWrite) {
   const std::string dir = fresh("integrity_overwrite");
   ASSERT_EQ(run_triaxial(dir), 0);
-  const std::vector<std::string> mine{"vtk/mine.vtu", "plots/my_figure.png", "analysis/mine.csv",
+  const std::vector<std::string> mine{"vtk/mine.vtu",         "plots/my_figure.png",  "analysis/mine.csv",
                                       "checkpoint/notes.txt", "snapshots/mine.state", "mine.txt"};
   for (const std::string& f : mine) {
     std::filesystem::create_directories(std::filesystem::path(dir + "/" + f).parent_path());
     write_text(dir + "/" + f, "mine");
   }
   // What an earlier run of sandwall left there goes.
-  const std::vector<std::string> ours{"vtk/spheres_0003.vtu", "vtk/walls.pvd", "snapshots/peak.state",
-                                      "analysis/peak.json", "checkpoint/state-000000001000.bin", "failure.state"};
+  const std::vector<std::string> ours{"vtk/spheres_0003.vtu",
+                                      "vtk/walls.pvd",
+                                      "snapshots/peak.state",
+                                      "analysis/peak.json",
+                                      "checkpoint/state-000000001000.bin",
+                                      "failure.state"};
   for (const std::string& f : ours) {
     std::filesystem::create_directories(std::filesystem::path(dir + "/" + f).parent_path());
     write_text(dir + "/" + f, "stale");
@@ -145,8 +149,8 @@ TEST(RunDirectory, OverwriteKeepsEveryFileSandwallDidNotWrite) {
 TEST(Check, VerifiesTheSpecimenItLoads) {
   const std::string dir = fresh("integrity_check");
   std::filesystem::copy(finished_run(), dir, std::filesystem::copy_options::recursive);
-  const std::string check = "check " + kTriaxialFile + " --set grains.count=200 --set specimen.load=\\\"" + dir +
-                            "/specimen.state\\\"";
+  const std::string check =
+      "check " + kTriaxialFile + " --set grains.count=200 --set specimen.load=\\\"" + dir + "/specimen.state\\\"";
   ASSERT_EQ(run(check).status, 0) << run(check).output;
 
   std::string state = read_all(dir + "/specimen.state");
@@ -167,8 +171,7 @@ TEST(Check, VerifiesTheSpecimenItLoads) {
   EXPECT_NE(o.output.find("specimen.state.json: its checksum does not match"), std::string::npos) << o.output;
   write_text(dir + "/specimen.state.json", record);
 
-  o = run("check " + kTriaxialFile + " --set grains.count=300 --set specimen.load=\\\"" + dir +
-          "/specimen.state\\\"");
+  o = run("check " + kTriaxialFile + " --set grains.count=300 --set specimen.load=\\\"" + dir + "/specimen.state\\\"");
   EXPECT_EQ(o.status, 2) << o.output;
   EXPECT_NE(o.output.find("grains.count = 300 here, 200 in the specimen"), std::string::npos) << o.output;
 }
@@ -193,8 +196,8 @@ TEST(Run, AClosedStdoutDoesNotEndTheRun) {
   const pid_t pid = fork();
   if (pid == 0) {
     dup2(pipe_fds[1], STDOUT_FILENO);
-    execl(SANDWALL_BINARY, SANDWALL_BINARY, "run", kTriaxialFile.c_str(), "--threads", "1", "--set",
-          "grains.count=200", "--set", "triaxial.final_axial_strain=0.002", "--output", dir.c_str(), nullptr);
+    execl(SANDWALL_BINARY, SANDWALL_BINARY, "run", kTriaxialFile.c_str(), "--threads", "1", "--set", "grains.count=200",
+          "--set", "triaxial.final_axial_strain=0.002", "--output", dir.c_str(), nullptr);
     _exit(127);
   }
   close(pipe_fds[1]);

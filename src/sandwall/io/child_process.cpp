@@ -41,8 +41,7 @@ ChildOutcome run_child(const std::vector<std::string>& argv, std::size_t tail_by
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) break;
     outcome.error_tail.append(buffer, static_cast<std::size_t>(n));
-    if (outcome.error_tail.size() > 2 * tail_bytes)
-      outcome.error_tail.erase(0, outcome.error_tail.size() - tail_bytes);
+    if (outcome.error_tail.size() > 2 * tail_bytes) outcome.error_tail.erase(0, outcome.error_tail.size() - tail_bytes);
   }
   ::close(err_pipe[0]);
   if (outcome.error_tail.size() > tail_bytes) outcome.error_tail.erase(0, outcome.error_tail.size() - tail_bytes);

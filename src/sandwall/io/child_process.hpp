@@ -9,9 +9,9 @@
 namespace sandwall {
 
 struct ChildOutcome {
-  bool started = false;     // the program could be started at all
-  int status = -1;          // its exit status; -1 when killed by a signal or not started
-  std::string error_tail;   // the last lines it wrote to stderr (for the message of a failure)
+  bool started = false;    // the program could be started at all
+  int status = -1;         // its exit status; -1 when killed by a signal or not started
+  std::string error_tail;  // the last lines it wrote to stderr (for the message of a failure)
   bool succeeded() const { return started && status == 0; }
 };
 

@@ -289,10 +289,11 @@ void Config::reject_unknown() const {
       const auto kd = known.rfind('.');
       if (kd != std::string::npos && known.substr(kd + 1) == name) elsewhere = known;
     }
-    std::string hint = !elsewhere.empty() ? " ('" + name + "' is a key of [" + elsewhere.substr(0, elsewhere.rfind('.')) +
-                                                "]: did you mean '" + elsewhere + "'?)"
-                       : best_d <= 3      ? " (did you mean '" + best + "'?)"
-                                          : "";
+    std::string hint = !elsewhere.empty()
+                           ? " ('" + name + "' is a key of [" + elsewhere.substr(0, elsewhere.rfind('.')) +
+                                 "]: did you mean '" + elsewhere + "'?)"
+                       : best_d <= 3 ? " (did you mean '" + best + "'?)"
+                                     : "";
     std::string known_here;
     for (const std::string& known : known_) {
       const auto kd = known.rfind('.');

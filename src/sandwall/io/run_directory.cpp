@@ -59,9 +59,8 @@ const std::vector<std::string> kRunFiles{
     "config.effective.toml", "log.txt", "series.csv", "summary.json", "specimen.state", "specimen.state.json",
     "failure.state", "checkpoint/driver.json", "checkpoint/state-*.bin",
     // snapshots and analysis are labelled peak, end or u_<mm>mm (run_outputs.hpp)
-    "snapshots/index.json", "snapshots/peak.state", "snapshots/end.state", "snapshots/u_*mm.state",
-    "vtk/spheres_*.vtu", "vtk/contacts_*.vtu", "vtk/walls_*.vtu", "vtk/spheres.pvd", "vtk/contacts.pvd",
-    "vtk/walls.pvd",
+    "snapshots/index.json", "snapshots/peak.state", "snapshots/end.state", "snapshots/u_*mm.state", "vtk/spheres_*.vtu",
+    "vtk/contacts_*.vtu", "vtk/walls_*.vtu", "vtk/spheres.pvd", "vtk/contacts.pvd", "vtk/walls.pvd",
     // `analyze`
     "analysis/peak.json", "analysis/end.json", "analysis/u_*mm.json", "analysis/profile_*.csv", "analysis/map_*.csv",
     "analysis/fabric_*.csv", "analysis/spheres_*.csv", "analysis/contacts_*.csv", "analysis/wall_contacts_*.csv",
@@ -230,8 +229,9 @@ CsvSeries CsvSeries::resume(const std::string& path, const SeriesMark& at, const
   rows.resize(static_cast<std::size_t>(bytes));
   fnv1a_bytes(s.digest_, rows.data(), rows.size());
   if (verify && s.digest_ != at.digest)
-    throw InputError(path + ": its rows up to the checkpoint are not the ones the run wrote (the file was edited or "
-                            "damaged since); cannot resume — restore it, or start the run again");
+    throw InputError(path +
+                     ": its rows up to the checkpoint are not the ones the run wrote (the file was edited or "
+                     "damaged since); cannot resume — restore it, or start the run again");
   s.path_ = path;
   s.bytes_ = bytes;
   if (!writes_run_files()) return s;

@@ -84,11 +84,9 @@ class CsvSeries {
   // appending would put rows under the wrong names; so is one whose first `at.bytes`
   // are not the rows the checkpoint saw (`at.digest`; not checked where `verify` is
   // false: a checkpoint written before series were digested).
-  static CsvSeries resume(const std::string& path, const SeriesMark& at, const std::string& header,
-                          bool verify = true);
+  static CsvSeries resume(const std::string& path, const SeriesMark& at, const std::string& header, bool verify = true);
   ~CsvSeries();
-  CsvSeries(CsvSeries&& o) noexcept
-      : file_(o.file_), path_(std::move(o.path_)), bytes_(o.bytes_), digest_(o.digest_) {
+  CsvSeries(CsvSeries&& o) noexcept : file_(o.file_), path_(std::move(o.path_)), bytes_(o.bytes_), digest_(o.digest_) {
     o.file_ = nullptr;
   }
   CsvSeries(const CsvSeries&) = delete;

@@ -75,9 +75,9 @@ std::optional<PackingSpecimen> read_packing_specimen(Config& c, bool shear_box) 
   const std::size_t n = d.size();
   const double median = n % 2 == 1 ? d[n / 2] : 0.5 * (d[n / 2 - 1] + d[n / 2]);
   s.d50_source = c.has("specimen.packing_d50") ? "specimen.packing_d50"
-                 : s.packing.d50 > 0.0              ? "the file's '# d50' line"
-                                                    : "the grains' median diameter by number; set specimen.packing_d50 "
-                                                      "for a nominal one";
+                 : s.packing.d50 > 0.0         ? "the file's '# d50' line"
+                                               : "the grains' median diameter by number; set specimen.packing_d50 "
+                                                 "for a nominal one";
   s.d50 = c.real("specimen.packing_d50", s.packing.d50 > 0.0 ? s.packing.d50 : median, Bounds::positive(),
                  "m, the size unit (default: the file's '# d50' line, or the grains' median diameter)");
   s.d_max = d.back();

@@ -39,13 +39,13 @@ struct PackingSpecimen {
   // diameter by number (the nominal d50 of a linear distribution).
   double d50 = 0.0;
   std::string d50_source;  // which of the three, for the log
-  double d_max = 0.0;  // m, the largest grain's diameter
+  double d_max = 0.0;      // m, the largest grain's diameter
 };
 
 // Reads `specimen.packing` and its keys (`packing_consolidate`, `packing_max_overlap`,
-// `packing_d50`, and in the shear box `packing_lift`, `packing_drop_outside`) and the packing itself; none when the key is
-// absent or empty. With a packing, the keys that describe a preparation or the grains
-// and the box it would make are refused, naming the key.
+// `packing_d50`, and in the shear box `packing_lift`, `packing_drop_outside`) and the packing itself; none when the key
+// is absent or empty. With a packing, the keys that describe a preparation or the grains and the box it would make are
+// refused, naming the key.
 std::optional<PackingSpecimen> read_packing_specimen(Config& c, bool shear_box);
 
 // The log's warning about the name–value fields of the packing's header that sandwall

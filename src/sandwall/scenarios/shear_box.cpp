@@ -260,9 +260,10 @@ ShearBox ShearBox::from_packing(const ShearBoxGeometry& geometry, const PackingS
                       "= true",
                       p.where(i), out / r, g.length));
     if (above > allowed)
-      throw InputError(fmt::format("{}: the grain reaches {:.3g} of its radius through the top of the packing's box; "
-                                   "to leave such grains out, set specimen.packing_drop_outside = true",
-                                   p.where(i), above / r));
+      throw InputError(
+          fmt::format("{}: the grain reaches {:.3g} of its radius through the top of the packing's box; "
+                      "to leave such grains out, set specimen.packing_drop_outside = true",
+                      p.where(i), above / r));
   }
   if (packing.drop_outside) {
     Packing kept = p;

@@ -189,9 +189,10 @@ std::string run_sweep(const SweepOptions& o) {
   const bool all_set = std::all_of(variants.begin(), variants.end(), [](const Variant& v) { return v.threads > 0; });
   const bool one_count = std::all_of(variants.begin(), variants.end(),
                                      [&](const Variant& v) { return v.threads == variants.front().threads; });
-  const std::string each = all_set && one_count ? fmt::format("{} thread(s) each (run.threads)", variants.front().threads)
-                           : all_set            ? std::string("the threads of each one's run.threads")
-                                                : fmt::format("{} thread(s) each where run.threads is 0", threads);
+  const std::string each = all_set && one_count
+                               ? fmt::format("{} thread(s) each (run.threads)", variants.front().threads)
+                           : all_set ? std::string("the threads of each one's run.threads")
+                                     : fmt::format("{} thread(s) each where run.threads is 0", threads);
   dir.log(fmt::format("sweep: {} variants ({} to run, {} finished before), {} at a time with {}", variants.size(),
                       pending, variants.size() - pending, jobs, each));
   const std::string exe = self_executable();

@@ -307,8 +307,7 @@ LabRun TriaxialTest::Impl::open(Config& config, const LabTestOptions& options,
                         p.state_note);
     // 0: a checkpoint of before 2026-12, without it.
     if (impl.st.solid_volume > 0.0) impl.specimen.solid_volume = impl.st.solid_volume;
-    impl.series.emplace(
-        resume_series(lab.dir.file("series.csv"), *j, kSeriesHeader));
+    impl.series.emplace(resume_series(lab.dir.file("series.csv"), *j, kSeriesHeader));
     lab.dir.log(fmt::format("resumed from checkpoint at step {}", impl.specimen.world.step_count()));
     impl.resumed = true;
   }
@@ -434,8 +433,8 @@ void TriaxialTest::consolidate() {
                         m.st.preparation_wall_s));
   }
   if (writes_run_files()) m.specimen.world.save_state(dir.file("specimen.state"), p.state_note);
-  write_specimen_record(dir, {m.specimen.world.particles.solid_volume(), 0, m.st.compaction, m.st.order,
-                              m.st.preparation_wall_s});
+  write_specimen_record(
+      dir, {m.specimen.world.particles.solid_volume(), 0, m.st.compaction, m.st.order, m.st.preparation_wall_s});
   // The saved specimen supersedes the preparation's checkpoint.
   remove_checkpoint(dir);
 }
@@ -467,16 +466,18 @@ void TriaxialTest::shear() {
   const bool has_inner = std::min({size.x, size.y, size.z}) > 2.0 * kInnerInset * grains.d50;
   if (!m.resumed) st.e0_inner = has_inner ? specimen.inner_void_ratio(kInnerInset * grains.d50) : 0.0;
   const std::string inner = has_inner ? fmt::format("{:.4f} {:g} d50 inside the walls", st.e0_inner, kInnerInset)
-                                      : fmt::format("not measured inside the walls: the specimen is narrower than "
-                                                    "{:g} d50",
-                                                    2.0 * kInnerInset);
+                                      : fmt::format(
+                                            "not measured inside the walls: the specimen is narrower than "
+                                            "{:g} d50",
+                                            2.0 * kInnerInset);
   // Two d50s, each named: the grains' by mass (the sieve's, the summary's d50_m) and
   // the size unit of the inertial number (the distribution's nominal, or the packing's).
   const double rate_d50 = p.packing ? p.packing->d50 : p.grains.distribution.nominal_d50();
-  lab_.dir.log(fmt::format("specimen: {} grains, d50 = {:.3g} m (by mass), U_c = {:.2f}, e0 = {:.4f} ({}), box {:.4g} "
-                           "× {:.4g} × {:.4g} m; the inertial number's d50 = {:.3g} m ({})",
-                           grains.count, grains.d50, grains.uniformity, st.e0, inner, size.x, size.y, size.z,
-                           rate_d50, p.packing ? "the packing's, specimen.packing_d50" : "the distribution's nominal"));
+  lab_.dir.log(
+      fmt::format("specimen: {} grains, d50 = {:.3g} m (by mass), U_c = {:.2f}, e0 = {:.4f} ({}), box {:.4g} "
+                  "× {:.4g} × {:.4g} m; the inertial number's d50 = {:.3g} m ({})",
+                  grains.count, grains.d50, grains.uniformity, st.e0, inner, size.x, size.y, size.z, rate_d50,
+                  p.packing ? "the packing's, specimen.packing_d50" : "the distribution's nominal"));
 
   world.controllers.clear();
   for (std::size_t wall : {CubeWall::x_minus, CubeWall::x_plus, CubeWall::z_minus, CubeWall::z_plus})

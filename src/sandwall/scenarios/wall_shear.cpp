@@ -134,9 +134,10 @@ WallShearParams read_params(Config& c) {
   } else {
     g.length = d50 * c.real("box.length_d50", kPaperLengthD50, Bounds::positive(), "d50 (paper: 100 mm = 200·d50)");
     g.height = d50 * c.real("box.height_d50", kPaperHeightD50, Bounds::positive(), "d50 (paper: 20 mm = 40·d50)");
-    g.width = g.planar ? d50 * c.real("box.width_d50", kLayerWidthD50, Bounds::positive(), "d50, the 2D layer's thickness")
-                       : d50 * c.real("box.width_d50", kPaperWidthD50, Bounds::positive(),
-                                      "d50, periodic (paper: 5 mm = 10·d50)");
+    g.width =
+        g.planar
+            ? d50 * c.real("box.width_d50", kLayerWidthD50, Bounds::positive(), "d50, the 2D layer's thickness")
+            : d50 * c.real("box.width_d50", kPaperWidthD50, Bounds::positive(), "d50, periodic (paper: 5 mm = 10·d50)");
   }
   // The neighbour grid needs three cells across a periodic width (cells of
   // 2·R_max + skin; the skin defaults to a tenth of the mean radius ≈ d50/20).
@@ -547,8 +548,7 @@ LabRun WallShearTest::Impl::open(Config& config, const LabTestOptions& options,
     check_resumed_state(lab.dir.path(), "the checkpoint", load_checkpoint_state(lab.dir, *m.checkpoint, m.box.world),
                         p.resumed_note);
     m.box.solid_volume = m.checkpoint->at("solid_volume");
-    m.series.emplace(
-        resume_series(lab.dir.file("series.csv"), *m.checkpoint, kSeriesHeader));
+    m.series.emplace(resume_series(lab.dir.file("series.csv"), *m.checkpoint, kSeriesHeader));
     lab.dir.log(fmt::format("resumed from checkpoint at step {}", m.box.world.step_count()));
   }
   return lab;
@@ -602,16 +602,17 @@ void WallShearTest::place() {
     dir.log("loaded specimen " + saved);
   } else if (p.packing) {
     m.box = make_box(p);
-    dir.log(fmt::format("packing {}: {} grains, d50 = {:.4g} m (the size unit of the box, the grooves and I: {}), "
-                        "box {:.4g} × {:.4g} × {:.4g} m, e = {:.4f}",
-                        p.packing->packing.path, m.box.world.particles.size(), p.geometry.d50,
-                        p.packing->d50_source, p.geometry.length, m.box.height(), p.geometry.width,
-                        m.box.void_ratio()));
+    dir.log(
+        fmt::format("packing {}: {} grains, d50 = {:.4g} m (the size unit of the box, the grooves and I: {}), "
+                    "box {:.4g} × {:.4g} × {:.4g} m, e = {:.4f}",
+                    p.packing->packing.path, m.box.world.particles.size(), p.geometry.d50, p.packing->d50_source,
+                    p.geometry.length, m.box.height(), p.geometry.width, m.box.void_ratio()));
     if (const std::string w = unread_header_warning(*p.packing); !w.empty()) dir.log(w);
     if (p.packing->drop_outside)
-      dir.log(fmt::format("packing: {} grains reaching through a side wall or the top left out "
-                          "(specimen.packing_drop_outside)",
-                          m.box.dropped));
+      dir.log(
+          fmt::format("packing: {} grains reaching through a side wall or the top left out "
+                      "(specimen.packing_drop_outside)",
+                      m.box.dropped));
     m.st.order.sort(m.box.world);
   } else {
     dir.log(

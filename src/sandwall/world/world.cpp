@@ -208,9 +208,10 @@ void World::check_sizes() const {
   constexpr double kSmallestRadius = 1e-9;  // m
   for (std::size_t i = 0; i < particles.size(); ++i)
     if (!(particles.radius[i] >= kSmallestRadius && std::isfinite(particles.radius[i])))
-      throw InputError(fmt::format("sphere {} has a radius of {:.3g} m: radii are in metres, from 1 nm up "
-                                   "(a grain of 0.5 mm is 0.5e-3)",
-                                   i, particles.radius[i]));
+      throw InputError(
+          fmt::format("sphere {} has a radius of {:.3g} m: radii are in metres, from 1 nm up "
+                      "(a grain of 0.5 mm is 0.5e-3)",
+                      i, particles.radius[i]));
 }
 
 // Spheres placed on top of each other have no contact normal (the first step's
@@ -223,8 +224,8 @@ void World::check_first_overlaps() const {
     const double distance = norm(particles.position[b] + pairs.shift(p) - particles.position[a]);
     const Vec3 x = particles.position[a];
     if (distance <= 1e-9 * (ra + rb))
-      throw InputError(fmt::format("spheres {} and {} have the same centre ({:.6g}, {:.6g}, {:.6g}) m: place them apart",
-                                   a, b, x.x, x.y, x.z));
+      throw InputError(fmt::format(
+          "spheres {} and {} have the same centre ({:.6g}, {:.6g}, {:.6g}) m: place them apart", a, b, x.x, x.y, x.z));
     const double overlap = (ra + rb - distance) / std::min(ra, rb);
     if (overlap > settings.max_overlap_fraction)
       throw InputError(fmt::format(

@@ -171,6 +171,7 @@ class Reader {
     array(rows);
     c.set_rows(rows);
   }
+
  public:
   // Bytes of the file after the read position; reading through checksums them.
   std::uint64_t remaining() {
