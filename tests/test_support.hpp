@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -47,6 +48,13 @@ inline double wall_stiffness(double r, double e = 300e6) { return 4.0 / 3.0 * e 
 
 inline std::string temp_path(const std::string& name) {
   return (std::string(::testing::TempDir()) + "/sandwall_" + name);
+}
+
+// temp_path(name), emptied: a fresh place for a test's run directory.
+inline std::string fresh_temp_path(const std::string& name) {
+  const std::string path = temp_path(name);
+  std::filesystem::remove_all(path);
+  return path;
 }
 
 inline void write_text(const std::string& path, const std::string& text) { std::ofstream(path) << text; }

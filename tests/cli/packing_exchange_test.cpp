@@ -14,6 +14,7 @@
 #include "cli/sandwall_process.hpp"
 #include "test_support.hpp"
 
+using sandwall::testing::fresh_temp_path;
 using sandwall::testing::Outcome;
 using sandwall::testing::read_all;
 using sandwall::testing::temp_path;
@@ -22,12 +23,6 @@ using sandwall::testing::write_text;
 namespace {
 
 Outcome run(const std::string& args) { return sandwall::testing::run_sandwall(args); }
-
-std::string fresh(const std::string& name) {
-  const std::string dir = temp_path(name);
-  std::filesystem::remove_all(dir);
-  return dir;
-}
 
 nlohmann::json summary(const std::string& dir) { return nlohmann::json::parse(read_all(dir + "/summary.json")); }
 
@@ -81,7 +76,8 @@ std::vector<std::string> sorted_lines(const std::string& path) {
 // resume without checkpoint shears the run's specimen.state again); consolidated
 // first, it keeps the void ratio it was exported with.
 TEST(PackingExchange, TriaxialFromAPackingGivesTheBitsOfItsSavedState) {
-  const std::string a = fresh("exchange_tri_a"), b = fresh("exchange_tri_b"), c = fresh("exchange_tri_c");
+  const std::string a = fresh_temp_path("exchange_tri_a"), b = fresh_temp_path("exchange_tri_b"),
+                    c = fresh_temp_path("exchange_tri_c");
   ASSERT_EQ(run("run " + kTriaxial + " --output " + a).status, 0);
   const Outcome exported = run("export " + a);
   ASSERT_EQ(exported.status, 0) << exported.output;
@@ -113,7 +109,7 @@ TEST(PackingExchange, TriaxialFromAPackingGivesTheBitsOfItsSavedState) {
 // spheres to the bit, in the same box, with the same void ratio; YADE text and
 // LAMMPS data hold every sphere.
 TEST(PackingExchange, WallShearSpecimenExportedAndImportedIsTheSameSpecimen) {
-  const std::string w = fresh("exchange_ws_w"), v = fresh("exchange_ws_v");
+  const std::string w = fresh_temp_path("exchange_ws_w"), v = fresh_temp_path("exchange_ws_v");
   ASSERT_EQ(run("run " + kWallShear + " --output " + w).status, 0);
   ASSERT_EQ(run("export " + w).status, 0);
   const std::string first = w + "/export/specimen_packing.txt";
@@ -152,7 +148,7 @@ TEST(PackingExchange, BadPackingsStopBeforeTheFirstStepNamingFileAndLine) {
     const std::string path = temp_path(name);
     write_text(path, text);
     const Outcome o = run("run " + packing_triaxial() + " --set specimen.packing=" + path + extra + " --output " +
-                          fresh("exchange_bad"));
+                          fresh_temp_path("exchange_bad"));
     EXPECT_EQ(o.status, 2) << o.output;
     EXPECT_EQ(std::count(o.output.begin(), o.output.end(), '\n'), 1) << o.output;
     return o.output;
@@ -195,7 +191,7 @@ TEST(PackingExchange, AYadeStudysPackingIsReadWithWhatItLeavesSaid) {
   EXPECT_NE(o.output.find("yade_box.txt:3: the grain reaches"), std::string::npos) << o.output;
   EXPECT_NE(o.output.find("specimen.packing_drop_outside = true"), std::string::npos) << o.output;
 
-  const std::string dir = fresh("exchange_yade");
+  const std::string dir = fresh_temp_path("exchange_yade");
   o = run("run " + packing_wall_shear_file() + " --quiet --threads 1 --set specimen.packing=" + path +
           " --set specimen.packing_drop_outside=true --set specimen.packing_consolidate=false "
           "--set shear.displacement=0.02e-3 --set shear.residual_from=0 --set output.vtk_interval=0 --output " +
@@ -217,4 +213,18 @@ TEST(PackingExchange, AYadeStudysPackingIsReadWithWhatItLeavesSaid) {
   const double h0 = s["h0_m"], hg = s["groove"]["height_m"];
   EXPECT_DOUBLE_EQ(s["eps_v_dilation_final_pct_from_mean_groove_line"].get<double>(),
                    s["eps_v_dilation_final_pct"].get<double>() * h0 / (h0 - 0.5 * hg));
+}
+
+// A specimen too narrow for the measuring cube 2 d50 inside its walls (one grain) says
+// so, and its e0_inner is null: it printed "inf" without a word.
+TEST(PackingExchange, ASpecimenTooNarrowForItsInnerCubeSaysSo) {
+  const std::string path = own("one_grain.txt");
+  write_text(path, "# box 0.01 0.01 0.01\n0.005 0.005 0.005 0.001\n");
+  const std::string dir = fresh_temp_path("exchange_one_grain");
+  const Outcome o = run("run " + packing_triaxial() + " --set specimen.packing=" + path + " --output " + dir);
+  ASSERT_EQ(o.status, 0) << o.output;
+  const std::string log = read_all(dir + "/log.txt");
+  EXPECT_NE(log.find("not measured inside the walls: the specimen is narrower than 4 d50"), std::string::npos) << log;
+  EXPECT_EQ(log.find("inf"), std::string::npos) << log;
+  EXPECT_TRUE(summary(dir)["e0_inner"].is_null());
 }

@@ -16,6 +16,7 @@
 #include "cli/sandwall_process.hpp"
 #include "test_support.hpp"
 
+using sandwall::testing::fresh_temp_path;
 using sandwall::testing::Outcome;
 using sandwall::testing::read_all;
 using sandwall::testing::temp_path;
@@ -32,12 +33,6 @@ const std::vector<std::string> kTriaxial{
     kTriaxialFile, "--quiet",          "--threads", "1",
     "--set",       "grains.count=200", "--set",     "triaxial.final_axial_strain=0.002"};
 
-std::string fresh(const std::string& name) {
-  const std::string dir = temp_path(name);
-  std::filesystem::remove_all(dir);
-  return dir;
-}
-
 // `sandwall run` of the small triaxial into `dir` (any characters), without a shell.
 int run_triaxial(const std::string& dir, const std::vector<std::string>& extra = {}) {
   std::vector<std::string> args{"run"};
@@ -47,10 +42,12 @@ int run_triaxial(const std::string& dir, const std::vector<std::string>& extra =
   return wait_exit(sandwall::testing::start_sandwall(args));
 }
 
-// The small triaxial, run once for the tests that only read it.
+// The small triaxial, run once for the tests that only read it: one per test, as ctest
+// runs the tests of this file as processes of their own, side by side.
 const std::string& finished_run() {
   static const std::string dir = [] {
-    const std::string d = fresh("integrity_run");
+    const std::string d = fresh_temp_path(std::string("integrity_run_") +
+                                          ::testing::UnitTest::GetInstance()->current_test_info()->name());
     EXPECT_EQ(run_triaxial(d), 0);
     return d;
   }();
@@ -64,7 +61,7 @@ bool have_matplotlib() { return std::system("/usr/bin/python3 -c 'import matplot
 // The report's injection: a quote in --output ran `touch` through the plotting step's shell.
 TEST(Plots, AQuoteInTheRunDirectoryIsNotAShellCommand) {
   if (!have_matplotlib()) GTEST_SKIP() << "no Python with matplotlib";
-  const std::string base = fresh("integrity_injection");
+  const std::string base = fresh_temp_path("integrity_injection");
   std::filesystem::create_directories(base);
   const std::string dir = base + "/inj';touch " + base + "/INJECTED;'x";
   ASSERT_EQ(run_triaxial(dir), 0);
@@ -76,7 +73,7 @@ TEST(Plots, AQuoteInTheRunDirectoryIsNotAShellCommand) {
 // the separator) get their pictures from `sandwall plot`, and its output says where.
 TEST(Plots, PathsOfEveryPrintableCharacterReachThePlotsIntact) {
   if (!have_matplotlib()) GTEST_SKIP() << "no Python with matplotlib";
-  const std::string base = fresh("integrity_printable");
+  const std::string base = fresh_temp_path("integrity_printable");
   std::filesystem::create_directories(base);
   std::string printable;
   for (char c = ' '; c <= '~'; ++c)
@@ -102,7 +99,7 @@ TEST(Plots, PathsOfEveryPrintableCharacterReachThePlotsIntact) {
 // "pictures in …".
 TEST(Plots, AFailedPlotIsAnErrorWithItsReason) {
   if (!have_matplotlib()) GTEST_SKIP() << "no Python with matplotlib";
-  const std::string dir = fresh("integrity_failed_plot");
+  const std::string dir = fresh_temp_path("integrity_failed_plot");
   std::filesystem::copy(finished_run(), dir, std::filesystem::copy_options::recursive);
   write_text(dir + "/series.csv", "not,a,series\nx,y\n");
   const Outcome o = run("plot " + dir);
@@ -114,7 +111,7 @@ TEST(Plots, AFailedPlotIsAnErrorWithItsReason) {
 // The report's case: vtk/mine.vtu, plots/my_figure.png and analysis/mine.csv were
 // removed by --overwrite of a run that never writes vtk/ or analysis/.
 TEST(RunDirectory, OverwriteKeepsEveryFileSandwallDidNotWrite) {
-  const std::string dir = fresh("integrity_overwrite");
+  const std::string dir = fresh_temp_path("integrity_overwrite");
   ASSERT_EQ(run_triaxial(dir), 0);
   const std::vector<std::string> mine{"vtk/mine.vtu",         "plots/my_figure.png",  "analysis/mine.csv",
                                       "checkpoint/notes.txt", "snapshots/mine.state", "mine.txt"};
@@ -147,7 +144,7 @@ TEST(RunDirectory, OverwriteKeepsEveryFileSandwallDidNotWrite) {
 // `check` loads and verifies what it names, as `run` would: a damaged state, a record
 // edited beside it, and a specimen of other grains are refused.
 TEST(Check, VerifiesTheSpecimenItLoads) {
-  const std::string dir = fresh("integrity_check");
+  const std::string dir = fresh_temp_path("integrity_check");
   std::filesystem::copy(finished_run(), dir, std::filesystem::copy_options::recursive);
   const std::string check =
       "check " + kTriaxialFile + " --set grains.count=200 --set specimen.load=\\\"" + dir + "/specimen.state\\\"";
@@ -177,7 +174,7 @@ TEST(Check, VerifiesTheSpecimenItLoads) {
 }
 
 TEST(Analyze, AMissingDirectoryIsAnErrorAndIsNotCreated) {
-  const std::string dir = fresh("integrity_no_such_run");
+  const std::string dir = fresh_temp_path("integrity_no_such_run");
   const Outcome o = run("analyze " + dir);
   EXPECT_EQ(o.status, 2) << o.output;
   EXPECT_NE(o.output.find("no such run directory"), std::string::npos) << o.output;
@@ -189,7 +186,7 @@ TEST(Analyze, AMissingDirectoryIsAnErrorAndIsNotCreated) {
 
 // `sandwall run … | head`: the reader goes, the run goes on to its end.
 TEST(Run, AClosedStdoutDoesNotEndTheRun) {
-  const std::string dir = fresh("integrity_sigpipe");
+  const std::string dir = fresh_temp_path("integrity_sigpipe");
   int pipe_fds[2];
   ASSERT_EQ(pipe(pipe_fds), 0);
   close(pipe_fds[0]);  // nobody reads
@@ -209,7 +206,7 @@ TEST(Run, AClosedStdoutDoesNotEndTheRun) {
 // A relative specimen.load is the file the run started with from any directory: its
 // record names it absolute.
 TEST(RunDirectory, ARelativeSpecimenPathIsRecordedAbsolute) {
-  const std::string base = fresh("integrity_relative");
+  const std::string base = fresh_temp_path("integrity_relative");
   std::filesystem::create_directories(base);
   std::filesystem::copy(finished_run(), base + "/prepared", std::filesystem::copy_options::recursive);
   const std::string cmd = "cd '" + base + "' && " + SANDWALL_BINARY + " run " + kTriaxialFile +

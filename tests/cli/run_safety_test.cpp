@@ -17,6 +17,7 @@
 #include "cli/sandwall_process.hpp"
 #include "test_support.hpp"
 
+using sandwall::testing::fresh_temp_path;
 using sandwall::testing::Outcome;
 using sandwall::testing::read_all;
 using sandwall::testing::temp_path;
@@ -34,17 +35,10 @@ const std::string kTriaxial = std::string(SANDWALL_SOURCE_DIR) +
 
 nlohmann::json summary(const std::string& dir) { return nlohmann::json::parse(read_all(dir + "/summary.json")); }
 
-// A fresh directory name under the test's temporary directory.
-std::string fresh(const std::string& name) {
-  const std::string dir = temp_path(name);
-  std::filesystem::remove_all(dir);
-  return dir;
-}
-
 // The prepared specimen every loading test starts from (made once).
 const std::string& prepared() {
   static const std::string dir = [] {
-    const std::string d = fresh("safety_prepared");
+    const std::string d = fresh_temp_path("safety_prepared");
     EXPECT_EQ(run("run " + kTriaxial + " --output " + d).status, 0);
     return d;
   }();
@@ -58,7 +52,7 @@ pid_t start(const std::vector<std::string>& args) { return sandwall::testing::st
 // Item 1: the material of a loaded specimen is the configuration's.
 TEST(LoadedSpecimen, TakesTheConfiguredFrictionAndReproducesItsRunWithout) {
   const std::string load = " --set specimen.load=\\\"" + prepared() + "/specimen.state\\\"";
-  const std::string same = fresh("safety_same"), other = fresh("safety_friction");
+  const std::string same = fresh_temp_path("safety_same"), other = fresh_temp_path("safety_friction");
   ASSERT_EQ(run("run " + kTriaxial + load + " --output " + same).status, 0);
   ASSERT_EQ(run("run " + kTriaxial + load + " --set material.friction_angle_deg=30 --output " + other).status, 0);
   EXPECT_EQ(read_all(same + "/series.csv"), read_all(prepared() + "/series.csv"));
@@ -70,10 +64,10 @@ TEST(LoadedSpecimen, TakesTheConfiguredFrictionAndReproducesItsRunWithout) {
 // other grains and size another cube, is refused (it ran, with e0 0.84 for 0.74).
 TEST(LoadedSpecimen, VoidRatioIsThatOfTheLoadedGrainsAndAnotherSeedIsRefused) {
   const std::string load = " --set specimen.load=\\\"" + prepared() + "/specimen.state\\\"";
-  const std::string dir = fresh("safety_e0");
+  const std::string dir = fresh_temp_path("safety_e0");
   ASSERT_EQ(run("run " + kTriaxial + load + " --output " + dir).status, 0);
   EXPECT_EQ(summary(dir)["e0"], summary(prepared())["e0"]);
-  const Outcome o = run("run " + kTriaxial + load + " --set run.seed=7 --output " + fresh("safety_seed"));
+  const Outcome o = run("run " + kTriaxial + load + " --set run.seed=7 --output " + fresh_temp_path("safety_seed"));
   EXPECT_EQ(o.status, 2) << o.output;
   EXPECT_NE(o.output.find("run.seed = 7 here, 1 in the specimen"), std::string::npos) << o.output;
 }
@@ -81,14 +75,15 @@ TEST(LoadedSpecimen, VoidRatioIsThatOfTheLoadedGrainsAndAnotherSeedIsRefused) {
 // Item 2: a loaded specimen's grains must be the configuration's.
 TEST(LoadedSpecimen, OtherGrainsAreRefusedNamingTheKey) {
   const std::string load = " --set specimen.load=\\\"" + prepared() + "/specimen.state\\\"";
-  const Outcome o = run("run " + kTriaxial + load + " --set grains.count=500 --output " + fresh("safety_count"));
+  const Outcome o =
+      run("run " + kTriaxial + load + " --set grains.count=500 --output " + fresh_temp_path("safety_count"));
   EXPECT_EQ(o.status, 2) << o.output;
   EXPECT_NE(o.output.find("grains.count = 500 here, 200 in the specimen"), std::string::npos) << o.output;
 }
 
 // Item 2: a resume continues the run its checkpoint was written by, or refuses.
 TEST(Resume, AnEditedOrEmptiedConfigurationIsRefused) {
-  const std::string dir = fresh("safety_resume");
+  const std::string dir = fresh_temp_path("safety_resume");
   const pid_t pid =
       start({"run", std::string(SANDWALL_SOURCE_DIR) + "/examples/triaxial/quick.toml", "--quiet", "--threads", "1",
              "--set", "grains.count=300", "--set", "checkpoint.every_steps=2000", "--output", dir});
@@ -117,7 +112,7 @@ TEST(Resume, AnEditedOrEmptiedConfigurationIsRefused) {
 
 // Item 4: an existing run is not replaced unless asked, and never what it did not write.
 TEST(RunDirectory, AnExistingRunIsKeptUnlessOverwriteRemovesOnlyARunsFiles) {
-  const std::string dir = fresh("safety_existing");
+  const std::string dir = fresh_temp_path("safety_existing");
   ASSERT_EQ(run("run " + kTriaxial + " --output " + dir).status, 0);
   write_text(dir + "/notes.txt", "mine");
   const std::string series = read_all(dir + "/series.csv");
@@ -134,7 +129,7 @@ TEST(RunDirectory, AnExistingRunIsKeptUnlessOverwriteRemovesOnlyARunsFiles) {
 
 // Item 5: a second process into a run directory in use is refused, naming the first.
 TEST(RunDirectory, ASecondRunIntoADirectoryInUseIsRefused) {
-  const std::string dir = fresh("safety_lock");
+  const std::string dir = fresh_temp_path("safety_lock");
   const pid_t first = start({"run", std::string(SANDWALL_SOURCE_DIR) + "/examples/triaxial/quick.toml", "--quiet",
                              "--threads", "1", "--set", "grains.count=300", "--output", dir});
   ASSERT_TRUE(sandwall::testing::wait_for_file(dir + "/log.txt", first));
@@ -150,7 +145,7 @@ TEST(RunDirectory, ASecondRunIntoADirectoryInUseIsRefused) {
 
 // Item 6: Ctrl-C stops a sweep (status 130, variants checkpointed); rerun, it finishes.
 TEST(Sweep, InterruptStopsItAndARerunContinues) {
-  const std::string dir = fresh("safety_sweep");
+  const std::string dir = fresh_temp_path("safety_sweep");
   const std::string config = std::string(SANDWALL_SOURCE_DIR) + "/examples/triaxial/quick.toml";
   const std::vector<std::string> args{"sweep",
                                       config,
@@ -194,7 +189,7 @@ TEST(Check, AConfigurationBeyondTheMachinesMemoryIsRefused) {
 
 // Item 9: a path with a quote and a backslash is the directory the run writes into.
 TEST(RunDirectory, AnOddPathIsTakenAsItIs) {
-  const std::string base = fresh("safety_odd");
+  const std::string base = fresh_temp_path("safety_odd");
   std::filesystem::create_directories(base);
   const std::string odd = base + "/a\"b\\u0041c";
   ASSERT_EQ(run("run " + kTriaxial + " --output '" + odd + "'").status, 0);

@@ -279,6 +279,20 @@ void material_fields(IO& io, M& m, std::uint32_t version) {
   if (version >= 3) io.value(m.rolling_limit_radius);
 }
 
+// The magic and the format version at the start of a state file, both checked; `in`
+// is left after them.
+std::uint32_t read_magic_and_version(std::ifstream& in, Reader& r, const std::string& path) {
+  char magic[16] = {};
+  in.read(magic, sizeof magic);
+  if (!in || std::memcmp(magic, kMagic, sizeof kMagic) != 0) throw InputError(path + ": not a sandwall state file");
+  std::uint32_t version = 0;
+  r.value(version);
+  if (version < kOldestVersion || version > kVersion)
+    throw InputError(path + ": state file version " + std::to_string(version) + ", this build reads " +
+                     std::to_string(kOldestVersion) + " to " + std::to_string(kVersion));
+  return version;
+}
+
 }  // namespace
 
 template <class IO>
@@ -432,14 +446,7 @@ std::string World::load_state(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in || ec) throw InputError(path + ": cannot open the state file for reading");
   Reader r(in, path, size);
-  char magic[16] = {};
-  in.read(magic, sizeof magic);
-  if (!in || std::memcmp(magic, kMagic, sizeof kMagic) != 0) throw InputError(path + ": not a sandwall state file");
-  std::uint32_t version = 0;
-  r.value(version);
-  if (version < kOldestVersion || version > kVersion)
-    throw InputError(path + ": state file version " + std::to_string(version) + ", this build reads " +
-                     std::to_string(kOldestVersion) + " to " + std::to_string(kVersion));
+  const std::uint32_t version = read_magic_and_version(in, r, path);
   std::string note;
   if (version >= 2) r.text(note, kNoteLimit);
   std::uint64_t count = 0;
@@ -484,14 +491,7 @@ std::string World::verified_state_note(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in || ec) throw InputError(path + ": cannot open the state file for reading");
   Reader r(in, path, size);
-  char magic[16] = {};
-  in.read(magic, sizeof magic);
-  if (!in || std::memcmp(magic, kMagic, sizeof kMagic) != 0) throw InputError(path + ": not a sandwall state file");
-  std::uint32_t version = 0;
-  r.value(version);
-  if (version < kOldestVersion || version > kVersion)
-    throw InputError(path + ": state file version " + std::to_string(version) + ", this build reads " +
-                     std::to_string(kOldestVersion) + " to " + std::to_string(kVersion));
+  const std::uint32_t version = read_magic_and_version(in, r, path);
   if (version < 2) return {};  // no note and no checksum to check
   std::string note;
   r.text(note, kNoteLimit);
