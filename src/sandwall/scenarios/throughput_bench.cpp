@@ -4,8 +4,8 @@
 #include <fstream>
 #include <string>
 
-#include "sandwall/dynamics/time_step.hpp"
 #include "sandwall/io/packing_file.hpp"
+#include "sandwall/world/time_step.hpp"
 #include "sandwall/world/world.hpp"
 
 namespace sandwall {

@@ -15,8 +15,8 @@
 #include "sandwall/core/fnv_hash.hpp"
 #include "sandwall/core/parallel.hpp"
 #include "sandwall/dynamics/integrator.hpp"
-#include "sandwall/dynamics/time_step.hpp"
 #include "sandwall/particles/spatial_order.hpp"
+#include "sandwall/world/time_step.hpp"
 
 #ifdef _OPENMP
 #include <omp.h>

@@ -1,12 +1,12 @@
-#include "sandwall/distributed/distributed_bench.hpp"
+#include "sandwall/scenarios/distributed_bench.hpp"
 
 #if SANDWALL_HAVE_MPI
 
 #include <chrono>
 
 #include "sandwall/distributed/world_part.hpp"
-#include "sandwall/dynamics/time_step.hpp"
 #include "sandwall/io/packing_file.hpp"
+#include "sandwall/world/time_step.hpp"
 
 namespace sandwall {
 

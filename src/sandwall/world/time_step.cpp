@@ -1,4 +1,4 @@
-#include "sandwall/dynamics/time_step.hpp"
+#include "sandwall/world/time_step.hpp"
 
 #include <fmt/core.h>
 
