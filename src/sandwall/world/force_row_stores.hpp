@@ -17,7 +17,8 @@ enum class ForceRowStores : std::uint8_t {
 };
 
 // Force rows above this size are streamed (ForceRowStores::automatic). Measured on
-// the generated packings (docs/performance.md, "Session 2026-12-18"): streaming gains
+// the generated packings with `sandwall bench --force-rows cached|streamed`
+// (docs/engine.md "One step"): streaming gains
 // 0.5–7 % at 10⁶ spheres (245 MB of rows) and loses 1–11 % at 10⁵ (24 MB) and in the
 // paper-size wall shear box (~18 MB); the limit lies between, not tuned further.
 inline constexpr std::size_t kStreamedForceRowBytes = std::size_t{64} << 20;

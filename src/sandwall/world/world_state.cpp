@@ -279,19 +279,34 @@ void material_fields(IO& io, M& m, std::uint32_t version) {
   if (version >= 3) io.value(m.rolling_limit_radius);
 }
 
-// The magic and the format version at the start of a state file, both checked; `in`
-// is left after them.
-std::uint32_t read_magic_and_version(std::ifstream& in, Reader& r, const std::string& path) {
-  char magic[16] = {};
-  in.read(magic, sizeof magic);
-  if (!in || std::memcmp(magic, kMagic, sizeof kMagic) != 0) throw InputError(path + ": not a sandwall state file");
-  std::uint32_t version = 0;
-  r.value(version);
-  if (version < kOldestVersion || version > kVersion)
-    throw InputError(path + ": state file version " + std::to_string(version) + ", this build reads " +
-                     std::to_string(kOldestVersion) + " to " + std::to_string(kVersion));
-  return version;
-}
+// A state file open for reading, after its magic and format version (both checked).
+struct StateFile {
+  explicit StateFile(const std::string& path)
+      : in(path, std::ios::binary), reader(in, path, size_of(path)), version(read_version(path)) {}
+  std::ifstream in;
+  Reader reader;
+  std::uint32_t version;
+
+ private:
+  static std::uint64_t size_of(const std::string& path) {
+    std::error_code ec;
+    const std::uint64_t size = std::filesystem::file_size(path, ec);
+    if (ec) throw InputError(path + ": cannot open the state file for reading");
+    return size;
+  }
+  std::uint32_t read_version(const std::string& path) {
+    if (!in) throw InputError(path + ": cannot open the state file for reading");
+    char magic[16] = {};
+    in.read(magic, sizeof magic);
+    if (!in || std::memcmp(magic, kMagic, sizeof kMagic) != 0) throw InputError(path + ": not a sandwall state file");
+    std::uint32_t v = 0;
+    reader.value(v);
+    if (v < kOldestVersion || v > kVersion)
+      throw InputError(path + ": state file version " + std::to_string(v) + ", this build reads " +
+                       std::to_string(kOldestVersion) + " to " + std::to_string(kVersion));
+    return v;
+  }
+};
 
 }  // namespace
 
@@ -441,12 +456,9 @@ void World::check_loaded_state(const std::string& path) const {
 
 std::string World::load_state(const std::string& path) {
   if (exchange_) throw InputError(path + ": a state file cannot yet be loaded into one part of a decomposed specimen");
-  std::error_code ec;
-  const std::uint64_t size = std::filesystem::file_size(path, ec);
-  std::ifstream in(path, std::ios::binary);
-  if (!in || ec) throw InputError(path + ": cannot open the state file for reading");
-  Reader r(in, path, size);
-  const std::uint32_t version = read_magic_and_version(in, r, path);
+  StateFile file(path);
+  Reader& r = file.reader;
+  const std::uint32_t version = file.version;
   std::string note;
   if (version >= 2) r.text(note, kNoteLimit);
   std::uint64_t count = 0;
@@ -486,12 +498,9 @@ std::string World::load_state(const std::string& path) {
 // The file read through once for its checksum, its records not parsed: what `check`
 // can afford for a specimen of any size.
 std::string World::verified_state_note(const std::string& path) {
-  std::error_code ec;
-  const std::uint64_t size = std::filesystem::file_size(path, ec);
-  std::ifstream in(path, std::ios::binary);
-  if (!in || ec) throw InputError(path + ": cannot open the state file for reading");
-  Reader r(in, path, size);
-  const std::uint32_t version = read_magic_and_version(in, r, path);
+  StateFile file(path);
+  Reader& r = file.reader;
+  const std::uint32_t version = file.version;
   if (version < 2) return {};  // no note and no checksum to check
   std::string note;
   r.text(note, kNoteLimit);
