@@ -125,12 +125,16 @@ TEST(RunDirectory, OverwriteKeepsEveryFileSandwallDidNotWrite) {
                                       "snapshots/peak.state",
                                       "analysis/peak.json",
                                       "checkpoint/state-000000001000.bin",
-                                      "failure.state"};
+                                      "failure.state",
+                                      "export/specimen_yade.txt"};
   for (const std::string& f : ours) {
     std::filesystem::create_directories(std::filesystem::path(dir + "/" + f).parent_path());
     write_text(dir + "/" + f, "stale");
   }
+  std::filesystem::create_directories(dir + "/empty_mine");  // a folder of the user's, empty
   ASSERT_EQ(run_triaxial(dir, {"--overwrite"}), 0);
+  EXPECT_TRUE(std::filesystem::is_directory(dir + "/empty_mine"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/export")) << "the run's own folder, emptied, goes";
   for (const std::string& f : mine) EXPECT_EQ(read_all(dir + "/" + f), "mine") << f << " was removed";
   for (const std::string& f : ours) EXPECT_FALSE(std::filesystem::exists(dir + "/" + f)) << f << " was kept";
   EXPECT_TRUE(std::filesystem::exists(dir + "/summary.json"));

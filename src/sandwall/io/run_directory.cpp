@@ -68,7 +68,9 @@ const std::vector<std::string> kRunFiles{
     // tools/plot/wall_shear.py, triaxial.py and analysis.py
     "plots/wall_shear.png", "plots/triaxial.png", "plots/coordination.png", "plots/profiles_*.png",
     "plots/rotation_map_*.png", "plots/fabric_*.png", "plots/network_*.png", "plots/rotations_*.png",
-    "plots/wall_load_*.png"};
+    "plots/wall_load_*.png",
+    // `export` without --output (specimen_export.hpp)
+    "export/*_packing.txt", "export/*_yade.txt", "export/*_lammps-data.data"};
 
 namespace {
 
@@ -154,7 +156,7 @@ std::vector<std::string> RunDirectory::start_fresh(const std::string& effective_
   }
   std::vector<std::string> kept;
   // The files of the run's own folders and the top level, one level deep as a run
-  // writes them; a folder left empty goes too. Anything else is the user's.
+  // writes them; a folder of the run's left empty goes too. Anything else is the user's.
   std::vector<std::filesystem::path> folders;
   for (const auto& entry : std::filesystem::directory_iterator(path_)) {
     const std::string name = entry.path().filename().string();
@@ -174,8 +176,12 @@ std::vector<std::string> RunDirectory::start_fresh(const std::string& effective_
       kept.push_back(name);
     }
   }
-  for (const auto& folder : folders)
-    if (std::filesystem::is_empty(folder)) std::filesystem::remove(folder);
+  for (const auto& folder : folders) {
+    const std::string name = folder.filename().string();
+    const bool own = std::any_of(kRunFiles.begin(), kRunFiles.end(),
+                                 [&](const std::string& pattern) { return pattern.rfind(name + "/", 0) == 0; });
+    if (own && std::filesystem::is_empty(folder)) std::filesystem::remove(folder);
+  }
   std::sort(kept.begin(), kept.end());
   write_text("config.effective.toml", effective_config);
   return kept;
