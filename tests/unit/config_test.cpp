@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "sandwall/core/error.hpp"
 #include "sandwall/scenarios/common_config.hpp"
 #include "sandwall/scenarios/saved_state.hpp"
@@ -163,6 +165,24 @@ TEST(Config, KeysAddedLaterAtTheirOldValueAreNoDifference) {
   const std::string box_before = "[box]\nlength_d50 = 40.0\n";
   EXPECT_TRUE(configuration_differences(box_before, "[box]\nlength_d50 = 40.0\ndimensions = 3\n", all).empty());
   EXPECT_EQ(configuration_differences(box_before, "[box]\nlength_d50 = 40.0\ndimensions = 2\n", all).size(), 1u);
+}
+
+// A run recorded before file keys were recorded absolute (a relative specimen.load)
+// is the run the absolute record names from the current directory; another file is
+// a difference. specimen.packing_drop_outside came later at false.
+TEST(Config, ARelativeFileOfAnOlderRecordIsTheAbsoluteOneOfTheCurrentDirectory) {
+  const KeySelection all{{""}, {}};
+  const std::string here = std::filesystem::current_path().string();
+  const std::string before = "[specimen]\nload = \"prepared/specimen.state\"\n";
+  EXPECT_TRUE(
+      configuration_differences(before, "[specimen]\nload = \"" + here + "/prepared/specimen.state\"\n", all).empty());
+  EXPECT_EQ(configuration_differences(before, "[specimen]\nload = \"" + here + "/other/specimen.state\"\n", all).size(),
+            1u);
+  EXPECT_EQ(configuration_differences("[box]\nlength_d50 = 40.0\n", "[box]\nlength_d50 = 50.0\n", all).size(), 1u);
+  const std::string packed = "[specimen]\npacking = \"p.txt\"\n";
+  EXPECT_TRUE(configuration_differences(
+                  packed, "[specimen]\npacking = \"" + here + "/p.txt\"\npacking_drop_outside = false\n", all)
+                  .empty());
 }
 
 // A run's effective configuration is read again by a resume: with a target void

@@ -2,6 +2,7 @@
 
 #include <toml++/toml.h>
 
+#include <filesystem>
 #include <map>
 #include <sstream>
 
@@ -50,6 +51,7 @@ std::string listed(const std::vector<KeyDifference>& d, const std::string& here,
 constexpr const char* kAddedKeyDefaults = R"(
 material.twisting_unlimited = false
 specimen.packing = ""
+specimen.packing_drop_outside = false
 wall.rolling = true
 wall.stiffness = "facet"
 box.wall_rolling = true
@@ -84,6 +86,32 @@ bool KeySelection::selects(const std::string& key) const {
 const KeySelection kResumeFree{
     {"run.output", "run.threads", "run.progress_interval", "checkpoint.every_steps", "checkpoint.every_minutes"}, {}};
 
+namespace {
+
+// The keys naming a file a run reads: recorded absolute since they are
+// (Config::path), relative in the records of runs before that.
+bool names_a_file(const std::string& key) { return key == "specimen.load" || key == "specimen.packing"; }
+
+// Two values of `key` the same run would have read alike: equal, or for a file key one
+// relative (an older record) and one absolute naming the same file from the current
+// directory, as the older version resolved it.
+bool same_value(const std::string& key, const std::string& a, const std::string& b) {
+  if (a == b) return true;
+  if (!names_a_file(key)) return false;
+  const auto unquoted = [](std::string v) {
+    if (v.size() >= 2 && (v.front() == '"' || v.front() == '\'') && v.back() == v.front())
+      v = v.substr(1, v.size() - 2);
+    return v;
+  };
+  const std::string x = unquoted(a), y = unquoted(b);
+  if (x.empty() || y.empty()) return false;
+  std::error_code ec;
+  const auto absolute = [&](const std::string& v) { return std::filesystem::absolute(v, ec).lexically_normal(); };
+  return absolute(x) == absolute(y) && !ec;
+}
+
+}  // namespace
+
 std::vector<KeyDifference> configuration_differences(const std::string& stored, const std::string& current,
                                                      const KeySelection& keys) {
   const auto a = leaves(stored, "the state's configuration");
@@ -94,7 +122,7 @@ std::vector<KeyDifference> configuration_differences(const std::string& stored, 
     const auto it = b.find(key);
     if (it == b.end())
       out.push_back({key, value, "(missing)"});
-    else if (it->second != value)
+    else if (!same_value(key, value, it->second))
       out.push_back({key, value, it->second});
   }
   for (const auto& [key, value] : b)
