@@ -120,7 +120,7 @@ TEST(Config, EffectiveConfigurationHoldsDefaultsAndOverrides) {
 TEST(Config, WallSurfaceKeysSetTheStiffnessRuleRollingAndFriction) {
   const auto surface = [](const std::string& text) {
     Config c = Config::from_string(text, "walls.toml");
-    return read_wall_surface(c, "wall.", 18.0, true, "the grooves");
+    return read_wall_surface(c, wall_surface_keys("wall.", 18.0, true, "the grooves"));
   };
   const WallSurface facet = surface("");
   EXPECT_EQ(facet.radius_ratio, 2.0);  // K_n = 4/3·E_c·R, every wall so far

@@ -19,8 +19,11 @@
 #include "sandwall/io/config.hpp"
 #include "sandwall/io/output_rank.hpp"
 #include "sandwall/io/plotting.hpp"
+#include "sandwall/io/run_directory.hpp"
 #include "sandwall/scenarios/bench_packing.hpp"
+#include "sandwall/scenarios/config_reference.hpp"
 #include "sandwall/scenarios/distributed_bench.hpp"
+#include "sandwall/scenarios/lab_test_registry.hpp"
 #include "sandwall/scenarios/scenario.hpp"
 #include "sandwall/scenarios/settle_box.hpp"
 #include "sandwall/scenarios/specimen_export.hpp"
@@ -215,6 +218,13 @@ int main(int argc, char** argv) try {
   bool print_effective = false;
   check_cmd->add_flag("--effective", print_effective, "print the effective configuration (every default filled in)");
 
+  std::string keys_file;
+  bool keys_check = false;
+  auto* keys_cmd = app.add_subcommand(
+      "keys", "print the key tables of the configuration reference, generated from the keys' declarations");
+  keys_cmd->add_option("--write", keys_file, "regenerate the tables in this reference file (docs/configuration.md)");
+  keys_cmd->add_flag("--check", keys_check, "with --write FILE: only report whether FILE's tables are current");
+
   std::string analyze_dir;
   std::vector<std::string> analyze_labels;
   auto* analyze_cmd = app.add_subcommand("analyze", "micro-scale analysis of a wall shear run from its snapshots");
@@ -295,7 +305,7 @@ int main(int argc, char** argv) try {
       if (run_threads >= 0) config.set("run.threads=" + std::to_string(run_threads));
       const std::string dir = sandwall::run_scenario(config, check_cmd->parsed(), !quiet, true, overwrite);
       if (check_cmd->parsed()) {
-        if (print_effective) fmt::print("{}", config.effective());
+        if (print_effective) fmt::print("{}", sandwall::annotated_effective(config.effective()));
         // With --effective stdout is a configuration file; the verdict goes to stderr.
         std::error_code ec;
         const bool occupied = std::filesystem::is_directory(dir, ec) && !std::filesystem::is_empty(dir, ec);
@@ -309,6 +319,25 @@ int main(int argc, char** argv) try {
       for (const auto& v : vary) sweep.axes.push_back(sandwall::parse_sweep_axis(v));
       sweep.progress = !quiet;
       sandwall::run_sweep(sweep);
+      return 0;
+    }
+    if (keys_cmd->parsed()) {
+      if (keys_file.empty()) {
+        for (const std::string& section : sandwall::reference_sections())
+          fmt::print("## {}\n\n{}\n", section.empty() ? std::string("top level") : "[" + section + "]",
+                     sandwall::key_table(section));
+        return 0;
+      }
+      const std::string current = sandwall::read_text_file(keys_file);
+      const std::string generated = sandwall::with_key_tables(current);
+      if (keys_check) {
+        if (generated == current) return 0;
+        fmt::print(stderr, "{}: its key tables differ from the declarations; `sandwall keys --write {}`\n", keys_file,
+                   keys_file);
+        return 2;
+      }
+      if (generated != current) sandwall::write_file_atomically(keys_file, generated);
+      fmt::print("{}: key tables {}\n", keys_file, generated == current ? "current" : "regenerated");
       return 0;
     }
     if (analyze_cmd->parsed()) {
@@ -327,10 +356,10 @@ int main(int argc, char** argv) try {
     if (plot_cmd->parsed()) {
       if (!std::filesystem::exists(plot_dir + "/series.csv"))
         throw sandwall::InputError(plot_dir + ": not a run directory (no series.csv)");
-      const bool triaxial = std::filesystem::exists(plot_dir + "/config.effective.toml") &&
-                            sandwall::Config::from_file(plot_dir + "/config.effective.toml")
-                                    .choice("scenario", "wall_shear", sandwall::kScenarios) == "triaxial";
-      std::vector<std::string> scripts{triaxial ? "triaxial.py" : "wall_shear.py"};
+      if (!std::filesystem::exists(plot_dir + "/config.effective.toml"))
+        throw sandwall::InputError(plot_dir + ": not a run directory (no config.effective.toml)");
+      sandwall::Config run_config = sandwall::Config::from_file(plot_dir + "/config.effective.toml");
+      std::vector<std::string> scripts{sandwall::find_lab_test(run_config).plot_script};
       if (std::filesystem::exists(plot_dir + "/analysis")) scripts.emplace_back("analysis.py");
       bool drawn = false;
       for (const std::string& script : scripts) {

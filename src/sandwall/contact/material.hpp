@@ -14,6 +14,9 @@ namespace sandwall {
 // An angle given in degrees (as configurations give them), in radians (as the engine
 // works): from_degrees(18.0) is Table 1's μ.
 constexpr double from_degrees(double deg) { return deg * std::numbers::pi / 180.0; }
+// The other way, in the one form every output uses (its bits are the records').
+inline constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+constexpr double to_degrees(double rad) { return rad * kRadToDeg; }
 
 enum class NormalModel { linear, hertz_mindlin };
 

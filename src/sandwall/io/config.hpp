@@ -65,6 +65,8 @@ class Config {
   // An error about `key` with its location: "file:line: key 'a.b': what".
   [[noreturn]] void fail(const std::string& key, const std::string& what) const;
 
+  // The keys asked for so far ("section.key").
+  const std::set<std::string>& asked() const { return known_; }
   // The effective configuration as TOML text, every key that was asked for.
   std::string effective() const;
   const std::string& name() const { return name_; }

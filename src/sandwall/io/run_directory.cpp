@@ -278,19 +278,4 @@ nlohmann::json read_json(const std::string& path) {
   }
 }
 
-std::vector<std::vector<double>> read_csv_rows(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot be read");
-  std::string line;
-  std::getline(in, line);  // header
-  std::vector<std::vector<double>> rows;
-  while (std::getline(in, line)) {
-    std::vector<double> v;
-    std::stringstream cells(line);
-    for (std::string cell; std::getline(cells, cell, ',');) v.push_back(std::stod(cell));
-    rows.push_back(std::move(v));
-  }
-  return rows;
-}
-
 }  // namespace sandwall

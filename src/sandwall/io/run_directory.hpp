@@ -110,9 +110,4 @@ std::string read_text_file(const std::string& path);
 // be read or parsed.
 nlohmann::json read_json(const std::string& path);
 
-// The rows of a CSV series as numbers (the header line skipped): what the analysis
-// of a finished run reads back, so that a resumed run and an uninterrupted one
-// derive their results from the same digits.
-std::vector<std::vector<double>> read_csv_rows(const std::string& path);
-
 }  // namespace sandwall

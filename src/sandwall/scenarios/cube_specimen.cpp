@@ -126,6 +126,12 @@ Vec3 CubeSpecimen::size() const {
           wall_coordinate(world, CubeWall::z_plus, 2) - wall_coordinate(world, CubeWall::z_minus, 2)};
 }
 
+SpecimenFrame CubeSpecimen::frame() const {
+  std::vector<double> diameters;
+  for (double radius : world.particles.radius) diameters.push_back(2.0 * radius);
+  return {lower_corner(), lower_corner() + size(), {false, false, false}, summarize(diameters).d50};
+}
+
 double CubeSpecimen::inner_void_ratio(double inset) const {
   const Vec3 lower = lower_corner(), upper = lower + size();
   const Vec3 in{inset, inset, inset};
@@ -154,60 +160,14 @@ StressServo CubeSpecimen::servo(std::size_t wall, double stress, double gain, do
   return s;
 }
 
-std::uint64_t CubeSpecimen::settle(const CompactionParams& p, const std::string& stage, const ProgressReport& progress,
-                                   std::optional<std::uint64_t> phase_start, std::optional<std::uint64_t> end_after) {
-  world.controllers.clear();
-  for (std::size_t wall = 0; wall < 6; ++wall)
-    world.controllers.push_back(servo(wall, p.stress, p.servo_gain, p.wall_max_speed));
-  const std::uint64_t start = phase_start.value_or(world.step_count());
-  SettlingHooks hooks;
-  hooks.stress_error = [&] {
-    double worst = 0.0;
-    for (std::size_t wall = 0; wall < 6; ++wall) worst = std::max(worst, std::abs(wall_stress(wall) / p.stress - 1.0));
-    return worst;
-  };
-  hooks.void_ratio = [&] { return void_ratio(); };
-  hooks.error_name = "worst wall stress error";
-  // A checkpoint only where the settling goes on: its resume steps on from here.
-  if (preparation_check) hooks.going_on = [&] { preparation_check(stage, start); };
-  const std::uint64_t steps = settle_under_servos(world, p, stage, progress, start, end_after, hooks);
-  world.controllers.clear();
-  for (Wall& w : world.walls) w.velocity = {};
-  return steps;
+void CubeSpecimen::hold_stress(double stress, double gain, double max_speed) {
+  for (std::size_t wall = 0; wall < 6; ++wall) world.controllers.push_back(servo(wall, stress, gain, max_speed));
 }
 
-std::uint64_t CubeSpecimen::compact(const CompactionParams& p, double friction, const ProgressReport& progress,
-                                    const PreparationResume* resume) {
-  world.materials[0].friction_angle = friction;
-  world.update_materials();
-  const double test_damping = world.settings.local_damping;
-  if (p.local_damping) world.settings.local_damping = *p.local_damping;
-  const std::string stage = fmt::format("compaction (μ_c = {:.2f}°)", friction * 180.0 / std::numbers::pi);
-  // A compaction stopped after its growth: the grains have their size.
-  if (resume && resume->phase != "growth") growth.done = true;
-  if (!growth.done) {
-    world.controllers.clear();
-    for (std::size_t wall = 0; wall < 6; ++wall)
-      world.controllers.push_back(servo(wall, p.stress, p.servo_gain, p.wall_max_speed));
-    const std::uint64_t growth_start = resume ? resume->phase_start : world.step_count();
-    if (resume) {
-      growth.progress = resume->growth_progress;
-      growth.paused = resume->growth_paused;
-      growth.waiting = resume->growth_waiting;
-    }
-    grow_grains(
-        world, growth, growth_steps, 100,
-        [&](std::uint64_t done) {
-          if (preparation_check) preparation_check("growth", growth_start);
-          if (progress && (done + growth.paused) % 5000 == 0) progress(stage, growing_line(growth, growth_steps, ""));
-        },
-        growth_pause(world, growth_max_overlap), p.max_steps);
-  }
-  settle(p, stage, progress,
-         resume && resume->phase != "growth" ? std::optional<std::uint64_t>(resume->phase_start) : std::nullopt,
-         p.compaction_steps);
-  world.settings.local_damping = test_damping;
-  return world.step_count();  // a compaction starts from the placed cube, at step 0
+double CubeSpecimen::stress_error(double stress) const {
+  double worst = 0.0;
+  for (std::size_t wall = 0; wall < 6; ++wall) worst = std::max(worst, std::abs(wall_stress(wall) / stress - 1.0));
+  return worst;
 }
 
 CompactionResult prepare_specimen(const std::function<CubeSpecimen()>& make, const CompactionParams& p,

@@ -16,6 +16,7 @@
 #include "sandwall/scenarios/compaction_search.hpp"
 #include "sandwall/scenarios/grain_growth.hpp"
 #include "sandwall/scenarios/packing_specimen.hpp"
+#include "sandwall/scenarios/specimen.hpp"
 #include "sandwall/world/world.hpp"
 
 namespace sandwall {
@@ -29,7 +30,7 @@ struct CubeWall {
 // the facet stiffness rule.
 inline constexpr WallSurface kSmoothCubeWalls{0.0, false, 2.0, false};
 
-class CubeSpecimen {
+class CubeSpecimen : public Specimen {
  public:
   // Places `grains.count` spheres, sizes drawn from the distribution with `seed`, and
   // closes the box with six walls: PlacementMethod::growth puts them at random at a
@@ -45,23 +46,15 @@ class CubeSpecimen {
   static CubeSpecimen from_packing(const PackingSpecimen& packing, const Material& material,
                                    const WorldSettings& settings, const WallSurface& walls = kSmoothCubeWalls);
 
-  World world;
-  double solid_volume = 0.0;  // m³
-  GrainGrowth growth;         // the grains' growth still to come in compact()
-  std::uint64_t growth_steps = PlacementSettings{}.growth_steps;
-  std::optional<double> growth_max_overlap;  // PlacementSettings::growth_max_overlap
-  // Called every 100 steps of the growth (phase "growth") and of a settling (its
-  // progress name) with the step that phase began at: where the preparation's
-  // checkpoints are written (preparation_checkpoint.hpp). None: no checkpoints.
-  std::function<void(const std::string& phase, std::uint64_t phase_start)> preparation_check;
-
   Vec3 lower_corner() const;  // m, where the x-, y- and z- walls are
   Vec3 size() const;          // m, current box lengths
   double volume() const {
     const Vec3 s = size();
     return s.x * s.y * s.z;
   }
-  double void_ratio() const { return volume() / solid_volume - 1.0; }
+  double void_ratio() const override { return volume() / solid_volume - 1.0; }
+  // The cell's walls; d50 its grains' by mass (as a triaxial summary's d50_m).
+  SpecimenFrame frame() const override;
   // The void ratio of the cube `inset` (m) inside every wall, its solid the grains'
   // exact volume within it (cell_average.hpp): the packing away from the layer next to
   // the walls, which grains cannot fill as densely as the bulk (docs/validation.md
@@ -74,18 +67,11 @@ class CubeSpecimen {
   // Servo on one wall holding `stress`.
   StressServo servo(std::size_t wall, double stress, double gain, double max_speed) const;
 
-  // Compacts this specimen once with friction `friction` (rad) until settled; returns
-  // the World's step count, the steps since it was placed (an InputError if it never
-  // settles). `resume`: the World is a checkpoint of this compaction, which continues
-  // where it stopped.
-  std::uint64_t compact(const CompactionParams& p, double friction, const ProgressReport& progress,
-                        const PreparationResume* resume = nullptr);
-  // Servo-controlled settling at the current friction; returns the steps taken.
-  // `phase_start`: the step a stopped settling began at (default: now). `end_after`:
-  // the settling ends after this many steps, settled or not (default: it must settle).
-  std::uint64_t settle(const CompactionParams& p, const std::string& stage, const ProgressReport& progress,
-                       std::optional<std::uint64_t> phase_start = std::nullopt,
-                       std::optional<std::uint64_t> end_after = std::nullopt);
+ protected:
+  // Each of the six walls on its own servo.
+  void hold_stress(double stress, double gain, double max_speed) override;
+  double stress_error(double stress) const override;
+  std::string stress_error_name() const override { return "worst wall stress error"; }
 };
 
 // Prepares a specimen to p.target_void_ratio by searching μ_c (compaction_search.hpp);

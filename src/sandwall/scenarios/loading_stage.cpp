@@ -30,7 +30,6 @@ LoadingResult run_loading_on_ranks(LabRun& run, World& world, LoadingStage& stag
   const auto start = std::chrono::steady_clock::now();
   auto last_checkpoint = start;
   const std::uint64_t resumed_at = world.step_count();
-  const double final_measure = stage.final_measure();
   std::unique_ptr<WorldPart> part = split_world(world, ranks);
   std::swap(world, part->world);  // `world`: this rank's part
   part->world = World{};          // the whole it was cut from, no longer needed
@@ -71,7 +70,7 @@ LoadingResult run_loading_on_ranks(LabRun& run, World& world, LoadingStage& stag
     const double x = stage.measure();
     // A specimen that has not stepped (a packing tested as it is) has no forces yet:
     // its first record is that of its first step.
-    if (world.step_count() > 0 && (stage.record_due(x) || x >= final_measure)) {
+    if (world.step_count() > 0 && (stage.record_due(x) || stage.finished(x))) {
       // The record reads the parts (analysis/balance.hpp); the whole is put together
       // only for a snapshot or frame.
       std::optional<World> whole;
@@ -81,10 +80,10 @@ LoadingResult run_loading_on_ranks(LabRun& run, World& world, LoadingStage& stag
       });
       const double steps_per_s =
           static_cast<double>(world.step_count() - resumed_at) / std::max(seconds_since(start), 1e-9);
-      const double remaining = (final_measure - x) / (stage.measure_per_step() * world.time_step());  // steps
+      const double remaining = (stage.final_measure() - x) / (stage.measure_per_step() * world.time_step());  // steps
       run.progress("shear", fmt::format("{}  {:.0f} steps/s  ETA {:.0f} s  ({} ranks)", numbers, steps_per_s,
                                         steps_per_s > 0 ? remaining / steps_per_s : 0.0, ranks.size()));
-      if (x >= final_measure) break;
+      if (stage.finished(x)) break;
     }
     const std::uint64_t stage_steps = world.step_count() - schedule.step0;
     if (ranks.any(stage.upkeep_due(world, stage_steps))) on_whole(true, [&] { stage.before_step(stage_steps); });
@@ -130,19 +129,18 @@ LoadingResult run_loading(LabRun& run, World& world, LoadingStage& stage, CsvSer
   const auto start = std::chrono::steady_clock::now();
   auto last_checkpoint = start;
   const std::uint64_t resumed_at = world.step_count();
-  const double final_measure = stage.final_measure();
   for (;;) {
     const double x = stage.measure();
     // A specimen that has not stepped (a packing tested as it is) has no forces yet:
     // its first record is that of its first step.
-    if (world.step_count() > 0 && (stage.record_due(x) || x >= final_measure)) {
+    if (world.step_count() > 0 && (stage.record_due(x) || stage.finished(x))) {
       const std::string numbers = stage.record(x, [&]() -> const World& { return world; });
       const double steps_per_s =
           static_cast<double>(world.step_count() - resumed_at) / std::max(seconds_since(start), 1e-9);
-      const double remaining = (final_measure - x) / (stage.measure_per_step() * world.time_step());  // steps
+      const double remaining = (stage.final_measure() - x) / (stage.measure_per_step() * world.time_step());  // steps
       run.progress("shear", fmt::format("{}  {:.0f} steps/s  ETA {:.0f} s", numbers, steps_per_s,
                                         steps_per_s > 0 ? remaining / steps_per_s : 0.0));
-      if (x >= final_measure) break;
+      if (stage.finished(x)) break;
     }
     stage.before_step(world.step_count() - schedule.step0);
     world.step();

@@ -32,8 +32,12 @@ class LoadingStage {
  public:
   virtual ~LoadingStage() = default;
 
-  virtual double measure() const = 0;           // the loading measure now (ε1 -, u_x m)
-  virtual double final_measure() const = 0;     // where the stage ends
+  virtual double measure() const = 0;        // the loading measure now (ε1 -, u_x m)
+  virtual double final_measure() const = 0;  // where the stage ends (or its estimate, for the ETA)
+  // Whether the stage has ended at `measure`: by default once it reaches its final
+  // value; a stage that ends on what it records (a stress reached) says so after a
+  // record.
+  virtual bool finished(double measure) const { return measure >= final_measure(); }
   virtual double measure_per_step() const = 0;  // its rate, for the ETA
   virtual bool record_due(double measure) const = 0;
   // Writes the record at `measure` (series row, outputs) and schedules the next;

@@ -38,10 +38,39 @@ const char* const kPreparationKeys[] = {
     "specimen.growth_max_overlap",
 };
 
+using K = ConfigKey;
+const K kPacking = K::path_key("specimen.packing",
+                               "start from a packing file instead of preparing: the peers' `# box` format or YADE's "
+                               "`export.text` (see \"Packings in and out\"); recorded absolute, as `load`");
+const K kConsolidate = K::boolean_key("specimen.packing_consolidate", true,
+                                      "settle the packing at the test's stress with the test friction before the "
+                                      "test; false: test it as it is");
+const K kMaxOverlap =
+    K::real_key("specimen.packing_max_overlap", PackingSpecimen{}.max_overlap, Bounds::closed(0.0, 0.5), "-",
+                "of the smaller radius: a packing whose grains overlap each other or a wall more deeply is refused "
+                "(grains at rest at 100 kPa with Table 1's contacts overlap each other by up to 0.02 and a groove "
+                "wall, wedged in a valley, by 0.07; at 500 kPa up to 0.2)");
+const K kD50 = K::real_key("specimen.packing_d50", 0.0, Bounds::positive(), "m",
+                           "the size unit of a test from a packing: the grooves (R_n·d50, s_g) and the analysis are "
+                           "sized in it, and I sets the rate with it")
+                   .shown("the file's `# d50` line, else the grains' median diameter by number");
+const K kLift = K::boolean_key("specimen.packing_lift", false,
+                               "wall shear only: raise the packing by the least height at which every grain clears "
+                               "the groove profile (a packing made on a flat floor)");
+const K kDropOutside =
+    K::boolean_key("specimen.packing_drop_outside", false,
+                   "wall shear only: leave out (and count in the log) the grains that reach through a side wall or "
+                   "the top of the box by more than `packing_max_overlap`, instead of refusing the packing — YADE's "
+                   "box lets grains into the gap under its side walls");
+
 }  // namespace
 
+std::vector<const ConfigKey*> packing_keys() {
+  return {&kPacking, &kConsolidate, &kMaxOverlap, &kD50, &kLift, &kDropOutside};
+}
+
 std::optional<PackingSpecimen> read_packing_specimen(Config& c, bool shear_box) {
-  const std::string path = c.path("specimen.packing");
+  const std::string path = read_path(c, kPacking);
   if (path.empty()) {
     for (const char* key : {"specimen.packing_consolidate", "specimen.packing_max_overlap", "specimen.packing_lift",
                             "specimen.packing_d50", "specimen.packing_drop_outside"})
@@ -56,12 +85,11 @@ std::optional<PackingSpecimen> read_packing_specimen(Config& c, bool shear_box) 
   if (!std::filesystem::is_regular_file(path))
     c.fail("specimen.packing", "'" + path + "' is not a file (a packing: '# box' or YADE's '#format x_y_z_r')");
   PackingSpecimen s;
-  s.consolidate = c.boolean("specimen.packing_consolidate", true);
-  s.max_overlap = c.real("specimen.packing_max_overlap", s.max_overlap, Bounds::closed(0.0, 0.5),
-                         "of the smaller radius, between grains or a grain and a wall");
+  s.consolidate = read_flag(c, kConsolidate);
+  s.max_overlap = read_key(c, kMaxOverlap);
   if (shear_box) {
-    s.lift = c.boolean("specimen.packing_lift", false);
-    s.drop_outside = c.boolean("specimen.packing_drop_outside", false);
+    s.lift = read_flag(c, kLift);
+    s.drop_outside = read_flag(c, kDropOutside);
   } else {
     if (c.has("specimen.packing_lift"))
       c.fail("specimen.packing_lift", "applies to the wall shear box only (the cube has no grooves to clear)");
@@ -78,8 +106,7 @@ std::optional<PackingSpecimen> read_packing_specimen(Config& c, bool shear_box) 
                  : s.packing.d50 > 0.0         ? "the file's '# d50' line"
                                                : "the grains' median diameter by number; set specimen.packing_d50 "
                                                  "for a nominal one";
-  s.d50 = c.real("specimen.packing_d50", s.packing.d50 > 0.0 ? s.packing.d50 : median, Bounds::positive(),
-                 "m, the size unit (default: the file's '# d50' line, or the grains' median diameter)");
+  s.d50 = read_key(c, kD50, s.packing.d50 > 0.0 ? s.packing.d50 : median);
   s.d_max = d.back();
   return s;
 }

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "sandwall/io/config.hpp"
+#include "sandwall/io/config_key.hpp"
 #include "sandwall/io/packing_file.hpp"
 #include "sandwall/scenarios/compaction_search.hpp"
 
@@ -47,6 +48,8 @@ struct PackingSpecimen {
 // is absent or empty. With a packing, the keys that describe a preparation or the grains and the box it would make are
 // refused, naming the key.
 std::optional<PackingSpecimen> read_packing_specimen(Config& c, bool shear_box);
+// Their declarations, for the docs (config_schema.hpp).
+std::vector<const ConfigKey*> packing_keys();
 
 // The log's warning about the name–value fields of the packing's header that sandwall
 // does not read (Packing::unread_header_fields), or "" when there are none.

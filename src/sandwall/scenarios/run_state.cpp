@@ -5,11 +5,8 @@
 #include "sandwall/core/error.hpp"
 #include "sandwall/io/config.hpp"
 #include "sandwall/io/run_directory.hpp"
-#include "sandwall/particles/grain_size_distribution.hpp"
+#include "sandwall/scenarios/lab_test_registry.hpp"
 #include "sandwall/scenarios/saved_state.hpp"
-#include "sandwall/scenarios/scenario.hpp"
-#include "sandwall/scenarios/triaxial.hpp"
-#include "sandwall/scenarios/wall_shear.hpp"
 
 namespace sandwall {
 
@@ -41,29 +38,18 @@ RunState load_run_state(const std::string& run_dir, const std::string& label) {
   Config config = Config::from_file(config_path);
   const std::string state = run_state_file(run_dir, label);
   RunState r;
-  r.scenario = config.choice("scenario", "wall_shear", kScenarios);
+  const LabTestKind& kind = find_lab_test(config);
+  r.scenario = kind.name;
   // A state is read with the geometry of the run's configuration: it must be its own.
-  const auto load = [&](World& world) {
-    check_resumed_state(run_dir, "state '" + label + "'", world.load_state(state), state_note(config.effective()));
-  };
-  if (r.scenario == "triaxial") {
-    CubeSpecimen cube = triaxial_cube(config);
-    load(cube.world);
-    r.lower = cube.lower_corner();
-    r.upper = r.lower + cube.size();
-    std::vector<double> diameters;
-    for (double radius : cube.world.particles.radius) diameters.push_back(2.0 * radius);
-    r.d50 = summarize(diameters).d50;  // by mass, as the summary's d50_m
-    r.world = std::move(cube.world);
-  } else {
-    ShearBox box = wall_shear_box(config);
-    load(box.world);
-    r.periodic = {false, false, !box.geometry.planar};  // a 2D layer has no images along z
-    r.lower = {box.left_edge(), 0.0, 0.0};
-    r.upper = r.lower + Vec3{box.geometry.length, box.top(), box.geometry.width};
-    r.d50 = box.geometry.d50;
-    r.world = std::move(box.world);
-  }
+  std::unique_ptr<Specimen> specimen = kind.container(config);
+  check_resumed_state(run_dir, "state '" + label + "'", specimen->world.load_state(state),
+                      state_note(config.effective()));
+  const SpecimenFrame frame = specimen->frame();
+  r.lower = frame.lower;
+  r.upper = frame.upper;
+  r.periodic = frame.periodic;
+  r.d50 = frame.d50;
+  r.world = std::move(specimen->world);
   return r;
 }
 

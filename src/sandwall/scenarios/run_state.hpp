@@ -13,7 +13,7 @@ namespace sandwall {
 
 struct RunState {
   World world;
-  std::string scenario;  // "wall_shear" or "triaxial"
+  std::string scenario;  // the run's test (lab_test_registry.hpp)
   // m, the specimen's box in the World's frame: the cube's walls; the shear box's
   // from its left wall where it now stands, the valley floor and the periodic width
   // (the layer's thickness in the 2D mode) up to its top wall.

@@ -1,5 +1,5 @@
-// Dispatch of a configuration file to its scenario driver by the top-level key
-// `scenario` (one of kScenarios).
+// A configuration file run, checked or resumed through the test its `scenario` names
+// (lab_test_registry.hpp).
 #pragma once
 
 #include <memory>
@@ -11,8 +11,6 @@
 
 namespace sandwall {
 
-inline const std::vector<std::string> kScenarios{"wall_shear", "triaxial"};
-
 // The lab test a configuration describes (its `scenario`): every key validated, its
 // run directory opened for a fresh run, its stages still to run (lab_test.hpp).
 std::unique_ptr<LabTest> open_lab_test(Config& config, const LabTestOptions& options);
@@ -23,7 +21,8 @@ std::unique_ptr<LabTest> open_lab_test(Config& config, const LabTestOptions& opt
 std::string run_scenario(Config& config, bool check_only, bool progress = true, bool plots = true,
                          bool overwrite = false, const Communicator* ranks = nullptr);
 
-// Continues the interrupted run in `run_dir` (see resume_triaxial, resume_wall_shear);
+// Continues the interrupted run in `run_dir` from its last checkpoint (bit-identical
+// to a run never interrupted), else from its saved specimen, else from the start;
 // `threads` ≥ 0 replaces run.threads for this process (no result depends on it).
 // `assignments` ("section.key=value"): the keys a resume may set, kResumeSettable.
 std::string resume_scenario(const std::string& run_dir, bool progress = true, bool plots = true, int threads = -1,

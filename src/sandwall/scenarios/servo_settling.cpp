@@ -29,10 +29,11 @@ std::uint64_t settle_under_servos(World& world, const CompactionParams& p, const
                       "specimen.stress_tolerance",
                       stage, done, hooks.void_ratio(), hooks.error_name, error, ufr));
     if (hooks.going_on) hooks.going_on();
-    if (progress && done % (50 * kCheckEvery) == 0)
+    if (progress && done % (50 * kCheckEvery) == 0) {
+      const std::string extra = hooks.progress_extra ? hooks.progress_extra() : std::string();
       progress(stage, fmt::format("e={:.4f}  {}{}={:.3f}  unbalanced={:.4f}  steps={}", hooks.void_ratio(),
-                                  hooks.progress_extra ? hooks.progress_extra() + "  " : std::string(),
-                                  hooks.error_name, error, ufr, done));
+                                  extra.empty() ? extra : extra + "  ", hooks.error_name, error, ufr, done));
+    }
   }
   return world.step_count() - start;
 }

@@ -26,7 +26,8 @@ struct SettlingHooks {
   // At every check where the settling goes on (a checkpoint may be written there:
   // its resume steps on from exactly this point).
   std::function<void()> going_on;
-  // Extra numbers of the progress line (e.g. the specimen height), before the rest.
+  // Extra numbers of the progress line (e.g. the specimen height), before the rest
+  // ("": none).
   std::function<std::string()> progress_extra;
 };
 

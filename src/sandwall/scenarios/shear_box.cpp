@@ -386,63 +386,26 @@ double ShearBox::top_stress_error(double stress) const {
   return worst;
 }
 
-std::uint64_t ShearBox::settle(const CompactionParams& p, const std::string& stage, const ProgressReport& progress,
-                               std::optional<std::uint64_t> phase_start, std::optional<std::uint64_t> end_after) {
-  world.controllers.clear();
-  for (const StressServo& servo : top_servos(p.stress, p.servo_gain, p.wall_max_speed))
-    world.controllers.push_back(servo);
-  const std::uint64_t start = phase_start.value_or(world.step_count());
-  SettlingHooks hooks;
-  hooks.stress_error = [&] {
-    remove_leaked();
-    return top_stress_error(p.stress);
-  };
-  hooks.void_ratio = [&] { return void_ratio(); };
-  hooks.error_name = "top stress error";
-  // A checkpoint only where the settling goes on: its resume steps on from here.
-  if (preparation_check) hooks.going_on = [&] { preparation_check(stage, start); };
-  hooks.progress_extra = [&] { return fmt::format("h={:.3f} mm", 1e3 * height()); };
-  settle_under_servos(world, p, stage, progress, start, end_after, hooks);
-  world.controllers.clear();
-  for (Wall& w : world.walls) w.velocity = {};
-  return world.step_count() - start;
+void ShearBox::hold_stress(double stress, double gain, double max_speed) {
+  for (const StressServo& servo : top_servos(stress, gain, max_speed)) world.controllers.push_back(servo);
 }
 
-std::uint64_t ShearBox::compact(const CompactionParams& p, double friction, const ProgressReport& progress,
-                                const PreparationResume* resume) {
-  world.materials[0].friction_angle = friction;
-  world.update_materials();
-  const double test_damping = world.settings.local_damping;
-  if (p.local_damping) world.settings.local_damping = *p.local_damping;
-  const std::string stage = fmt::format("compaction (μ_c = {:.2f}°)", friction * 180.0 / std::numbers::pi);
-  // A compaction stopped after its growth: the grains have their size.
-  if (resume && resume->phase != "growth") growth.done = true;
-  if (!growth.done) {
-    world.controllers.clear();
-    if (!growth_top_wall_fixed)
-      for (const StressServo& servo : top_servos(p.stress, p.servo_gain, p.wall_max_speed))
-        world.controllers.push_back(servo);
-    const std::uint64_t growth_start = resume ? resume->phase_start : world.step_count();
-    if (resume) {
-      growth.progress = resume->growth_progress;
-      growth.paused = resume->growth_paused;
-      growth.waiting = resume->growth_waiting;
-    }
-    grow_grains(
-        world, growth, growth_steps, 100,
-        [&](std::uint64_t done) {
-          remove_leaked();
-          if (preparation_check) preparation_check("growth", growth_start);
-          if (progress && (done + growth.paused) % 5000 == 0)
-            progress(stage, growing_line(growth, growth_steps, fmt::format("  h={:.3f} mm", 1e3 * height())));
-        },
-        growth_pause(world, growth_max_overlap), p.max_steps);
-  }
-  settle(p, stage, progress,
-         resume && resume->phase != "growth" ? std::optional<std::uint64_t>(resume->phase_start) : std::nullopt,
-         p.compaction_steps);
-  world.settings.local_damping = test_damping;
-  return world.step_count();  // a compaction starts from the placed box, at step 0
+SpecimenFrame ShearBox::frame() const {
+  const Vec3 lower{left_edge(), 0.0, 0.0};
+  return {lower, lower + Vec3{geometry.length, top(), geometry.width}, {false, false, !geometry.planar}, geometry.d50};
+}
+
+std::string ShearBox::progress_numbers() const { return fmt::format("h={:.3f} mm", 1e3 * height()); }
+
+nlohmann::json ShearBox::preparation_record() const {
+  nlohmann::json record = Specimen::preparation_record();
+  record["leaked"] = leaked;
+  return record;
+}
+
+void ShearBox::restore_preparation_record(const nlohmann::json& record) {
+  Specimen::restore_preparation_record(record);
+  leaked = record.at("leaked").get<std::size_t>();
 }
 
 }  // namespace sandwall

@@ -25,6 +25,7 @@
 #include "sandwall/scenarios/compaction_search.hpp"
 #include "sandwall/scenarios/grain_growth.hpp"
 #include "sandwall/scenarios/packing_specimen.hpp"
+#include "sandwall/scenarios/specimen.hpp"
 #include "sandwall/walls/saw_tooth.hpp"
 #include "sandwall/world/world.hpp"
 
@@ -68,7 +69,7 @@ struct ShearBoxGeometry {
   std::size_t top_segments = 1;
 };
 
-class ShearBox {
+class ShearBox : public Specimen {
  public:
   // Draws grains (seeded) until their volume fills the box at the estimated void
   // ratio, unless `grains.count` is set, places them on a grid (spacing ≥ 1.05·d_max)
@@ -87,19 +88,10 @@ class ShearBox {
   static ShearBox from_packing(const ShearBoxGeometry& geometry, const PackingSpecimen& packing,
                                const Material& material, const WorldSettings& settings);
 
-  World world;
   ShearBoxGeometry geometry;
-  double solid_volume = 0.0;  // m³, of the grains still in the box
-  std::size_t leaked = 0;     // grains removed since the last reset_leaked()
-  std::size_t dropped = 0;    // grains of a packing left out (PackingSpecimen::drop_outside)
-  GrainGrowth growth;         // the grains' growth still to come in compact()
-  std::uint64_t growth_steps = PlacementSettings{}.growth_steps;
-  bool growth_top_wall_fixed = false;        // PlacementSettings::growth_top_wall_fixed
-  std::optional<double> growth_max_overlap;  // PlacementSettings::growth_max_overlap
-  // Called every 100 steps of the growth (phase "growth") and of a settling (its
-  // stage name) with the World step at which that phase began: where a driver
-  // writes the checkpoints of a long preparation (it may throw to stop).
-  std::function<void(const std::string& phase, std::uint64_t phase_start)> preparation_check;
+  std::size_t leaked = 0;              // grains removed since the last reset_leaked()
+  std::size_t dropped = 0;             // grains of a packing left out (PackingSpecimen::drop_outside)
+  bool growth_top_wall_fixed = false;  // PlacementSettings::growth_top_wall_fixed
 
   double shear_displacement() const;  // m, u_x of the box
   // m, y of the top wall (the mean of its segments': the height that holds the same
@@ -113,7 +105,11 @@ class ShearBox {
   // m³, bounded by the actual wall surfaces: side walls, top wall and the saw-tooth
   // profile between the side walls (docs/engine.md "Specimen preparation").
   double enclosed_volume() const;
-  double void_ratio() const { return enclosed_volume() / solid_volume - 1.0; }
+  double void_ratio() const override { return enclosed_volume() / solid_volume - 1.0; }
+  std::size_t leaked_grains() const override { return leaked; }
+  // From the left wall where it now stands, the valley floor and the periodic width
+  // (the layer's thickness in the 2D mode, which has no images along z) up to the top.
+  SpecimenFrame frame() const override;
   // m³, what a grain of radius r adds to solid_volume: its volume, or in the 2D mode
   // its disc's prism through the layer.
   double grain_solid(double r) const;
@@ -139,17 +135,19 @@ class ShearBox {
   // The largest relative error of a top segment's stress from `stress`.
   double top_stress_error(double stress) const;
 
-  // Compacts with friction `friction` (rad) until settled; returns the steps taken
-  // since the box was placed. `resume`: the World is a checkpoint of this compaction,
-  // which continues where it stopped.
-  std::uint64_t compact(const CompactionParams& p, double friction, const ProgressReport& progress,
-                        const PreparationResume* resume = nullptr);
-  // Top-wall servo settling at the current friction; returns the steps taken.
-  // `phase_start`: the step a stopped settling began at (default: now). `end_after`:
-  // the settling ends after this many steps, settled or not (default: it must settle).
-  std::uint64_t settle(const CompactionParams& p, const std::string& stage, const ProgressReport& progress,
-                       std::optional<std::uint64_t> phase_start = std::nullopt,
-                       std::optional<std::uint64_t> end_after = std::nullopt);
+  // The box's part of a preparation checkpoint: the leaked grains besides.
+  nlohmann::json preparation_record() const override;
+  void restore_preparation_record(const nlohmann::json& record) override;
+
+ protected:
+  // The top wall (each segment) on its servo; the side walls stay.
+  void hold_stress(double stress, double gain, double max_speed) override;
+  bool servo_while_growing() const override { return !growth_top_wall_fixed; }
+  double stress_error(double stress) const override { return top_stress_error(stress); }
+  std::string stress_error_name() const override { return "top stress error"; }
+  // Grains that left the box are removed at every check.
+  void tidy() override { remove_leaked(); }
+  std::string progress_numbers() const override;
 };
 
 }  // namespace sandwall

@@ -21,6 +21,7 @@
 #include "sandwall/io/config.hpp"
 #include "sandwall/io/plotting.hpp"
 #include "sandwall/io/run_directory.hpp"
+#include "sandwall/scenarios/lab_test_registry.hpp"
 #include "sandwall/scenarios/scenario.hpp"
 #include "sandwall/scenarios/wall_shear_analysis.hpp"
 
@@ -38,15 +39,6 @@ struct Variant {
   bool resumable = false;  // stopped before, with the same configuration, after its preparation
   int status = 0;          // exit status of its run
   int threads = 0;         // its run.threads (0: the share of the cores the sweep gives it)
-};
-
-// The summary keys of each scenario that go into the table, in order.
-const std::map<std::string, std::vector<std::string>> kTableColumns{
-    {"wall_shear",
-     {"e0", "phi_w_max_deg", "u_x_at_peak_mm", "phi_w_res_deg", "eps_v_dilation_final_pct", "leaked", "inertial_number",
-      "spheres", "shear_zone_thickness_d50", "wall_slip_fraction", "rotation_slip_ratio", "wall_force_moment_ratio",
-      "contact_force_orientation_deg", "top_load_centre_over_length"}},
-    {"triaxial", {"e0", "E_MPa", "nu", "phi_max_deg", "psi_deg", "inertial_number", "spheres"}},
 };
 
 // A value as a directory-name component: letters, digits, '.', '-', '+' kept.
@@ -153,7 +145,7 @@ std::string run_sweep(const SweepOptions& o) {
   install_interrupt_handlers();
 
   // Validate every variant before anything runs.
-  std::string scenario;
+  const LabTestKind* kind = nullptr;  // every variant's (a sweep varies keys, not the test)
   for (Variant& v : variants) {
     v.directory = root + "/" + v.name;
     Config config = Config::from_file(o.config_file);
@@ -165,7 +157,7 @@ std::string run_sweep(const SweepOptions& o) {
     } catch (const InputError& e) {
       throw InputError("sweep variant " + v.name + ": " + e.what());
     }
-    scenario = config.choice("scenario", "wall_shear", kScenarios);
+    kind = &find_lab_test(config);
     v.threads = static_cast<int>(config.integer("run.threads", 0, 0, 1024));
     v.effective = config.effective();
     std::filesystem::create_directories(v.directory);
@@ -243,7 +235,7 @@ std::string run_sweep(const SweepOptions& o) {
 
   // The micro-scale analysis of each finished wall shear run that has an end
   // snapshot and no analysis yet (its keys then join the table).
-  if (scenario == "wall_shear")
+  if (kind->analysed)
     for (const Variant& v : variants) {
       const std::string summary = v.directory + "/summary.json";
       if (v.status != 0 || !std::filesystem::exists(summary) ||
@@ -258,7 +250,7 @@ std::string run_sweep(const SweepOptions& o) {
     }
 
   // The table.
-  const std::vector<std::string>& columns = kTableColumns.at(scenario);
+  const std::vector<std::string>& columns = kind->sweep_columns;
   std::string csv, md;
   std::vector<std::string> head;
   for (const SweepAxis& a : o.axes) head.push_back(a.key);
@@ -294,8 +286,8 @@ std::string run_sweep(const SweepOptions& o) {
   }
   dir.write_text("table.csv", csv);
   dir.write_text("table.md", md);
-  dir.write_json("sweep.json", {{"config", o.config_file}, {"scenario", scenario}, {"runs", runs}});
-  if (scenario == "wall_shear") dir.log(run_plot_script("sweep.py", {root}).line);
+  dir.write_json("sweep.json", {{"config", o.config_file}, {"scenario", kind->name}, {"runs", runs}});
+  if (!kind->sweep_plot_script.empty()) dir.log(run_plot_script(kind->sweep_plot_script, {root}).line);
   dir.log(
       fmt::format("sweep: table in {}/table.md ({} of {} runs ok)", root, variants.size() - failed, variants.size()));
   if (failed > 0)

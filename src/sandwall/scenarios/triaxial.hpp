@@ -16,50 +16,48 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "sandwall/io/config.hpp"
 #include "sandwall/scenarios/cube_specimen.hpp"
-#include "sandwall/scenarios/lab_test.hpp"
+#include "sandwall/scenarios/lab_test_registry.hpp"
+#include "sandwall/scenarios/specimen_test.hpp"
 
 namespace sandwall {
 
-class TriaxialTest : public LabTest {
+class TriaxialTest : public SpecimenTest {
  public:
   // Reads every key from `config` (rejecting unknown ones) and opens the run directory
   // of a fresh run, or `resume_dir` to continue its interrupted run: from its last
   // checkpoint (bit-identical to a run that was never interrupted), else shearing
   // again from its saved specimen, else from the start. `config` is then the run's
   // config.effective.toml with run.output set to `resume_dir`.
-  TriaxialTest(Config& config, const LabTestOptions& options, const std::optional<std::string>& resume_dir = {});
+  TriaxialTest(Config& config, const LabTestOptions& options, const std::optional<std::string>& resume_dir = {},
+               const std::vector<std::string>& assignments = {});
   ~TriaxialTest() override;
 
   World& world() override;
   CubeSpecimen& specimen();
 
  protected:
-  void place() override;
-  void compact() override;
-  void consolidate() override;
+  void place_fresh() override;
+  std::string placing_line() const override;
+  std::string packing_line() const override;
   void shear() override;
   void summarise() override;
 
  private:
   struct Impl;
   TriaxialTest(std::unique_ptr<Impl> impl, Config& config, const LabTestOptions& options,
-               const std::optional<std::string>& resume_dir);
+               const std::optional<std::string>& resume_dir, const std::vector<std::string>& assignments);
   std::unique_ptr<Impl> impl_;
 };
-
-// Reads every key from `config` (rejecting unknown ones), then runs unless `check_only`.
-// Returns the run directory.
-std::string run_triaxial(Config& config, bool check_only, const LabTestOptions& options = {});
-
-// Continues an interrupted run in `run_dir` (TriaxialTest). SIGINT/SIGTERM write a
-// checkpoint and stop.
-std::string resume_triaxial(Config& config, const std::string& run_dir, const LabTestOptions& options = {});
 
 // The cell a configuration describes, as it is before preparation (the walls and
 // grains a saved state of that run is loaded into).
 CubeSpecimen triaxial_cube(Config& config);
+
+// The test in the registry (lab_test_registry.hpp).
+LabTestKind triaxial_kind();
 
 }  // namespace sandwall

@@ -21,12 +21,13 @@
 #include <vector>
 
 #include "sandwall/io/config.hpp"
-#include "sandwall/scenarios/lab_test.hpp"
+#include "sandwall/scenarios/lab_test_registry.hpp"
 #include "sandwall/scenarios/shear_box.hpp"
+#include "sandwall/scenarios/specimen_test.hpp"
 
 namespace sandwall {
 
-class WallShearTest : public LabTest {
+class WallShearTest : public SpecimenTest {
  public:
   // Reads every key from `config` (rejecting unknown ones) and opens the run directory
   // of a fresh run, or `resume_dir` to continue its interrupted run from its last
@@ -44,9 +45,9 @@ class WallShearTest : public LabTest {
   ShearBox& box();
 
  protected:
-  void place() override;
-  void compact() override;
-  void consolidate() override;
+  void place_fresh() override;
+  std::string placing_line() const override;
+  std::string packing_line() const override;
   void shear() override;
   void summarise() override;
 
@@ -57,16 +58,11 @@ class WallShearTest : public LabTest {
   std::unique_ptr<Impl> impl_;
 };
 
-// Reads every key from `config` (rejecting unknown ones), then runs unless `check_only`.
-// Returns the run directory.
-std::string run_wall_shear(Config& config, bool check_only, const LabTestOptions& options = {});
-
-// Continues an interrupted run (WallShearTest).
-std::string resume_wall_shear(Config& config, const std::string& run_dir, const LabTestOptions& options = {},
-                              const std::vector<std::string>& assignments = {});
-
 // The shear box a configuration describes, as it is before preparation (the walls
 // and grains a saved state of that run is loaded into).
 ShearBox wall_shear_box(Config& config);
+
+// The test in the registry (lab_test_registry.hpp).
+LabTestKind wall_shear_kind();
 
 }  // namespace sandwall

@@ -17,8 +17,8 @@
 #include "sandwall/core/error.hpp"
 #include "sandwall/io/config.hpp"
 #include "sandwall/io/run_directory.hpp"
+#include "sandwall/scenarios/lab_test_registry.hpp"
 #include "sandwall/scenarios/saved_state.hpp"
-#include "sandwall/scenarios/scenario.hpp"
 #include "sandwall/scenarios/wall_shear.hpp"
 
 namespace sandwall {
@@ -57,10 +57,10 @@ WallLoads bottom_loads(const World& world, double x0, double x1) {
 std::vector<std::string> analyze_wall_shear(const std::string& run_dir, const std::vector<std::string>& wanted) {
   RunDirectory dir = RunDirectory::existing(run_dir);
   Config config = Config::from_file(dir.file("config.effective.toml"));
-  const std::string scenario = config.choice("scenario", "wall_shear", kScenarios);
-  if (scenario != "wall_shear")
+  const LabTestKind& kind = find_lab_test(config);
+  if (!kind.analysed)
     throw InputError(run_dir + ": `analyze` is the micro-scale analysis of a wall shear run; this run is a " +
-                     scenario + " test (its results are series.csv and summary.json)");
+                     kind.name + " test (its results are series.csv and summary.json)");
   dir.lock("analyze");
   const std::string index_path = dir.file("snapshots/index.json");
   if (!std::filesystem::exists(index_path))

@@ -1,0 +1,127 @@
+#include "sandwall/scenarios/wall_shear_loading.hpp"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "sandwall/analysis/balance.hpp"
+#include "sandwall/io/series_columns.hpp"
+
+namespace sandwall {
+namespace {
+
+// A normal stress this far (relative) from σn during shearing is worth a warning.
+constexpr double kServoWarning = 0.05;
+// Steps between checks for grains that left the box.
+constexpr std::uint64_t kLeakCheckSteps = 100;
+
+// One record of the shear, from which every column of series.csv is taken.
+struct ShearRecord {
+  std::uint64_t step;
+  double time, u, n, t, phi_deg, sigma_n, tau, eps_v, h, e, coordination;
+  std::int64_t leaked;
+  double inertial, unbalanced, t_bottom, n_bottom;
+  std::uint64_t spheres;
+};
+
+const SeriesColumns<ShearRecord> kSeries{{
+    {"step", "-", "{}", "World step", &ShearRecord::step},
+    {"time_s", "s", "{:.9e}", "World time", &ShearRecord::time},
+    {"u_x_m", "m", "{:.9e}", "u_x, the box's displacement along x", &ShearRecord::u},
+    {"N_N", "N", "{:.9e}", "N, the sand's vertical force on the top wall", &ShearRecord::n},
+    {"T_N", "N", "{:.9e}", "T, the sand's horizontal force on the box (top and side walls)", &ShearRecord::t},
+    {"phi_w_deg", "°", "{:.6f}", "φw = atan(T/N), the mobilised wall friction angle", &ShearRecord::phi_deg},
+    {"sigma_n_Pa", "Pa", "{:.9e}", "σn = N/(l·D)", &ShearRecord::sigma_n},
+    {"tau_Pa", "Pa", "{:.9e}", "τ = T/(l·D)", &ShearRecord::tau},
+    {"eps_v_dilation", "-", "{:.9e}", "εv = (h − h0)/h0, dilation positive", &ShearRecord::eps_v},
+    {"h_m", "m", "{:.9e}", "h, the top wall above the valley floor", &ShearRecord::h},
+    {"void_ratio", "-", "{:.9e}", "e of the box's enclosed volume", &ShearRecord::e},
+    {"coordination_number", "-", "{:.6f}", "mean contacts per grain", &ShearRecord::coordination},
+    {"leaked", "-", "{}", "grains that left the box while shearing", &ShearRecord::leaked},
+    {"inertial_number", "-", "{:.6e}", "I = γ̇·d50·√(ρ/σn), γ̇ = v/h", &ShearRecord::inertial},
+    {"unbalanced_force_ratio", "-", "{:.6e}", "mean resultant over mean contact force", &ShearRecord::unbalanced},
+    {"T_bottom_N", "N", "{:.9e}", "the sand's horizontal force on the grooved bottom wall", &ShearRecord::t_bottom},
+    {"N_bottom_N", "N", "{:.9e}", "the sand's vertical force on the grooved bottom wall", &ShearRecord::n_bottom},
+    {"spheres", "-", "{}", "grains in the box", &ShearRecord::spheres},
+}};
+
+}  // namespace
+
+std::string wall_shear_series_header() { return kSeries.header(); }
+
+std::vector<WallShearPoint> read_series_points(const SeriesTable& series) {
+  const std::vector<double> u = series.column("u_x_m"), phi = series.column("phi_w_deg"),
+                            ev = series.column("eps_v_dilation");
+  std::vector<WallShearPoint> points;
+  for (std::size_t i = 0; i < u.size(); ++i) points.push_back({u[i], phi[i] / kRadToDeg, ev[i]});
+  return points;
+}
+
+// The same series with φw taken on the bottom wall, atan(T_bottom/N_bottom): the
+// interface's own friction. The box walls' T also carries the force the local damping
+// takes from the grains moving with the box, and the inertia of the box's load as the
+// shear starts (docs/engine.md "Shear box"); both vanish in a quasi-static test. Empty
+// for a series written before the bottom wall's forces were recorded.
+std::vector<WallShearPoint> read_bottom_wall_points(const SeriesTable& series) {
+  if (!series.has("T_bottom_N")) return {};
+  const std::vector<double> u = series.column("u_x_m"), t = series.column("T_bottom_N"),
+                            n = series.column("N_bottom_N"), ev = series.column("eps_v_dilation");
+  std::vector<WallShearPoint> points;
+  for (std::size_t i = 0; i < u.size(); ++i) points.push_back({u[i], std::atan2(t[i], n[i]), ev[i]});
+  return points;
+}
+
+std::string Shearing::record(double u, const std::function<const World&()>& whole) {
+  const World& world = box_.world;
+  const double area = box_.area();
+  const double n = box_.normal_force(), t = box_.shear_force();
+  const double sigma_n = n / area;
+  const double h = box_.height();
+  const double ev = (h - st_.h0) / st_.h0;
+  const double inertial = p_.velocity / h * p_.geometry.d50 * std::sqrt(p_.material.density / std::max(sigma_n, 1e-30));
+  if (world.step_count() > st_.step0) {
+    const double error = std::abs(sigma_n / p_.normal_stress - 1.0);
+    if (error > kServoWarning && st_.max_sigma_n_error <= kServoWarning)
+      dir_.log(
+          fmt::format("warning: the top wall servo is {:.1f} % off σn at u_x = {:.3f} mm; lower the shear "
+                      "rate (shear.inertial_number) or raise shear.servo_max_speed",
+                      100.0 * error, 1e3 * u));
+    st_.max_sigma_n_error = std::max(st_.max_sigma_n_error, error);
+    st_.sigma_n_error_sum += error;
+    st_.inertial_sum += inertial;
+    ++st_.record_count;
+  }
+  const double phi = std::atan2(t, n) * kRadToDeg;
+  series_.row(kSeries.row({world.step_count(), world.time(), u, n, t, phi, sigma_n, t / area, ev, h, box_.void_ratio(),
+                           coordination_number(world), st_.leaked_shear, inertial, unbalanced_force_ratio(world),
+                           world.walls[ShearBoxWall::bottom].force.x, -world.walls[ShearBoxWall::bottom].force.y,
+                           sphere_count(world)}));
+  outputs_.record(whole, u, phi / kRadToDeg, u >= p_.displacement);
+  while (st_.next_record <= u) st_.next_record += p_.record_displacement;
+  return fmt::format("u_x={:.3f} mm  φw={:.1f}°  σn={:.1f} kPa  εv={:+.3f} %  leaked={}", 1e3 * u, phi, sigma_n / 1e3,
+                     100.0 * ev, st_.leaked_shear);
+}
+
+void Shearing::before_step(std::uint64_t stage_steps) {
+  if (stage_steps > 0 && stage_steps % kLeakCheckSteps == 0)
+    st_.leaked_shear += static_cast<std::int64_t>(box_.remove_leaked());
+  st_.order.keep(box_.world, stage_steps);
+}
+
+bool Shearing::upkeep_due(const World& part, std::uint64_t stage_steps) const {
+  if (SphereOrder::check_due(stage_steps)) return true;
+  return stage_steps > 0 && stage_steps % kLeakCheckSteps == 0 && box_.any_outside(part);
+}
+
+nlohmann::json Shearing::checkpoint_state(double wall_s) const {
+  nlohmann::json driver = st_;
+  driver["solid_volume"] = box_.solid_volume;
+  driver["outputs"] = outputs_.to_json();
+  driver["shear_wall_s"] = wall_s;
+  return driver;
+}
+
+std::string Shearing::describe(double u) const { return fmt::format("u_x = {:.3f} mm", 1e3 * u); }
+
+}  // namespace sandwall

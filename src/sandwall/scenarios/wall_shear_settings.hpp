@@ -1,0 +1,48 @@
+// The wall shear test's settings (docs/configuration.md "[box]", "[wall]", "[shear]",
+// "[output]"): everything it reads from its configuration, defaults written once,
+// each key checked where `check` sees it.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sandwall/io/config.hpp"
+#include "sandwall/scenarios/run_outputs.hpp"
+#include "sandwall/scenarios/shear_box.hpp"
+#include "sandwall/scenarios/specimen_test.hpp"
+
+namespace sandwall {
+
+// The paper's box in d50 (100 × 20 × 5 mm at d50 = 0.5 mm): the default box; a 2D
+// layer is one d50 thick.
+inline constexpr double kPaperLengthD50 = 200.0;
+inline constexpr double kPaperHeightD50 = 40.0;
+inline constexpr double kPaperWidthD50 = 10.0;
+inline constexpr double kLayerWidthD50 = 1.0;
+
+struct WallShearParams : PreparationSettings {
+  ShearBoxGeometry geometry;
+  double roughness = 1.0;             // -, R_n (when no groove type is given)
+  int groove_type = 0;                // 1–5 (Fig. 26), 0: the roughness series
+  double normal_stress = 100e3;       // Pa, σn
+  double velocity = 0.0;              // m/s, of the box along +x
+  double displacement = 7e-3;         // m, final u_x
+  double record_displacement = 1e-5;  // m, between records
+  double ramp_displacement = 0.0;     // m, u_x over which the box reaches its velocity (default 0.1·d50)
+  double residual_from = 3e-3;        // m, φw,res averaged over u_x ≥ this
+  double peak_window = 0.0;           // m, φw,max from window means of this width (default 0.5·d50)
+  double servo_max_speed = 0.2;       // m/s, of the top wall while shearing
+  double servo_gain = 0.5;            // -, of the top wall while shearing
+  RunOutputSettings outputs;
+};
+
+// Reads every key from `c` (rejecting unknown ones).
+WallShearParams read_wall_shear_settings(Config& c);
+// The declarations of the test's own keys ([box], [wall], [shear], [output]).
+std::vector<const ConfigKey*> wall_shear_keys();
+
+// The box before preparation: the grains placed for their preparation, or the packing's.
+ShearBox make_box(const WallShearParams& p);
+
+}  // namespace sandwall
