@@ -12,6 +12,7 @@ from ._sandwall import (  # noqa: F401  (the compiled part, re-exported)
     Material,
     NormalModel,
     NumericalError,
+    OedometerTest,
     RollingLimitRadius,
     TriaxialTest,
     Wall,

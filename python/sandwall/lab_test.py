@@ -80,7 +80,7 @@ def resume(run_dir, *, threads=-1, set=None, progress=True, plots=False):
 def lab_test(config=None, *, set=None, progress=True, plots=False, overwrite=False, **sections):
     """Opens a lab test to run stage by stage (docs/python.md "Stage by stage"):
     configured as `run` configures it, its run directory started; returns a
-    TriaxialTest or WallShearTest. Its stages, in order: place(), compact(),
+    TriaxialTest, WallShearTest or OedometerTest. Its stages, in order: place(), compact(),
     consolidate(), shear(), summarise() — or run_stage(name), or run() for all still
     due; between them `test.world` is the specimen's World (numpy views, walls,
     stepping). Run through, the stages give the bits `run` gives."""

@@ -9,12 +9,33 @@
 #include "bindings.hpp"
 #include "sandwall/core/interrupt.hpp"
 #include "sandwall/io/config.hpp"
+#include "sandwall/scenarios/oedometer.hpp"
 #include "sandwall/scenarios/run_state.hpp"
 #include "sandwall/scenarios/scenario.hpp"
 #include "sandwall/scenarios/triaxial.hpp"
 #include "sandwall/scenarios/wall_shear.hpp"
 
 namespace py = pybind11;
+
+// A test reaches Python as its interface (TriaxialTest, WallShearTest, OedometerTest):
+// the class that runs it is the registry's own and unregistered here, and pybind11
+// would otherwise fall back to LabTest.
+template <>
+struct pybind11::polymorphic_type_hook<sandwall::LabTest> {
+  template <class Interface>
+  static const Interface* as(const sandwall::LabTest* src, const std::type_info*& type) {
+    const auto* t = dynamic_cast<const Interface*>(src);
+    if (t) type = &typeid(Interface);
+    return t;
+  }
+  static const void* get(const sandwall::LabTest* src, const std::type_info*& type) {
+    type = src ? &typeid(sandwall::LabTest) : nullptr;
+    if (const auto* t = as<sandwall::TriaxialTest>(src, type)) return t;
+    if (const auto* t = as<sandwall::WallShearTest>(src, type)) return t;
+    if (const auto* t = as<sandwall::OedometerTest>(src, type)) return t;
+    return src;
+  }
+};
 
 namespace sandwall::python {
 namespace {
@@ -41,6 +62,22 @@ class QuietLog {
  private:
   bool before_;
 };
+
+// A test in the cube (the triaxial cell, the oedometer's box): its walls' stresses,
+// its size and void ratio between stages.
+template <class Test>
+void bind_cube_test(py::module_& m, const char* name, const char* doc) {
+  py::class_<Test, LabTest>(m, name, doc)
+      .def(
+          "wall_stress", [](Test& t, std::size_t wall) { return t.specimen().wall_stress(wall); }, py::arg("wall"),
+          "Pa, compression positive, on wall 0–5")
+      .def_property_readonly("size",
+                             [](Test& t) {
+                               const Vec3 s = t.specimen().size();
+                               return std::array<double, 3>{s.x, s.y, s.z};
+                             })
+      .def_property_readonly("void_ratio", [](Test& t) { return t.specimen().void_ratio(); });
+}
 
 }  // namespace
 
@@ -114,16 +151,9 @@ void bind_lab_tests(py::module_& m) {
           t.run_stage(name);
         },
         stage_docs[i].c_str());
-  py::class_<TriaxialTest, LabTest>(m, "TriaxialTest", "The triaxial test (cube walls: x-, x+, y-, y+, z-, z+)")
-      .def(
-          "wall_stress", [](TriaxialTest& t, std::size_t wall) { return t.specimen().wall_stress(wall); },
-          py::arg("wall"), "Pa, compression positive, on wall 0–5")
-      .def_property_readonly("size",
-                             [](TriaxialTest& t) {
-                               const Vec3 s = t.specimen().size();
-                               return std::array<double, 3>{s.x, s.y, s.z};
-                             })
-      .def_property_readonly("void_ratio", [](TriaxialTest& t) { return t.specimen().void_ratio(); });
+  bind_cube_test<TriaxialTest>(m, "TriaxialTest", "The triaxial test (cube walls: x-, x+, y-, y+, z-, z+)");
+  bind_cube_test<OedometerTest>(m, "OedometerTest",
+                                "The oedometer test (cube walls: x-, x+, y-, y+, z-, z+; y+ loads)");
   py::class_<WallShearTest, LabTest>(m, "WallShearTest",
                                      "The wall shear test (walls: bottom (grooves), left, right, top)")
       .def_property_readonly(

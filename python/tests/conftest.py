@@ -24,6 +24,13 @@ SMALL_TRIAXIAL = {
     "run": {"threads": 2},
 }
 
+# The quick oedometer with fewer grains and a lower maximum: a second or two.
+SMALL_OEDOMETER = {
+    "grains": {"count": 300},
+    "oedometer": {"max_stress": 200e3},
+    "run": {"threads": 2},
+}
+
 
 def example(name):
     return os.path.join(SOURCE_DIR, "examples", name)

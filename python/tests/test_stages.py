@@ -10,7 +10,7 @@ import sys
 import pytest
 
 import sandwall as sw
-from conftest import SMALL_SHEAR_BOX, SMALL_TRIAXIAL, example
+from conftest import SMALL_OEDOMETER, SMALL_SHEAR_BOX, SMALL_TRIAXIAL, example
 from test_lab_tests import with_output
 
 
@@ -21,8 +21,9 @@ def summary(path):
 
 @pytest.mark.parametrize(
     "config, sections",
-    [("quick/wall_shear_Rn1.toml", SMALL_SHEAR_BOX), ("triaxial/quick.toml", SMALL_TRIAXIAL)],
-    ids=["wall_shear", "triaxial"],
+    [("quick/wall_shear_Rn1.toml", SMALL_SHEAR_BOX), ("triaxial/quick.toml", SMALL_TRIAXIAL),
+     ("oedometer/quick.toml", SMALL_OEDOMETER)],
+    ids=["wall_shear", "triaxial", "oedometer"],
 )
 def test_stages_one_by_one_give_the_bits_of_the_whole_run(config, sections, run_dir):
     whole = sw.run(example(config), progress=False, **with_output(sections, run_dir("whole")))
@@ -106,3 +107,21 @@ def test_triaxial_stages_example(run_dir):
     assert consolidated["unbalanced_force_ratio"] < 0.01
     assert states[3]["void_ratio"] != consolidated["void_ratio"]  # sheared: the specimen changed
     assert os.path.exists(os.path.join(test.run_directory, "summary.json"))
+
+
+def test_the_oedometer_between_its_stages_is_its_box(run_dir):
+    test = sw.lab_test(example("oedometer/quick.toml"), progress=False,
+                       **with_output(SMALL_OEDOMETER, run_dir("oedometer")))
+    assert isinstance(test, sw.OedometerTest)
+    test.place()
+    test.compact()
+    test.consolidate()
+    # Prepared isotropically at σv0: every wall holds it (within the settling's 1 %).
+    for wall in range(6):
+        assert abs(test.wall_stress(wall) / 50e3 - 1.0) < 0.01
+    e0 = test.void_ratio
+    test.shear()
+    test.summarise()
+    s = summary(test.run_directory)
+    assert s["e0"] == pytest.approx(e0)
+    assert s["K0_loading"] < 1.0 < s["K0_unloaded"]

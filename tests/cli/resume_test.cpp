@@ -165,8 +165,15 @@ TEST(Resume, KilledWallShearRunResumesBitForBit) {
   EXPECT_EQ(wait_exit(pid), -SIGKILL) << "the run finished before it could be killed";
   ASSERT_EQ(run_to_end("resume " + dir + " --quiet"), 0);
   EXPECT_EQ(read_all(dir + "/series.csv"), read_all(ref_dir + "/series.csv"));
-  EXPECT_EQ(nlohmann::json::parse(read_all(dir + "/summary.json"))["state_hash"],
-            nlohmann::json::parse(read_all(ref_dir + "/summary.json"))["state_hash"]);
+  // Every number of the summary too, but its clocks: the statistics the shear keeps
+  // besides the World (σn errors, the stress ratios at its start) come back from the
+  // checkpoint.
+  const auto without_clocks = [](const std::string& run_dir) {
+    nlohmann::json j = nlohmann::json::parse(read_all(run_dir + "/summary.json"));
+    for (const char* clock : {"preparation_wall_s", "shear_wall_s", "particle_steps_per_s"}) j.erase(clock);
+    return j;
+  };
+  EXPECT_EQ(without_clocks(dir), without_clocks(ref_dir));
 }
 
 namespace {

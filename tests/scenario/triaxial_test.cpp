@@ -9,6 +9,7 @@
 #include "sandwall/core/error.hpp"
 #include "sandwall/core/version.hpp"
 #include "sandwall/io/config.hpp"
+#include "sandwall/io/series_table.hpp"
 #include "sandwall/scenarios/cube_specimen.hpp"
 #include "sandwall/scenarios/scenario.hpp"
 #include "test_support.hpp"
@@ -33,18 +34,13 @@ std::string run_quick(const std::string& dir, const std::vector<std::string>& ex
 struct Row {
   double strain, s1, s3, ev;
 };
+// The series' columns by name (series_table.hpp).
 std::vector<Row> read_series(const std::string& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
+  const SeriesTable t = SeriesTable::read(path);
+  const std::vector<double> strain = t.column("eps_1_compression"), s1 = t.column("sigma1_Pa"),
+                            s3 = t.column("sigma3_Pa"), ev = t.column("eps_v_dilation");
   std::vector<Row> rows;
-  while (std::getline(in, line)) {
-    std::vector<double> v;
-    std::stringstream s(line);
-    std::string cell;
-    while (std::getline(s, cell, ',')) v.push_back(std::stod(cell));
-    rows.push_back({v[2], v[3], v[4], v[7]});
-  }
+  for (std::size_t i = 0; i < strain.size(); ++i) rows.push_back({strain[i], s1[i], s3[i], ev[i]});
   return rows;
 }
 

@@ -51,19 +51,31 @@ std::string key_table(const std::string& section) {
   return table;
 }
 
+namespace {
+
+// `out` with the block after `open` (up to kEnd) replaced by `table`.
+void replace_block(std::string& out, const std::string& open, const std::string& end, const std::string& table,
+                   const std::string& what) {
+  const auto begin = out.find(open);
+  if (begin == std::string::npos)
+    throw InputError("the reference has no table of " + what + " (a line '" + open + "')");
+  const auto body = begin + open.size() + 1;
+  const auto stop = out.find(end, body);
+  if (stop == std::string::npos) throw InputError("the table after '" + open + "' is not closed ('" + end + "')");
+  out.replace(body, stop - body, table);
+}
+
+}  // namespace
+
 std::string with_key_tables(const std::string& document) {
   std::string out = document;
+  for (const LabTestKind& kind : lab_test_kinds())
+    replace_block(out, "<!-- series: " + kind.name + " -->", "<!-- end series -->", kind.series_table,
+                  "the series of " + kind.name);
   for (const std::string& section : reference_sections()) {
     const std::string open = marker(section);
-    const auto begin = out.find(open);
-    if (begin == std::string::npos)
-      throw InputError("the reference has no table of " +
-                       (section.empty() ? std::string("the top level") : "[" + section + "]") + " (a line '" + open +
-                       "')");
-    const auto body = begin + open.size() + 1;
-    const auto end = out.find(kEnd, body);
-    if (end == std::string::npos) throw InputError("the table after '" + open + "' is not closed ('" + kEnd + "')");
-    out.replace(body, end - body, key_table(section));
+    replace_block(out, open, kEnd, key_table(section),
+                  section.empty() ? std::string("the top level") : "[" + section + "]");
   }
   return out;
 }

@@ -3,7 +3,8 @@
 // key tables of docs/configuration.md, and the annotated effective configuration of
 // `sandwall check --effective`. In the docs each table stands between
 //   <!-- keys: [section] -->   and   <!-- end keys -->
-// (`<!-- keys: top level -->` for `scenario`); `sandwall keys --write FILE`
+// (`<!-- keys: top level -->` for `scenario`), and each test's series.csv columns
+// between `<!-- series: <test> -->` and `<!-- end series -->`; `sandwall keys --write FILE`
 // regenerates them in place, and a test fails when the file in the repository is not
 // what the declarations generate.
 #pragma once
@@ -17,8 +18,8 @@ namespace sandwall {
 std::vector<std::string> reference_sections();
 // The markdown table of `section`'s keys: | key | default | allowed | meaning |.
 std::string key_table(const std::string& section);
-// `document` with every key table regenerated; an InputError names a section whose
-// block is missing or unclosed.
+// `document` with every key and series table regenerated; an InputError names a
+// section whose block is missing or unclosed.
 std::string with_key_tables(const std::string& document);
 // The effective configuration `effective` (TOML) with each declared key's unit and
 // meaning as a comment line above it.

@@ -60,12 +60,12 @@ CubeSpecimen CubeSpecimen::place(const GrainSettings& grains, const Material& ma
     if (!(w.settings.skin > 0.0) && n > 0) {
       double sum = 0.0;
       for (double r : radii) sum += r;
-      w.settings.skin = 0.1 * sum / static_cast<double>(n);
+      w.settings.skin = kSkinOfMeanRadius * sum / static_cast<double>(n);
     }
   } else {
     // The old route: a cubic grid of spacing 1.05·d_max, the top layer perhaps part full.
     const auto per_side = static_cast<std::size_t>(std::ceil(std::cbrt(static_cast<double>(n)) - 1e-9));
-    const double spacing = 1.05 * grains.distribution.d_max();
+    const double spacing = kGridSpacingDmax * grains.distribution.d_max();
     for (std::size_t i = 0; i < n; ++i) {
       const std::size_t ix = i % per_side, iy = (i / per_side) % per_side, iz = i / (per_side * per_side);
       w.add_sphere({(static_cast<double>(ix) + 0.5) * spacing, (static_cast<double>(iy) + 0.5) * spacing,

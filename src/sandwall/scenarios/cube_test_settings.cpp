@@ -6,8 +6,6 @@
 
 namespace sandwall {
 
-const KeySelection kCubeSpecimenKeys{{"scenario", "grains.", "run.seed"}, {}};
-
 void read_cube_grains(Config& c, CubeTestSettings& p, const std::string& test) {
   c.choice("scenario", test, {test});
   const std::string stem = std::filesystem::path(c.name()).stem().string();

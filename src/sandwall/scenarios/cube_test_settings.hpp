@@ -19,7 +19,8 @@ struct CubeTestSettings : PreparationSettings {
 // What a specimen loaded into a cube must share with the configuration that loads
 // it: the grains and the seed that drew them, which also size the cube its walls are
 // placed from (the state holds where they moved).
-extern const KeySelection kCubeSpecimenKeys;
+// (Inline here: the tests' traits, constants of other files, are made from it.)
+inline const KeySelection kCubeSpecimenKeys{{"scenario", "grains.", "run.seed"}, {}};
 
 // [run], [material], a packing or the [grains], [time]; the memory the grains need.
 void read_cube_grains(Config& c, CubeTestSettings& p, const std::string& test);

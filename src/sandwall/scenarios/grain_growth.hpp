@@ -23,6 +23,9 @@ enum class PlacementMethod {
   grid,    // a jittered grid at spacing 1.05·d_max, compacted from there (the old route)
 };
 
+// d_max, the spacing of the grid route: a little room around the largest grain.
+inline constexpr double kGridSpacingDmax = 1.05;
+
 struct PlacementSettings {
   PlacementMethod method = PlacementMethod::growth;
   // -, solid fraction of the reduced grains in the estimated volume: random

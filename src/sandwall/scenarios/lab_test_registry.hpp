@@ -36,6 +36,7 @@ struct LabTestKind {
   // The declarations of the test's own keys (its sections; the shared ones are
   // shared_keys()), for the docs and `check --effective` (config_schema.hpp).
   std::function<std::vector<const ConfigKey*>()> keys;
+  std::string series_table;                // the markdown table of its series.csv columns (docs/configuration.md)
   std::string plot_script;                 // tools/plot/ script drawing a run
   std::string sweep_plot_script;           // … and one drawing a sweep's table ("": none)
   std::vector<std::string> sweep_columns;  // the summary keys a sweep tabulates, in order

@@ -23,6 +23,7 @@
 
 #include "sandwall/io/run_directory.hpp"
 #include "sandwall/scenarios/lab_test.hpp"
+#include "sandwall/scenarios/sphere_order.hpp"
 #include "sandwall/world/world.hpp"
 
 namespace sandwall {
@@ -55,6 +56,21 @@ class LoadingStage {
   virtual nlohmann::json checkpoint_state(double wall_s) const = 0;
   // Where the stage is, for the message of a stop ("u_x = 3.420 mm").
   virtual std::string describe(double measure) const = 0;
+};
+
+// A loading whose only upkeep is the spheres' spatial order (sphere_order.hpp): the
+// cube's tests, whose grains cannot leave.
+class OrderedLoading : public LoadingStage {
+ public:
+  OrderedLoading(World& world, SphereOrder& order) : world_(world), order_(order) {}
+  void before_step(std::uint64_t stage_steps) override { order_.keep(world_, stage_steps); }
+  bool upkeep_due(const World&, std::uint64_t stage_steps) const override {
+    return SphereOrder::check_due(stage_steps);
+  }
+
+ private:
+  World& world_;
+  SphereOrder& order_;
 };
 
 struct LoadingSchedule {

@@ -110,10 +110,10 @@ const SeriesColumns<Record> kSeries{{
 
 // The compression and its return: the loop's questions answered from the box. Its
 // measure is the strain path, εv while loading, 2·εv,turn − εv while unloading.
-class Compression : public LoadingStage {
+class Compression : public OrderedLoading {
  public:
   Compression(const OedometerParams& p, CubeSpecimen& box, LoadingState& st, CsvSeries& series)
-      : p_(p), box_(box), st_(st), series_(series) {}
+      : OrderedLoading(box.world, st.prepared.order), p_(p), box_(box), st_(st), series_(series) {}
 
   double strain() const { return 1.0 - box_.size().y / st_.h0; }
   double measure() const override { return st_.unloading ? 2.0 * st_.turn_strain - strain() : strain(); }
@@ -154,10 +154,6 @@ class Compression : public LoadingStage {
                        box_.void_ratio(), st_.unloading ? "  unloading" : "");
   }
 
-  void before_step(std::uint64_t stage_steps) override { st_.prepared.order.keep(box_.world, stage_steps); }
-  bool upkeep_due(const World&, std::uint64_t stage_steps) const override {
-    return SphereOrder::check_due(stage_steps);
-  }
   nlohmann::json checkpoint_state(double wall_s) const override {
     nlohmann::json driver = st_;
     driver["wall_s"] = wall_s;
@@ -174,31 +170,23 @@ class Compression : public LoadingStage {
 
 const PreparationTraits kTraits{"σv0", "isotropic", kCubeSpecimenKeys, false};
 
-// The test's own data, a base constructed before SpecimenTest, which refers to it.
+// The test's own data (specimen_test.hpp, TestRun).
 struct OedometerData {
   explicit OedometerData(OedometerParams params) : p(std::move(params)) {}
   OedometerParams p;
   CubeSpecimen box;
+  Specimen& container() { return box; }
   LoadingState st;
   std::optional<CsvSeries> series;
 };
 
-class OedometerTest final : OedometerData, public SpecimenTest {
+class OedometerRun final : public TestRun<OedometerData, OedometerTest> {
  public:
-  OedometerTest(Config& config, const LabTestOptions& options, const std::optional<std::string>& resume_dir,
-                const std::vector<std::string>& assignments)
-      : OedometerData(read_settings(config)),
-        SpecimenTest(
-            open_specimen_run(
-                config, p, options, resume_dir, assignments, [&] { p = read_settings(config); }, [&] { make_cube(p); }),
-            p, box, kTraits) {
-    if (const std::optional<nlohmann::json>& j = loading_checkpoint()) {
-      st = j->get<LoadingState>();
-      restore_loading();
-      series.emplace(resume_series(lab_.dir.file("series.csv"), *j, kSeries.header()));
-    }
+  explicit OedometerRun(const TestRequest& r) : TestRun(r, read_settings, make_cube, kTraits) {
+    resume_loading(st, series, kSeries.header());
   }
   World& world() override { return box.world; }
+  CubeSpecimen& specimen() override { return box; }
 
  protected:
   void place_fresh() override { box = make_cube(p); }
@@ -214,7 +202,7 @@ class OedometerTest final : OedometerData, public SpecimenTest {
   void summarise() override;
 };
 
-void OedometerTest::shear() {
+void OedometerRun::shear() {
   World& world = box.world;
   if (!loading_checkpoint()) {
     st.prepared = prepared();
@@ -245,7 +233,7 @@ void OedometerTest::shear() {
   lab_.dir.log(fmt::format("loading: {} steps, {:.1f} s", world.step_count() - st.step0, st.wall_s));
 }
 
-void OedometerTest::summarise() {
+void OedometerRun::summarise() {
   if (!writes_run_files()) return;
   const SeriesTable t = SeriesTable::read(lab_.dir.file("series.csv"));
   const std::vector<double> eps = t.column("eps_v_compression"), sv = t.column("sigma_v_Pa"),
@@ -285,16 +273,16 @@ void OedometerTest::summarise() {
       p.jaky_friction ? fmt::format(" (Jaky {:.3f})", 1.0 - std::sin(*p.jaky_friction)) : "", lab_.dir.path()));
 }
 
+std::vector<const ConfigKey*> oedometer_keys() {
+  return {&kInitial, &kMax,  &kUnload,         &kInertial,      &kRate,           &kRecord,
+          &kRamp,    &kJaky, &kWalls.friction, &kWalls.rolling, &kWalls.stiffness};
+}
+
 }  // namespace
 
 LabTestKind oedometer_kind() {
-  LabTestKind kind = specimen_test_kind<OedometerTest>(kTest, read_settings, make_cube, kTraits);
-  kind.keys = [] {
-    return std::vector<const ConfigKey*>{&kInitial,        &kMax,           &kUnload,         &kInertial,
-                                         &kRate,           &kRecord,        &kRamp,           &kJaky,
-                                         &kWalls.friction, &kWalls.rolling, &kWalls.stiffness};
-  };
-  kind.plot_script = "oedometer.py";
+  LabTestKind kind = specimen_test_kind<OedometerRun>(kTest, read_settings, make_cube, kTraits, oedometer_keys,
+                                                      kSeries.markdown(), "oedometer.py");
   kind.sweep_columns = {
       "e0",     "constrained_modulus_loading_MPa", "compression_index_Cc", "swelling_index_Cs", "K0_loading", "K0_jaky",
       "spheres"};

@@ -13,9 +13,21 @@
 // into the run directory.
 #pragma once
 
+#include "sandwall/scenarios/cube_specimen.hpp"
 #include "sandwall/scenarios/lab_test_registry.hpp"
+#include "sandwall/scenarios/specimen_test.hpp"
 
 namespace sandwall {
+
+// The test as the Python module sees it: its box, between stages (opened through the
+// registry, oedometer_kind).
+class OedometerTest : public SpecimenTest {
+ public:
+  virtual CubeSpecimen& specimen() = 0;
+
+ protected:
+  using SpecimenTest::SpecimenTest;
+};
 
 // The test in the registry (lab_test_registry.hpp).
 LabTestKind oedometer_kind();

@@ -31,6 +31,8 @@ std::string resume_scenario(const std::string& run_dir, bool progress, bool plot
   Config config = Config::from_file(config_path);
   config.set_text("run.output", run_dir);
   if (threads >= 0) config.set("run.threads=" + std::to_string(threads));
+  if (!config.has("scenario"))
+    throw InputError(config_path + " is not the effective configuration of a run (it names no scenario)");
   // Without a checkpoint the run loads again the specimen it saved.
   return find_lab_test(config).open(config, {progress, plots, true, false, ranks}, run_dir, assignments)->run();
 }

@@ -17,6 +17,7 @@
 #include "sandwall/core/random.hpp"
 #include "sandwall/core/version.hpp"
 #include "sandwall/io/packing_file.hpp"
+#include "sandwall/scenarios/grain_growth.hpp"
 #include "sandwall/world/world.hpp"
 
 namespace sandwall {
@@ -34,7 +35,7 @@ std::string default_run_directory() {
 SettleResult run_settle_box(const SettleOptions& o) {
   if (!(o.d_min > 0.0 && o.d_max >= o.d_min)) throw InputError("settle: need 0 < d_min ≤ d_max");
   if (o.spheres == 0) throw InputError("settle: need at least one sphere");
-  const double spacing = 1.05 * o.d_max;
+  const double spacing = kGridSpacingDmax * o.d_max;
   const auto per_row = static_cast<std::size_t>(std::max(0.0, std::floor(o.box_width / spacing)));
   if (per_row < 1) throw InputError("settle: box_width must exceed 1.05 × d_max");
 

@@ -127,7 +127,7 @@ ShearBox ShearBox::place(const ShearBoxGeometry& geometry, const GrainSettings& 
   configure_world(w, settings, material);
 
   const double d_max = grains.distribution.d_max();
-  const double spacing = 1.05 * d_max;
+  const double spacing = kGridSpacingDmax * d_max;
   const auto nx = static_cast<std::size_t>(std::floor(g.length / spacing));
   const auto nz = static_cast<std::size_t>(std::floor(g.width / spacing));
   if (g.planar && placement.method != PlacementMethod::growth)
@@ -187,7 +187,7 @@ ShearBox ShearBox::place(const ShearBoxGeometry& geometry, const GrainSettings& 
     s.growth_max_overlap = placement.growth_max_overlap;
     // The Verlet skin of the grains' own size (the default's 0.1·R_mean), not of
     // the reduced ones the World is prepared with.
-    if (!(w.settings.skin > 0.0)) w.settings.skin = 0.1 * mean_radius(radii);
+    if (!(w.settings.skin > 0.0)) w.settings.skin = kSkinOfMeanRadius * mean_radius(radii);
   } else {
     place_on_grid(w, radii, g, nx, nz, spacing, random, y_top);
   }
@@ -286,7 +286,7 @@ ShearBox ShearBox::from_packing(const ShearBoxGeometry& geometry, const PackingS
     w.add_sphere(p.centres[i], p.radii[i]);
     s.solid_volume += sphere_volume(p.radii[i]);
   }
-  if (!(w.settings.skin > 0.0)) w.settings.skin = 0.1 * mean_radius(p.radii);
+  if (!(w.settings.skin > 0.0)) w.settings.skin = kSkinOfMeanRadius * mean_radius(p.radii);
   // A consolidated packing may rise as far as a grown specimen.
   close_box(w, g, y_top, 0.5 * y_top, packing.d_max);
   return s;

@@ -102,6 +102,12 @@ std::string check_specimen_settings(Config& config, const PreparationSettings& s
   return settings.run.output;
 }
 
+SpecimenTest::SpecimenTest(const TestRequest& r, PreparationSettings& settings, Specimen& specimen,
+                           PreparationTraits traits, const std::function<void()>& reread,
+                           const std::function<void()>& check_packing)
+    : SpecimenTest(open_specimen_run(r.config, settings, r.options, r.resume_dir, r.assignments, reread, check_packing),
+                   settings, specimen, std::move(traits)) {}
+
 SpecimenTest::SpecimenTest(OpenedRun run, PreparationSettings& settings, Specimen& specimen, PreparationTraits traits)
     : LabTest(std::move(run.lab)),
       settings_(settings),

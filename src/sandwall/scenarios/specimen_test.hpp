@@ -23,7 +23,9 @@
 #include <string>
 #include <vector>
 
+#include "sandwall/io/checkpoint.hpp"
 #include "sandwall/io/config.hpp"
+#include "sandwall/io/run_directory.hpp"
 #include "sandwall/scenarios/common_config.hpp"
 #include "sandwall/scenarios/compaction_search.hpp"
 #include "sandwall/scenarios/lab_test.hpp"
@@ -98,21 +100,36 @@ OpenedRun open_specimen_run(Config& config, PreparationSettings& settings, const
                             const std::optional<std::string>& resume_dir, const std::vector<std::string>& assignments,
                             const std::function<void()>& reread, const std::function<void()>& check_packing);
 
+// What opens a test: its configuration (every key read from it), its options, and for
+// a resume the run directory and the keys the resume sets (kResumeSettable).
+struct TestRequest {
+  Config& config;
+  const LabTestOptions& options;
+  const std::optional<std::string>& resume_dir;
+  const std::vector<std::string>& assignments;
+};
+
 // `check`: every key validated as a run would, a packing's fit and a saved specimen
 // verified too (checksums, grains, box); the run directory named.
 std::string check_specimen_settings(Config& config, const PreparationSettings& settings,
                                     const PreparationTraits& traits, const std::function<void()>& check_packing);
 
-// The registry entry of a SpecimenTest `Test` (constructed from a configuration, its
-// options, a resume's directory and assignments): `read` reads its settings from a
-// configuration, `container` builds its container from them.
+// The registry entry of a SpecimenTest `Test` (constructed from a TestRequest): `read`
+// reads its settings from a configuration, `container` builds its container from them;
+// `keys` declares its own keys, `series_table` documents its series.csv columns,
+// `plot_script` draws a run (lab_test_registry.hpp).
 template <class Test, class Read, class Container>
-LabTestKind specimen_test_kind(std::string name, Read read, Container container, PreparationTraits traits) {
+LabTestKind specimen_test_kind(std::string name, Read read, Container container, PreparationTraits traits,
+                               std::vector<const ConfigKey*> (*keys)(), std::string series_table,
+                               std::string plot_script) {
   LabTestKind kind;
   kind.name = std::move(name);
+  kind.keys = keys;
+  kind.series_table = std::move(series_table);
+  kind.plot_script = std::move(plot_script);
   kind.open = [](Config& config, const LabTestOptions& options, const std::optional<std::string>& resume_dir,
                  const std::vector<std::string>& assignments) -> std::unique_ptr<LabTest> {
-    return std::make_unique<Test>(config, options, resume_dir, assignments);
+    return std::make_unique<Test>(TestRequest{config, options, resume_dir, assignments});
   };
   kind.check = [read, container, traits](Config& config) {
     const auto settings = read(config);
@@ -126,8 +143,10 @@ LabTestKind specimen_test_kind(std::string name, Read read, Container container,
 
 class SpecimenTest : public LabTest {
  protected:
-  // `settings` and `specimen` are the test's own, which outlive this base.
-  SpecimenTest(OpenedRun run, PreparationSettings& settings, Specimen& specimen, PreparationTraits traits);
+  // `settings` and `specimen` are the test's own, which outlive this base; the run is
+  // opened by open_specimen_run (`reread`, `check_packing` as there).
+  SpecimenTest(const TestRequest& request, PreparationSettings& settings, Specimen& specimen, PreparationTraits traits,
+               const std::function<void()>& reread, const std::function<void()>& check_packing);
 
   // A fresh container as the configuration describes it: the grains placed for their
   // preparation, or the packing's.
@@ -142,8 +161,17 @@ class SpecimenTest : public LabTest {
 
   // The loading's checkpoint of a resume (none: the loading starts afresh).
   const std::optional<nlohmann::json>& loading_checkpoint() const { return loading_checkpoint_; }
-  // Restores the container of the loading's checkpoint (after place_fresh()).
-  void restore_loading();
+  // A resume of the loading: `state` read from its checkpoint, the container restored
+  // (after place_fresh()), `series` continued from where the checkpoint saw it
+  // (`header`: the test's columns). False where the loading starts afresh.
+  template <class State>
+  bool resume_loading(State& state, std::optional<CsvSeries>& series, const std::string& header) {
+    if (!loading_checkpoint_) return false;
+    state = loading_checkpoint_->get<State>();
+    restore_loading();
+    series.emplace(resume_series(lab_.dir.file("series.csv"), *loading_checkpoint_, header));
+    return true;
+  }
   const PreparedSpecimen& prepared() const { return prepared_; }
 
   // The summary's fields every test has: the test, the build, the grains, the time
@@ -166,9 +194,25 @@ class SpecimenTest : public LabTest {
   double compacted_s_ = 0.0;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 
+  SpecimenTest(OpenedRun run, PreparationSettings& settings, Specimen& specimen, PreparationTraits traits);
   void fresh_container();
   void restore_preparation();
+  void restore_loading();
   void save_specimen();
+};
+
+// A test as it runs: its data — `Data::p`, its settings, read by `read`; its container,
+// `Data::container()`; what its loading keeps — constructed before `Interface` (a
+// SpecimenTest), which refers to them; `make` builds the container from the settings.
+template <class Data, class Interface>
+class TestRun : protected Data, public Interface {
+ protected:
+  template <class Read, class Make>
+  TestRun(const TestRequest& r, Read read, Make make, const PreparationTraits& traits)
+      : Data(read(r.config)),
+        Interface(
+            r, Data::p, Data::container(), traits, [this, &r, read] { Data::p = read(r.config); },
+            [this, make] { make(Data::p); }) {}
 };
 
 }  // namespace sandwall

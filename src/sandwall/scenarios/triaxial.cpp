@@ -20,7 +20,7 @@
 #include "sandwall/scenarios/cube_specimen.hpp"
 #include "sandwall/scenarios/loading_stage.hpp"
 #include "sandwall/scenarios/sphere_order.hpp"
-#include "sandwall/scenarios/triaxial_compression.hpp"
+#include "sandwall/scenarios/triaxial_loading.hpp"
 #include "sandwall/scenarios/triaxial_settings.hpp"
 
 namespace sandwall {
@@ -32,64 +32,43 @@ constexpr double kInnerInset = 2.0;
 
 const PreparationTraits kTraits{"σc", "isotropic", kCubeSpecimenKeys, false};
 
-}  // namespace
-
-struct TriaxialTest::Impl {
-  explicit Impl(TriaxialParams params) : p(std::move(params)) {}
-
+// The test's own data (specimen_test.hpp, TestRun).
+struct TriaxialData {
+  explicit TriaxialData(TriaxialParams params) : p(std::move(params)) {}
   TriaxialParams p;
-  CubeSpecimen specimen;
-  ShearState st;
+  CubeSpecimen cell;
+  Specimen& container() { return cell; }
+  TriaxialState st;
   std::optional<CsvSeries> series;
 };
 
-TriaxialTest::TriaxialTest(Config& config, const LabTestOptions& options, const std::optional<std::string>& resume_dir,
-                           const std::vector<std::string>& assignments)
-    : TriaxialTest(std::make_unique<Impl>(read_triaxial_settings(config)), config, options, resume_dir, assignments) {}
-
-TriaxialTest::TriaxialTest(std::unique_ptr<Impl> impl, Config& config, const LabTestOptions& options,
-                           const std::optional<std::string>& resume_dir, const std::vector<std::string>& assignments)
-    : SpecimenTest(open_specimen_run(
-                       config, impl->p, options, resume_dir, assignments,
-                       [&] { impl->p = read_triaxial_settings(config); }, [&] { make_cube(impl->p); }),
-                   impl->p, impl->specimen, kTraits),
-      impl_(std::move(impl)) {
-  Impl& m = *impl_;
-  if (const std::optional<nlohmann::json>& j = loading_checkpoint()) {
-    m.st = j->get<ShearState>();
-    restore_loading();
+class TriaxialRun final : public TestRun<TriaxialData, TriaxialTest> {
+ public:
+  explicit TriaxialRun(const TestRequest& r) : TestRun(r, read_triaxial_settings, make_cube, kTraits) {
     // 0: a checkpoint of before the solid volume was kept.
-    if (m.st.solid_volume > 0.0) m.specimen.solid_volume = m.st.solid_volume;
-    m.series.emplace(resume_series(lab_.dir.file("series.csv"), *j, triaxial_series_header()));
+    if (resume_loading(st, series, triaxial_series_header()) && st.solid_volume > 0.0)
+      cell.solid_volume = st.solid_volume;
   }
-}
+  World& world() override { return cell.world; }
+  CubeSpecimen& specimen() override { return cell; }
 
-TriaxialTest::~TriaxialTest() = default;
+ protected:
+  void place_fresh() override { cell = make_cube(p); }
+  std::string placing_line() const override {
+    return fmt::format("preparing {} grains ({}, d = {:.3g}–{:.3g} m) at σc = {:.0f} kPa", p.grains.count,
+                       p.grains.distribution.describe(), p.grains.distribution.d_min(), p.grains.distribution.d_max(),
+                       p.confining_stress / 1e3);
+  }
+  std::string packing_line() const override {
+    return fmt::format("packing {}: {} grains, box {:.4g} × {:.4g} × {:.4g} m, e = {:.4f}", p.packing->packing.path,
+                       cell.world.particles.size(), cell.size().x, cell.size().y, cell.size().z, cell.void_ratio());
+  }
+  void shear() override;
+  void summarise() override;
+};
 
-World& TriaxialTest::world() { return impl_->specimen.world; }
-CubeSpecimen& TriaxialTest::specimen() { return impl_->specimen; }
-
-void TriaxialTest::place_fresh() { impl_->specimen = make_cube(impl_->p); }
-
-std::string TriaxialTest::placing_line() const {
-  const TriaxialParams& p = impl_->p;
-  return fmt::format("preparing {} grains ({}, d = {:.3g}–{:.3g} m) at σc = {:.0f} kPa", p.grains.count,
-                     p.grains.distribution.describe(), p.grains.distribution.d_min(), p.grains.distribution.d_max(),
-                     p.confining_stress / 1e3);
-}
-
-std::string TriaxialTest::packing_line() const {
-  const CubeSpecimen& s = impl_->specimen;
-  return fmt::format("packing {}: {} grains, box {:.4g} × {:.4g} × {:.4g} m, e = {:.4f}",
-                     impl_->p.packing->packing.path, s.world.particles.size(), s.size().x, s.size().y, s.size().z,
-                     s.void_ratio());
-}
-
-void TriaxialTest::shear() {
-  Impl& m = *impl_;
-  const TriaxialParams& p = m.p;
-  CubeSpecimen& specimen = m.specimen;
-  ShearState& st = m.st;
+void TriaxialRun::shear() {
+  CubeSpecimen& specimen = cell;
   World& world = specimen.world;
   if (!loading_checkpoint()) {
     const PreparedSpecimen& prepared = this->prepared();
@@ -106,7 +85,7 @@ void TriaxialTest::shear() {
     st.e0 = specimen.void_ratio();
     st.step0 = world.step_count();
     st.time0 = world.time();
-    m.series.emplace(lab_.dir.file("series.csv"), triaxial_series_header());
+    series.emplace(lab_.dir.file("series.csv"), triaxial_series_header());
   }
   std::vector<double> diameters;
   for (double r : world.particles.radius) diameters.push_back(2.0 * r);
@@ -145,30 +124,27 @@ void TriaxialTest::shear() {
     w.walls[CubeWall::y_plus].velocity = {0, -ramp * axial_speed, 0};
   });
 
-  Compression compression(p, specimen, st, *m.series, lab_.dir);
-  st.shear_wall_s = run_loading(lab_, world, compression, *m.series,
+  TriaxialLoading compression(p, specimen, st, *series, lab_.dir);
+  st.shear_wall_s = run_loading(lab_, world, compression, *series,
                                 {st.step0, p.checkpoint_steps, p.checkpoint_minutes, st.shear_wall_s})
                         .wall_s;
-  m.series.reset();
+  series.reset();
   lab_.dir.log(fmt::format("shear: {} steps, {:.1f} s (spheres re-sorted {} times)", world.step_count() - st.step0,
                            st.shear_wall_s, st.order.sorts));
 }
 
-void TriaxialTest::summarise() {
+void TriaxialRun::summarise() {
   // The summary is read from the run's files: the process that wrote them writes it.
   if (!writes_run_files()) return;
-  Impl& m = *impl_;
-  const TriaxialParams& p = m.p;
-  const ShearState& st = m.st;
   const RunDirectory& dir = lab_.dir;
-  const World& world = m.specimen.world;
+  const World& world = cell.world;
   std::vector<double> diameters;
   for (double r : world.particles.radius) diameters.push_back(2.0 * r);
   const GrainSizeSummary grains = summarize(diameters);
   // The analysis reads the recorded series, so a resumed run and an uninterrupted
   // one derive their numbers from the same digits.
   const TriaxialResponse r =
-      analyse_triaxial(read_series_points(dir.file("series.csv")), p.elastic_strain, p.dilatancy_window);
+      analyse_triaxial(read_triaxial_points(dir.file("series.csv")), p.elastic_strain, p.dilatancy_window);
   nlohmann::json summary = {
       {"grains",
        {{"d50_m", grains.d50},
@@ -204,24 +180,13 @@ void TriaxialTest::summarise() {
                       r.dilatancy_angle * kRadToDeg, dir.path()));
 }
 
+}  // namespace
+
 CubeSpecimen triaxial_cube(Config& config) { return make_cube(read_triaxial_settings(config)); }
 
 LabTestKind triaxial_kind() {
-  LabTestKind kind;
-  kind.name = "triaxial";
-  kind.open = [](Config& config, const LabTestOptions& options, const std::optional<std::string>& resume_dir,
-                 const std::vector<std::string>& assignments) -> std::unique_ptr<LabTest> {
-    return std::make_unique<TriaxialTest>(config, options, resume_dir, assignments);
-  };
-  kind.check = [](Config& config) {
-    const TriaxialParams p = read_triaxial_settings(config);
-    return check_specimen_settings(config, p, kTraits, [&] { make_cube(p); });
-  };
-  kind.container = [](Config& config) -> std::unique_ptr<Specimen> {
-    return std::make_unique<CubeSpecimen>(triaxial_cube(config));
-  };
-  kind.keys = triaxial_keys;
-  kind.plot_script = "triaxial.py";
+  LabTestKind kind = specimen_test_kind<TriaxialRun>("triaxial", read_triaxial_settings, make_cube, kTraits,
+                                                     triaxial_keys, triaxial_series_table(), "triaxial.py");
   kind.sweep_columns = {"e0", "E_MPa", "nu", "phi_max_deg", "psi_deg", "inertial_number", "spheres"};
   return kind;
 }

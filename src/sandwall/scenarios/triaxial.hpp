@@ -25,32 +25,16 @@
 
 namespace sandwall {
 
+// The test as the Python module sees it: its cell, between stages. A test is opened
+// through the registry (triaxial_kind); every key is read from its configuration (an
+// unknown one refused), and a resume continues from the last checkpoint, bit for bit
+// (specimen_test.hpp).
 class TriaxialTest : public SpecimenTest {
  public:
-  // Reads every key from `config` (rejecting unknown ones) and opens the run directory
-  // of a fresh run, or `resume_dir` to continue its interrupted run: from its last
-  // checkpoint (bit-identical to a run that was never interrupted), else shearing
-  // again from its saved specimen, else from the start. `config` is then the run's
-  // config.effective.toml with run.output set to `resume_dir`.
-  TriaxialTest(Config& config, const LabTestOptions& options, const std::optional<std::string>& resume_dir = {},
-               const std::vector<std::string>& assignments = {});
-  ~TriaxialTest() override;
-
-  World& world() override;
-  CubeSpecimen& specimen();
+  virtual CubeSpecimen& specimen() = 0;
 
  protected:
-  void place_fresh() override;
-  std::string placing_line() const override;
-  std::string packing_line() const override;
-  void shear() override;
-  void summarise() override;
-
- private:
-  struct Impl;
-  TriaxialTest(std::unique_ptr<Impl> impl, Config& config, const LabTestOptions& options,
-               const std::optional<std::string>& resume_dir, const std::vector<std::string>& assignments);
-  std::unique_ptr<Impl> impl_;
+  using SpecimenTest::SpecimenTest;
 };
 
 // The cell a configuration describes, as it is before preparation (the walls and

@@ -47,74 +47,54 @@ nlohmann::json bottom_wall_summary(const SeriesTable& series, const WallShearPar
 
 const PreparationTraits kTraits{"σn", "normal load", kSpecimenKeys, true};
 
-}  // namespace
-
-struct WallShearTest::Impl {
-  explicit Impl(WallShearParams params) : p(std::move(params)) {}
-
+// The test's own data (specimen_test.hpp, TestRun).
+struct WallShearData {
+  explicit WallShearData(WallShearParams params) : p(std::move(params)) {}
   WallShearParams p;
-  ShearBox box;
-  ShearState st;
+  ShearBox shear_box;
+  Specimen& container() { return shear_box; }
+  WallShearState st;
   std::optional<CsvSeries> series;
   LoadingResult shearing;
 };
 
-WallShearTest::WallShearTest(Config& config, const LabTestOptions& options,
-                             const std::optional<std::string>& resume_dir, const std::vector<std::string>& assignments)
-    : WallShearTest(std::make_unique<Impl>(read_wall_shear_settings(config)), config, options, resume_dir,
-                    assignments) {}
-
-WallShearTest::WallShearTest(std::unique_ptr<Impl> impl, Config& config, const LabTestOptions& options,
-                             const std::optional<std::string>& resume_dir, const std::vector<std::string>& assignments)
-    : SpecimenTest(open_specimen_run(
-                       config, impl->p, options, resume_dir, assignments,
-                       [&] { impl->p = read_wall_shear_settings(config); }, [&] { make_box(impl->p); }),
-                   impl->p, impl->box, kTraits),
-      impl_(std::move(impl)) {
-  Impl& m = *impl_;
-  m.p.outputs.state_note = m.p.state_note;
-  if (const std::optional<nlohmann::json>& j = loading_checkpoint()) {
-    m.st = j->get<ShearState>();
-    restore_loading();
-    m.box.solid_volume = j->at("solid_volume");
-    m.series.emplace(resume_series(lab_.dir.file("series.csv"), *j, wall_shear_series_header()));
+class WallShearRun final : public TestRun<WallShearData, WallShearTest> {
+ public:
+  explicit WallShearRun(const TestRequest& r) : TestRun(r, read_wall_shear_settings, make_box, kTraits) {
+    p.outputs.state_note = p.state_note;
+    if (resume_loading(st, series, wall_shear_series_header()))
+      shear_box.solid_volume = loading_checkpoint()->at("solid_volume");
   }
-}
+  World& world() override { return shear_box.world; }
+  ShearBox& box() override { return shear_box; }
 
-WallShearTest::~WallShearTest() = default;
+ protected:
+  void place_fresh() override { shear_box = make_box(p); }
+  std::string placing_line() const override {
+    return fmt::format(
+        "preparing the specimen ({}, d = {:.3g}–{:.3g} m) in a box {:.4g} × {:.4g} × {:.4g} m at σn = {:.0f} kPa",
+        p.grains.distribution.describe(), p.grains.distribution.d_min(), p.grains.distribution.d_max(),
+        p.geometry.length, p.geometry.height, p.geometry.width, p.normal_stress / 1e3);
+  }
+  std::string packing_line() const override;
+  void shear() override;
+  void summarise() override;
+};
 
-World& WallShearTest::world() { return impl_->box.world; }
-ShearBox& WallShearTest::box() { return impl_->box; }
-
-void WallShearTest::place_fresh() { impl_->box = make_box(impl_->p); }
-
-std::string WallShearTest::placing_line() const {
-  const WallShearParams& p = impl_->p;
-  return fmt::format(
-      "preparing the specimen ({}, d = {:.3g}–{:.3g} m) in a box {:.4g} × {:.4g} × {:.4g} m at σn = {:.0f} kPa",
-      p.grains.distribution.describe(), p.grains.distribution.d_min(), p.grains.distribution.d_max(), p.geometry.length,
-      p.geometry.height, p.geometry.width, p.normal_stress / 1e3);
-}
-
-std::string WallShearTest::packing_line() const {
-  const WallShearParams& p = impl_->p;
-  const ShearBox& box = impl_->box;
+std::string WallShearRun::packing_line() const {
   std::string line = fmt::format(
       "packing {}: {} grains, d50 = {:.4g} m (the size unit of the box, the grooves and I: {}), "
       "box {:.4g} × {:.4g} × {:.4g} m, e = {:.4f}",
-      p.packing->packing.path, box.world.particles.size(), p.geometry.d50, p.packing->d50_source, p.geometry.length,
-      box.height(), p.geometry.width, box.void_ratio());
+      p.packing->packing.path, shear_box.world.particles.size(), p.geometry.d50, p.packing->d50_source,
+      p.geometry.length, shear_box.height(), p.geometry.width, shear_box.void_ratio());
   if (p.packing->drop_outside)
     line += fmt::format("; {} grains reaching through a side wall or the top left out (specimen.packing_drop_outside)",
-                        box.dropped);
+                        shear_box.dropped);
   return line;
 }
 
-void WallShearTest::shear() {
-  Impl& m = *impl_;
-  const WallShearParams& p = m.p;
-  ShearBox& box = m.box;
-  ShearState& st = m.st;
+void WallShearRun::shear() {
+  ShearBox& box = shear_box;
   World& world = box.world;
   if (!loading_checkpoint()) {
     const PreparedSpecimen& prepared = this->prepared();
@@ -136,7 +116,7 @@ void WallShearTest::shear() {
     st.lateral_stress_ratio = stressed ? stress[0][0] / stress[1][1] : 0.0;
     // In plane motion σzz is the constraint's, not the sand's: no ratio either.
     st.out_of_plane_stress_ratio = stressed && !p.geometry.planar ? stress[2][2] / stress[1][1] : 0.0;
-    m.series.emplace(lab_.dir.file("series.csv"), wall_shear_series_header());
+    series.emplace(lab_.dir.file("series.csv"), wall_shear_series_header());
   }
   const auto ratio_text = [](double r) { return r != 0.0 ? fmt::format("{:.2f}", r) : std::string("n/a"); };
   lab_.dir.log(
@@ -163,27 +143,24 @@ void WallShearTest::shear() {
 
   RunOutputs outputs(lab_.dir, p.outputs);
   if (loading_checkpoint()) outputs.from_json(loading_checkpoint()->at("outputs"));
-  Shearing shearing(p, box, st, *m.series, outputs, lab_.dir);
-  m.shearing = run_loading(lab_, world, shearing, *m.series,
-                           {st.step0, p.checkpoint_steps, p.checkpoint_minutes, st.shear_wall_s});
-  m.series.reset();
-  st.shear_wall_s = m.shearing.wall_s;
+  WallShearLoading stage(p, box, st, *series, outputs, lab_.dir);
+  shearing =
+      run_loading(lab_, world, stage, *series, {st.step0, p.checkpoint_steps, p.checkpoint_minutes, st.shear_wall_s});
+  series.reset();
+  st.shear_wall_s = shearing.wall_s;
   lab_.dir.log(fmt::format("shear: {} steps, {:.1f} s (spheres re-sorted {} times)", world.step_count() - st.step0,
                            st.shear_wall_s, st.order.sorts));
 }
 
-void WallShearTest::summarise() {
+void WallShearRun::summarise() {
   // The summary is read from the run's files: the process that wrote them writes it.
   if (!writes_run_files()) return;
-  const Impl& m = *impl_;
-  const WallShearParams& p = m.p;
-  const ShearState& st = m.st;
   const RunDirectory& dir = lab_.dir;
-  const World& world = m.box.world;
+  const World& world = shear_box.world;
   // The analysis reads the recorded series, so a resumed run and an uninterrupted
   // one derive their numbers from the same digits.
   const SeriesTable series = SeriesTable::read(dir.file("series.csv"));
-  const WallShearResponse r = analyse_wall_shear(read_series_points(series), p.residual_from, p.peak_window);
+  const WallShearResponse r = analyse_wall_shear(read_wall_shear_points(series), p.residual_from, p.peak_window);
   const auto records = static_cast<double>(std::max<std::int64_t>(st.record_count, 1));
   nlohmann::json summary = {
       {"box_m", {p.geometry.length, st.h0, p.geometry.width}},
@@ -222,9 +199,9 @@ void WallShearTest::summarise() {
       {"sigma_n_mean_relative_error", st.sigma_n_error_sum / records},
       {"final_displacement_mm", 1e3 * p.displacement},
       // Of this process's shear (a resumed run counts from its resume).
-      {"particle_steps_per_s", static_cast<double>(m.shearing.process_steps) *
+      {"particle_steps_per_s", static_cast<double>(shearing.process_steps) *
                                    static_cast<double>(world.particles.size()) /
-                                   std::max(1e-9, m.shearing.process_seconds)},
+                                   std::max(1e-9, shearing.process_seconds)},
   };
   summary.update(common_summary("wall_shear", st.step0, st.preparation_wall_s, st.shear_wall_s, st.order.sorts));
   write_summary(summary, "wall_shear.py");
@@ -240,24 +217,13 @@ void WallShearTest::summarise() {
                   1e3 * r.residual_from, on_bottom, 100.0 * r.final_volumetric_strain, st.leaked_shear, dir.path()));
 }
 
+}  // namespace
+
 ShearBox wall_shear_box(Config& config) { return make_box(read_wall_shear_settings(config)); }
 
 LabTestKind wall_shear_kind() {
-  LabTestKind kind;
-  kind.name = "wall_shear";
-  kind.open = [](Config& config, const LabTestOptions& options, const std::optional<std::string>& resume_dir,
-                 const std::vector<std::string>& assignments) -> std::unique_ptr<LabTest> {
-    return std::make_unique<WallShearTest>(config, options, resume_dir, assignments);
-  };
-  kind.check = [](Config& config) {
-    const WallShearParams p = read_wall_shear_settings(config);
-    return check_specimen_settings(config, p, kTraits, [&] { make_box(p); });
-  };
-  kind.container = [](Config& config) -> std::unique_ptr<Specimen> {
-    return std::make_unique<ShearBox>(wall_shear_box(config));
-  };
-  kind.keys = wall_shear_keys;
-  kind.plot_script = "wall_shear.py";
+  LabTestKind kind = specimen_test_kind<WallShearRun>("wall_shear", read_wall_shear_settings, make_box, kTraits,
+                                                      wall_shear_keys, wall_shear_series_table(), "wall_shear.py");
   kind.sweep_plot_script = "sweep.py";
   kind.sweep_columns = {"e0",
                         "phi_w_max_deg",

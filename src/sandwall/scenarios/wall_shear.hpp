@@ -27,35 +27,16 @@
 
 namespace sandwall {
 
+// The test as the Python module sees it: its box, between stages. A test is opened
+// through the registry (wall_shear_kind); every key is read from its configuration
+// (an unknown one refused), and a resume continues from the last checkpoint, bit for
+// bit (specimen_test.hpp).
 class WallShearTest : public SpecimenTest {
  public:
-  // Reads every key from `config` (rejecting unknown ones) and opens the run directory
-  // of a fresh run, or `resume_dir` to continue its interrupted run from its last
-  // checkpoint (bit-identical to a run that was never interrupted; without one,
-  // shearing again from the saved specimen). `config` is then the run's
-  // config.effective.toml with run.output set to `resume_dir`; `assignments`: keys
-  // of kResumeSettable set for the rest of the run, each allowed only where the run
-  // goes on exactly as a fresh run with it would have gone (otherwise an InputError
-  // saying why); config.effective.toml then records them.
-  WallShearTest(Config& config, const LabTestOptions& options, const std::optional<std::string>& resume_dir = {},
-                const std::vector<std::string>& assignments = {});
-  ~WallShearTest() override;
-
-  World& world() override;
-  ShearBox& box();
+  virtual ShearBox& box() = 0;
 
  protected:
-  void place_fresh() override;
-  std::string placing_line() const override;
-  std::string packing_line() const override;
-  void shear() override;
-  void summarise() override;
-
- private:
-  struct Impl;
-  WallShearTest(std::unique_ptr<Impl> impl, Config& config, const LabTestOptions& options,
-                const std::optional<std::string>& resume_dir, const std::vector<std::string>& assignments);
-  std::unique_ptr<Impl> impl_;
+  using SpecimenTest::SpecimenTest;
 };
 
 // The shear box a configuration describes, as it is before preparation (the walls

@@ -49,8 +49,9 @@ const SeriesColumns<ShearRecord> kSeries{{
 }  // namespace
 
 std::string wall_shear_series_header() { return kSeries.header(); }
+std::string wall_shear_series_table() { return kSeries.markdown(); }
 
-std::vector<WallShearPoint> read_series_points(const SeriesTable& series) {
+std::vector<WallShearPoint> read_wall_shear_points(const SeriesTable& series) {
   const std::vector<double> u = series.column("u_x_m"), phi = series.column("phi_w_deg"),
                             ev = series.column("eps_v_dilation");
   std::vector<WallShearPoint> points;
@@ -72,7 +73,7 @@ std::vector<WallShearPoint> read_bottom_wall_points(const SeriesTable& series) {
   return points;
 }
 
-std::string Shearing::record(double u, const std::function<const World&()>& whole) {
+std::string WallShearLoading::record(double u, const std::function<const World&()>& whole) {
   const World& world = box_.world;
   const double area = box_.area();
   const double n = box_.normal_force(), t = box_.shear_force();
@@ -103,18 +104,18 @@ std::string Shearing::record(double u, const std::function<const World&()>& whol
                      100.0 * ev, st_.leaked_shear);
 }
 
-void Shearing::before_step(std::uint64_t stage_steps) {
+void WallShearLoading::before_step(std::uint64_t stage_steps) {
   if (stage_steps > 0 && stage_steps % kLeakCheckSteps == 0)
     st_.leaked_shear += static_cast<std::int64_t>(box_.remove_leaked());
   st_.order.keep(box_.world, stage_steps);
 }
 
-bool Shearing::upkeep_due(const World& part, std::uint64_t stage_steps) const {
+bool WallShearLoading::upkeep_due(const World& part, std::uint64_t stage_steps) const {
   if (SphereOrder::check_due(stage_steps)) return true;
   return stage_steps > 0 && stage_steps % kLeakCheckSteps == 0 && box_.any_outside(part);
 }
 
-nlohmann::json Shearing::checkpoint_state(double wall_s) const {
+nlohmann::json WallShearLoading::checkpoint_state(double wall_s) const {
   nlohmann::json driver = st_;
   driver["solid_volume"] = box_.solid_volume;
   driver["outputs"] = outputs_.to_json();
@@ -122,6 +123,6 @@ nlohmann::json Shearing::checkpoint_state(double wall_s) const {
   return driver;
 }
 
-std::string Shearing::describe(double u) const { return fmt::format("u_x = {:.3f} mm", 1e3 * u); }
+std::string WallShearLoading::describe(double u) const { return fmt::format("u_x = {:.3f} mm", 1e3 * u); }
 
 }  // namespace sandwall

@@ -20,7 +20,7 @@ namespace sandwall {
 
 // The shear stage's own state besides the World: what a checkpoint must hold for the
 // stage to continue exactly where it stopped.
-struct ShearState {
+struct WallShearState {
   double h0 = 0.0;  // m, specimen height when shearing began
   double e0 = 0.0;
   double next_record = 0.0;  // m, u_x of the next record
@@ -45,17 +45,19 @@ struct ShearState {
 
 // Checkpoints carry it as JSON, one field list for both directions (fields missing
 // from an older checkpoint keep their defaults).
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(ShearState, h0, e0, next_record, max_sigma_n_error, sigma_n_error_sum,
-                                                inertial_sum, record_count, step0, time0, leaked_preparation,
-                                                leaked_shear, compaction, from_saved_specimen, order,
-                                                preparation_wall_s, shear_wall_s, lateral_stress_ratio,
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(WallShearState, h0, e0, next_record, max_sigma_n_error,
+                                                sigma_n_error_sum, inertial_sum, record_count, step0, time0,
+                                                leaked_preparation, leaked_shear, compaction, from_saved_specimen,
+                                                order, preparation_wall_s, shear_wall_s, lateral_stress_ratio,
                                                 out_of_plane_stress_ratio)
 
 // The header of series.csv (docs/configuration.md "Wall shear outputs").
 std::string wall_shear_series_header();
+// Its columns as a markdown table (name, unit, meaning).
+std::string wall_shear_series_table();
 
 // The recorded φw(u_x) and εv: what the summary is derived from.
-std::vector<WallShearPoint> read_series_points(const SeriesTable& series);
+std::vector<WallShearPoint> read_wall_shear_points(const SeriesTable& series);
 // The same series with φw taken on the bottom wall, atan(T_bottom/N_bottom): the
 // interface's own friction. The box walls' T also carries the force the local damping
 // takes from the grains moving with the box, and the inertia of the box's load as the
@@ -64,10 +66,10 @@ std::vector<WallShearPoint> read_series_points(const SeriesTable& series);
 std::vector<WallShearPoint> read_bottom_wall_points(const SeriesTable& series);
 
 // The shear: the loop's questions answered from the box.
-class Shearing : public LoadingStage {
+class WallShearLoading : public LoadingStage {
  public:
-  Shearing(const WallShearParams& p, ShearBox& box, ShearState& st, CsvSeries& series, RunOutputs& outputs,
-           const RunDirectory& dir)
+  WallShearLoading(const WallShearParams& p, ShearBox& box, WallShearState& st, CsvSeries& series, RunOutputs& outputs,
+                   const RunDirectory& dir)
       : p_(p), box_(box), st_(st), series_(series), outputs_(outputs), dir_(dir) {}
 
   double measure() const override { return box_.shear_displacement(); }
@@ -84,7 +86,7 @@ class Shearing : public LoadingStage {
  private:
   const WallShearParams& p_;
   ShearBox& box_;
-  ShearState& st_;
+  WallShearState& st_;
   CsvSeries& series_;
   RunOutputs& outputs_;
   const RunDirectory& dir_;

@@ -171,14 +171,14 @@ WallShearParams read_wall_shear_settings(Config& c) {
   }
   // The neighbour grid needs three cells across a periodic width (cells of
   // 2·R_max + skin; the skin defaults to a tenth of the mean radius ≈ d50/20).
-  const double min_width = 3.0 * (d_max + (p.world.skin > 0.0 ? p.world.skin : 0.05 * d50));
+  const double min_width = 3.0 * (d_max + (p.world.skin > 0.0 ? p.world.skin : kSkinOfMeanRadius * 0.5 * d50));
   if (!g.planar && g.width < min_width)
     c.fail(p.packing ? "specimen.packing" : "box.width_d50",
            fmt::format("the periodic width {:.4g} m is below 3 × (d_max + skin) = {:.4g} m "
                        "({:.2f}·d50) that the periodic neighbour search needs",
                        g.width, min_width, min_width / d50));
   // What ShearBox::place would refuse, refused here already so that `check` does.
-  if (!p.packing && g.length < 2.0 * 1.05 * d_max)
+  if (!p.packing && g.length < 2.0 * kGridSpacingDmax * d_max)
     c.fail("box.length_d50",
            fmt::format("the box length {:.4g} m holds fewer than two grains (d_max = {:.4g} m)", g.length, d_max));
   if (!p.packing && g.height < 2.0 * d_max)

@@ -183,7 +183,7 @@ double World::automatic_skin() const {
   const double r_mean = particles.size()
                             ? std::accumulate(particles.radius.begin(), particles.radius.end(), 0.0) / particles.size()
                             : 0.0;
-  return 0.1 * r_mean;
+  return kSkinOfMeanRadius * r_mean;
 }
 
 void World::prepare() {

@@ -33,6 +33,10 @@
 
 namespace sandwall {
 
+// The Verlet skin a World takes where none is set, in mean radii: wide enough that
+// the neighbour lists are rebuilt every few hundred steps of a quasi-static test.
+inline constexpr double kSkinOfMeanRadius = 0.1;
+
 struct WorldSettings {
   Vec3 gravity{};  // m/s²
   // -, α_d of paper eq. (7). Table 1 lists it with the material, but it is the
@@ -41,7 +45,7 @@ struct WorldSettings {
   double time_step = 0.0;         // s; 0 selects the automatic estimate
   double time_step_safety = 0.5;  // -, dt = safety × critical step (automatic mode)
   int time_step_interval = 100;   // steps between automatic re-estimates
-  double skin = 0.0;              // m, Verlet skin; 0 selects 0.1 × the mean radius
+  double skin = 0.0;              // m, Verlet skin; 0 selects kSkinOfMeanRadius × the mean radius
   int threads = 0;                // 0: OpenMP's default
   // Blow-up guard, checked with every time-step estimate: an overlap beyond this
   // fraction of the smaller radius stops the run. Mean quasi-static overlaps are

@@ -1,4 +1,4 @@
-#include "sandwall/scenarios/triaxial_compression.hpp"
+#include "sandwall/scenarios/triaxial_loading.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -40,10 +40,11 @@ const SeriesColumns<CompressionRecord> kSeries{{
 }  // namespace
 
 std::string triaxial_series_header() { return kSeries.header(); }
+std::string triaxial_series_table() { return kSeries.markdown(); }
 
 // The recorded curve, back in the analysis' convention (TriaxialPoint: both strains
 // compression-positive).
-std::vector<TriaxialPoint> read_series_points(const std::string& path) {
+std::vector<TriaxialPoint> read_triaxial_points(const std::string& path) {
   const SeriesTable series = SeriesTable::read(path);
   const std::vector<double> eps_1 = series.column("eps_1_compression"), s1 = series.column("sigma1_Pa"),
                             s3 = series.column("sigma3_Pa"), eps_v = series.column("eps_v_dilation");
@@ -52,7 +53,7 @@ std::vector<TriaxialPoint> read_series_points(const std::string& path) {
   return points;
 }
 
-std::string Compression::record(double strain, const std::function<const World&()>&) {
+std::string TriaxialLoading::record(double strain, const std::function<const World&()>&) {
   const World& world = specimen_.world;
   const double s1 = 0.5 * (specimen_.wall_stress(CubeWall::y_minus) + specimen_.wall_stress(CubeWall::y_plus));
   const double sx = 0.5 * (specimen_.wall_stress(CubeWall::x_minus) + specimen_.wall_stress(CubeWall::x_plus));

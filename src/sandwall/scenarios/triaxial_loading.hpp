@@ -20,7 +20,7 @@ namespace sandwall {
 
 // The shear stage's own state besides the World: what a checkpoint must hold for the
 // stage to continue exactly where it stopped.
-struct ShearState {
+struct TriaxialState {
   double h0 = 0.0, v0 = 0.0;  // m, m³: height and volume when shearing began
   double e0 = 0.0;
   double e0_inner = 0.0;      // -, of the cube kInnerInset d50 inside the walls (0 in older checkpoints)
@@ -40,34 +40,32 @@ struct ShearState {
 
 // Checkpoints carry it as JSON, one field list for both directions (fields missing
 // from an older checkpoint keep their defaults).
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(ShearState, h0, v0, e0, e0_inner, solid_volume, next_record,
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(TriaxialState, h0, v0, e0, e0_inner, solid_volume, next_record,
                                                 max_sigma3_error, inertial_sum, inertial_count, step0, time0,
                                                 compaction, from_saved_specimen, order, preparation_wall_s,
                                                 shear_wall_s)
 
 // The header of series.csv (docs/configuration.md "Triaxial outputs").
 std::string triaxial_series_header();
+// Its columns as a markdown table (name, unit, meaning).
+std::string triaxial_series_table();
 
 // The recorded curve, back in the analysis' convention (TriaxialPoint: both strains
 // compression-positive).
-std::vector<TriaxialPoint> read_series_points(const std::string& path);
+std::vector<TriaxialPoint> read_triaxial_points(const std::string& path);
 
 // The compression: the loop's questions answered from the cell.
-class Compression : public LoadingStage {
+class TriaxialLoading : public OrderedLoading {
  public:
-  Compression(const TriaxialParams& p, CubeSpecimen& specimen, ShearState& st, CsvSeries& series,
-              const RunDirectory& dir)
-      : p_(p), specimen_(specimen), st_(st), series_(series), dir_(dir) {}
+  TriaxialLoading(const TriaxialParams& p, CubeSpecimen& specimen, TriaxialState& st, CsvSeries& series,
+                  const RunDirectory& dir)
+      : OrderedLoading(specimen.world, st.order), p_(p), specimen_(specimen), st_(st), series_(series), dir_(dir) {}
 
   double measure() const override { return 1.0 - specimen_.size().y / st_.h0; }
   double final_measure() const override { return p_.final_strain; }
   double measure_per_step() const override { return p_.strain_rate; }
   bool record_due(double strain) const override { return strain >= st_.next_record; }
   std::string record(double strain, const std::function<const World&()>& whole) override;
-  void before_step(std::uint64_t stage_steps) override { st_.order.keep(specimen_.world, stage_steps); }
-  bool upkeep_due(const World&, std::uint64_t stage_steps) const override {
-    return SphereOrder::check_due(stage_steps);
-  }
   nlohmann::json checkpoint_state(double wall_s) const override {
     nlohmann::json driver = st_;
     driver["shear_wall_s"] = wall_s;
@@ -78,7 +76,7 @@ class Compression : public LoadingStage {
  private:
   const TriaxialParams& p_;
   CubeSpecimen& specimen_;
-  ShearState& st_;
+  TriaxialState& st_;
   CsvSeries& series_;
   const RunDirectory& dir_;
 };
