@@ -178,11 +178,12 @@ const K kLoad = K::path_key("specimen.load",
                             "`config.effective.toml`, so that `resume` from anywhere reads the same file");
 
 // [checkpoint]
-const K kEverySteps = K::integer_key("checkpoint.every_steps", 50'000, 1, 1'000'000'000'000,
-                                     "steps of the loading stage between checkpoints")
-                          .in_test("wall_shear", 200'000);
+const K kEverySteps =
+    K::integer_key("checkpoint.every_steps", static_cast<std::int64_t>(CheckpointSettings{}.every_steps), 1,
+                   1'000'000'000'000, "steps of the loading stage between checkpoints")
+        .in_test("wall_shear", 200'000);
 const K kEveryMinutes =
-    K::real_key("checkpoint.every_minutes", 10.0, Bounds::positive(), "minutes",
+    K::real_key("checkpoint.every_minutes", CheckpointSettings{}.every_minutes, Bounds::positive(), "minutes",
                 "wall-clock minutes between checkpoints (whichever comes first); a preparation checkpoints on this "
                 "clock alone");
 

@@ -217,10 +217,11 @@ void OedometerRun::shear() {
                   "to {:.0f} kPa at ε̇ = {:.3g}/s",
                   world.particles.size(), st.e0, st.h0, p.max_stress / 1e3, p.unload_stress / 1e3, p.strain_rate));
   // Every wall stays but the top one, which moves at the strain rate, sped up
-  // linearly in time over the ramp (as the triaxial's axial walls).
+  // linearly in time over the ramp (as the triaxial's axial walls): over the ramp's
+  // time T it covers ε̇·T/2, the ramp strain.
   world.controllers.clear();
   const double speed = p.strain_rate * st.h0;  // m/s
-  const double ramp_time = p.ramp_strain / p.strain_rate;
+  const double ramp_time = 2.0 * p.ramp_strain / p.strain_rate;
   world.controllers.push_back([speed, ramp_time, &st = st](World& w) {
     const double ramp = ramp_time > 0.0 ? std::min(1.0, (w.time() - st.time0 + w.time_step()) / ramp_time) : 1.0;
     w.walls[CubeWall::y_plus].velocity = {0, st.unloading ? speed : -ramp * speed, 0};

@@ -46,11 +46,11 @@ struct PreparationSettings {
   WorldSettings world;
   CompactionParams compaction;
   PlacementSettings placement;
-  std::optional<PackingSpecimen> packing;   // a packing to start from (skips compaction)
-  std::string specimen_file;                // a saved specimen to start from (skips preparation)
-  std::uint64_t checkpoint_steps = 50'000;  // loading steps between checkpoints
-  double checkpoint_minutes = 10.0;         // wall-clock minutes between checkpoints
-  std::string state_note;                   // stored with every state (saved_state.hpp)
+  std::optional<PackingSpecimen> packing;  // a packing to start from (skips compaction)
+  std::string specimen_file;               // a saved specimen to start from (skips preparation)
+  std::uint64_t checkpoint_steps = CheckpointSettings{}.every_steps;  // loading steps between checkpoints
+  double checkpoint_minutes = CheckpointSettings{}.every_minutes;     // wall-clock minutes between checkpoints
+  std::string state_note;                                             // stored with every state (saved_state.hpp)
   // The note the checkpoint a resume continues from carries: state_note, unless the
   // resume set a key (kResumeSettable), which the states written from then on record.
   std::string resumed_note;
