@@ -13,6 +13,11 @@ against a spring, as a pile shaft does against the soil around it. The interface
 literature runs both; the paper's box, grains and grooves are kept here, only the top
 wall's rule changes.
 
+The wall shear test has it built in (`shear.normal_stiffness = k`,
+examples/quick/wall_shear_cns.toml); this file stays as the way to write a loading of
+your own, and its test (python/tests/test_cns_example.py) checks the two against each
+other from one specimen.
+
 CONFIG is a wall shear configuration; its stages place, compact and consolidate
 prepare the specimen as `sandwall run` prepares it (into its run directory, with its
 specimen.state). Then the shear stage of this file: the gap under the side walls is

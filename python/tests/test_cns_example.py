@@ -1,10 +1,15 @@
 """examples/python/cns_wall_shear.py: a constant normal stiffness shear composed of
 the wall shear test's preparation stages and a shear stage written in Python. Its
-normal stress must follow σn = σn0 + k·Δh."""
+normal stress must follow σn = σn0 + k·Δh, as the built-in one
+(shear.normal_stiffness) does from the same specimen."""
+
+import os
 
 import sys
 
 import numpy as np
+
+import sandwall as sw
 
 from conftest import SMALL_SHEAR_BOX, example
 from sandwall.lab_test import _assignments
@@ -33,3 +38,24 @@ def test_cns_normal_stress_follows_the_spring(run_dir):
     slope = np.polyfit(s["dh_m"][sheared], s["sigma_n_Pa"][sheared], 1)[0]
     assert abs(slope / k - 1.0) < 0.05
     assert np.all(np.diff(s["u_x_m"]) > 0)
+
+    # The built-in test at the same k from the specimen this one prepared: the same
+    # σn(Δh) law. The two shear stages step alike but not to the same bits (the Python
+    # one moves its walls from its own controller), so the bound is on the law.
+    built = {k_: dict(v) for k_, v in sections.items()}
+    built["run"]["output"] = run_dir("cns_built_in")
+    built["shear"].update({"normal_stiffness": k, "displacement": 3e-4, "inertial_number": 2e-3,
+                           "record_displacement": 1e-5, "residual_from": 0.0})
+    built["specimen"] = {"load": os.path.join(test.run_directory, "specimen.state")}
+    run = sw.run(example("quick/wall_shear_Rn1.toml"), progress=False, **built)
+    u = run.series["u_x_m"]
+    rise = run.series["h_m"] - run.summary["h0_m"]
+    past = u > 5e-5
+    target = 100e3 + k * rise
+    assert np.abs(run.series["sigma_n_Pa"][past] / target[past] - 1.0).max() < 0.05
+    built_slope = np.polyfit(rise[past], run.series["sigma_n_Pa"][past], 1)[0]
+    assert abs(built_slope / k - 1.0) < 0.05
+    # Both dilate against the spring by as much: measured Δh at the end 81.09 µm
+    # (Python) and 80.99 µm (built-in), 0.12 % apart; σn within 2.6 % of the spring's
+    # and dσn/dΔh = 0.983·k in both. Bound on Δh: 2 %.
+    assert abs(rise[-1] / s["dh_m"][-1] - 1.0) < 0.02

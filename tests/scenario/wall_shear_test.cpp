@@ -274,3 +274,38 @@ TEST(WallShear, TopSegmentsEachHoldTheNormalStress) {
   EXPECT_NEAR(end.upper.y, h, 1e-12);  // the run state's box reaches the mean height
   EXPECT_GT(r.summary["phi_w_max_deg"].get<double>(), 30.0);
 }
+
+// Constant normal stiffness (shear.normal_stiffness = k): the top wall holds
+// σn = σn0 + k·Δh. From one prepared specimen, sheared at constant σn and at CNS.
+TEST(WallShear, ConstantNormalStiffnessFollowsTheSpring) {
+  const ShearRun specimen =
+      run_small("wall_shear_cns_specimen", {"shear.displacement=0.05e-3", "shear.residual_from=0"});
+  const std::string load = "specimen.load=\"" + temp_path("wall_shear_cns_specimen") + "/specimen.state\"";
+  const std::vector<std::string> shear{load, "shear.displacement=1.0e-3", "shear.residual_from=0.5e-3"};
+  std::vector<std::string> spring = shear;
+  const double k = 1e9;  // Pa/m: the ~70 µm this dense specimen dilates in 1 mm raise σn by ~70 %
+  spring.push_back("shear.normal_stiffness=1e9");
+  const ShearRun constant = run_small("wall_shear_cns_constant", shear);
+  const ShearRun cns = run_small("wall_shear_cns", spring);
+  EXPECT_EQ(cns.summary["normal_stiffness_Pa_per_m"].get<double>(), k);
+  const double h0 = cns.summary["h0_m"].get<double>();
+  // Past the first 0.1 mm (the ramp and the first contacts' rise) σn is the spring's:
+  // the servo lags a dilating specimen by v_h·ΣK·dt/g, as at constant σn.
+  double worst = 0.0;
+  for (const auto& row : cns.series) {
+    if (row.at("u_x_m") < 0.1e-3) continue;
+    const double target = 100e3 + k * (row.at("h_m") - h0);
+    worst = std::max(worst, std::abs(row.at("sigma_n_Pa") / target - 1.0));
+  }
+  EXPECT_LT(worst, 0.05);
+  EXPECT_NEAR(cns.summary["sigma_n_max_relative_error"].get<double>(), worst, 0.05);
+  // The specimen dilates against the spring: σn rises, and with it the shear stress
+  // (τ_max above the constant-σn run's); the friction mobilised is no higher.
+  EXPECT_GT(cns.summary["sigma_n_end_kPa"].get<double>(), 120.0);
+  EXPECT_GT(cns.summary["tau_max_kPa"].get<double>(), constant.summary["tau_max_kPa"].get<double>());
+  EXPECT_LT(cns.summary["phi_w_max_deg"].get<double>(), constant.summary["phi_w_max_deg"].get<double>() + 1.0);
+  // Less dilation than at constant σn: the spring resists it.
+  EXPECT_LT(cns.summary["eps_v_dilation_final_pct"].get<double>(),
+            constant.summary["eps_v_dilation_final_pct"].get<double>());
+  (void)specimen;
+}

@@ -165,6 +165,14 @@ TEST(Config, KeysAddedLaterAtTheirOldValueAreNoDifference) {
   const std::string box_before = "[box]\nlength_d50 = 40.0\n";
   EXPECT_TRUE(configuration_differences(box_before, "[box]\nlength_d50 = 40.0\ndimensions = 3\n", all).empty());
   EXPECT_EQ(configuration_differences(box_before, "[box]\nlength_d50 = 40.0\ndimensions = 2\n", all).size(), 1u);
+  // shear.normal_stiffness (constant normal stiffness) came later at 0, constant σn.
+  const std::string shear_before = "[shear]\nnormal_stress = 100000.0\n";
+  EXPECT_TRUE(
+      configuration_differences(shear_before, "[shear]\nnormal_stress = 100000.0\nnormal_stiffness = 0.0\n", all)
+          .empty());
+  EXPECT_EQ(configuration_differences(shear_before, "[shear]\nnormal_stress = 100000.0\nnormal_stiffness = 1e9\n", all)
+                .size(),
+            1u);
 }
 
 // A run recorded before file keys were recorded absolute (a relative specimen.load)

@@ -45,7 +45,8 @@ def load(run):
     if rows and "T_bottom_N" in rows[0]:
         bottom = [math.degrees(math.atan2(float(r["T_bottom_N"]), float(r["N_bottom_N"]))) for r in rows]
     return {"u": [1e3 * v for v in col("u_x_m")], "phi": col("phi_w_deg"), "ev": [100 * v for v in col(dilation)],
-            "sn": [v / 1e3 for v in col("sigma_n_Pa")], "phi_bottom": bottom, "summary": summary}
+            "sn": [v / 1e3 for v in col("sigma_n_Pa")], "tau": [v / 1e3 for v in col("tau_Pa")],
+            "phi_bottom": bottom, "summary": summary}
 
 
 def final_dilation_pct(summary):
@@ -56,15 +57,25 @@ def final_dilation_pct(summary):
 def plot_curves(runs, labels, path, bottom_wall=False):
     """φw and εv against u_x, one line per run, into the picture `path`; with
     bottom_wall also the bottom wall's φw, dashed in the run's colour."""
-    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.2))
-    for run, label in zip(runs, labels):
-        d = load(run)
+    curves = [load(run) for run in runs]
+    # Where a run is at constant normal stiffness, its stress path τ against σn too.
+    cns = any(d["summary"].get("normal_stiffness_Pa_per_m", 0) > 0 for d in curves)
+    fig, axes = plt.subplots(1, 3 if cns else 2, figsize=(16 if cns else 11, 4.2))
+    ax1, ax2 = axes[0], axes[1]
+    for d, label in zip(curves, labels):
         s = d["summary"]
         extra = f" (φw,max={s['phi_w_max_deg']:.1f}°, φw,res={s['phi_w_res_deg']:.1f}°)" if "phi_w_max_deg" in s else ""
         line, = ax1.plot(d["u"], d["phi"], lw=1, label=label + extra)
         if bottom_wall and d["phi_bottom"] is not None:
             ax1.plot(d["u"], d["phi_bottom"], lw=0.8, ls="--", color=line.get_color(), label=label + ", bottom wall")
         ax2.plot(d["u"], d["ev"], lw=1, label=label)
+        if cns:
+            axes[2].plot(d["sn"], d["tau"], lw=1, color=line.get_color(), label=label)
+    if cns:
+        axes[2].set_xlabel("normal stress σn [kPa]")
+        axes[2].set_ylabel("shear stress τ [kPa]")
+        axes[2].grid(alpha=0.3)
+        axes[2].set_title("stress path", fontsize=9)
     ax1.set_xlabel("shear displacement u_x [mm]")
     ax1.set_ylabel("mobilized wall friction angle φw [°]")
     ax1.set_ylim(bottom=0)

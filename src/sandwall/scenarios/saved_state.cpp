@@ -61,6 +61,7 @@ box.top_segments = 1
 triaxial.wall_friction_deg = 0.0
 triaxial.wall_rolling = false
 triaxial.wall_stiffness = "facet"
+shear.normal_stiffness = 0.0
 )";
 
 bool added_at_its_old_value(const std::string& key, const std::string& value) {

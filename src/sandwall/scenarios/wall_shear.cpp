@@ -128,8 +128,18 @@ void WallShearRun::shear() {
                   p.geometry.bottom.inclination * kRadToDeg, st.leaked_preparation));
 
   world.controllers.clear();
-  for (const StressServo& servo : box.top_servos(p.normal_stress, p.servo_gain, p.servo_max_speed))
-    world.controllers.push_back(servo);
+  for (const StressServo& servo : box.top_servos(p.normal_stress, p.servo_gain, p.servo_max_speed)) {
+    if (p.normal_stiffness == 0.0) {
+      world.controllers.push_back(servo);
+      continue;
+    }
+    // Constant normal stiffness: the target follows the specimen's rise since shearing
+    // began, σn = σn0 + k·Δh (the box's mean height: one target for every segment).
+    world.controllers.push_back([spring = servo, this](World& w) mutable {
+      spring.target_stress = p.normal_stress_at(shear_box.height() - st.h0);
+      spring(w);
+    });
+  }
   // The box speeds up linearly in time over the ramp (a sudden start would add the
   // specimen's inertia to T as a spurious early peak), then keeps its velocity.
   // The servo sets the top wall's normal velocity; the box carries it along x.
@@ -162,6 +172,8 @@ void WallShearRun::summarise() {
   const SeriesTable series = SeriesTable::read(dir.file("series.csv"));
   const WallShearResponse r = analyse_wall_shear(read_wall_shear_points(series), p.residual_from, p.peak_window);
   const auto records = static_cast<double>(std::max<std::int64_t>(st.record_count, 1));
+  const std::vector<double> tau = series.column("tau_Pa");
+  const double tau_max = tau.empty() ? 0.0 : *std::max_element(tau.begin(), tau.end());
   nlohmann::json summary = {
       {"box_m", {p.geometry.length, st.h0, p.geometry.width}},
       {"d50_m", p.geometry.d50},
@@ -172,6 +184,9 @@ void WallShearRun::summarise() {
         {"spacing_m", p.geometry.bottom.spacing},
         {"inclination_deg", p.geometry.bottom.inclination * kRadToDeg}}},
       {"normal_stress_kPa", p.normal_stress / 1e3},
+      {"normal_stiffness_Pa_per_m", p.normal_stiffness},
+      {"sigma_n_end_kPa", series.rows() ? series.column("sigma_n_Pa").back() / 1e3 : 0.0},
+      {"tau_max_kPa", tau_max / 1e3},
       {"e0", st.e0},
       {"h0_m", st.h0},
       {"lateral_stress_ratio_start", ratio_or_null(st.lateral_stress_ratio)},

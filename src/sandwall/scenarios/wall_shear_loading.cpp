@@ -82,10 +82,10 @@ std::string WallShearLoading::record(double u, const std::function<const World&(
   const double ev = (h - st_.h0) / st_.h0;
   const double inertial = p_.velocity / h * p_.geometry.d50 * std::sqrt(p_.material.density / std::max(sigma_n, 1e-30));
   if (world.step_count() > st_.step0) {
-    const double error = std::abs(sigma_n / p_.normal_stress - 1.0);
+    const double error = std::abs(sigma_n / p_.normal_stress_at(h - st_.h0) - 1.0);
     if (error > kServoWarning && st_.max_sigma_n_error <= kServoWarning)
       dir_.log(
-          fmt::format("warning: the top wall servo is {:.1f} % off σn at u_x = {:.3f} mm; lower the shear "
+          fmt::format("warning: the top wall servo is {:.1f} % off its σn at u_x = {:.3f} mm; lower the shear "
                       "rate (shear.inertial_number) or raise shear.servo_max_speed",
                       100.0 * error, 1e3 * u));
     st_.max_sigma_n_error = std::max(st_.max_sigma_n_error, error);

@@ -80,6 +80,10 @@ const WallSurfaceKeys kGrooveSurface = [] {
 // [shear]
 const K kNormalStress = K::real_key("shear.normal_stress", kDefaults.normal_stress, Bounds::positive(), "Pa",
                                     "σn, held by the top wall; also the compaction stress");
+const K kNormalStiffness =
+    K::real_key("shear.normal_stiffness", 0.0, Bounds::non_negative(), "Pa/m",
+                "k of a constant normal stiffness test: the top wall holds σn = σn0 + k·Δh, Δh its rise since shearing "
+                "began (dilation pushes against a spring, as a pile shaft's soil does); 0: constant σn, the paper's");
 const K kInertial = K::real_key("shear.inertial_number", 1e-4, Bounds::positive(), "-",
                                 "sets the box velocity v = I·h/(d50·√(ρ/σn)) (γ̇ = v/h, h from `box.height_d50`) …");
 const K kVelocity =
@@ -216,6 +220,7 @@ WallShearParams read_wall_shear_settings(Config& c) {
   g.bottom_surface = read_wall_surface(c, kGrooveSurface);
 
   p.normal_stress = read_key(c, kNormalStress);
+  p.normal_stiffness = read_key(c, kNormalStiffness);
   // In the shear box only the top wall moves, through ~4 times the final height:
   // a faster wall and more steps than the cube's (the keys' wall shear defaults).
   p.compaction = read_compaction(c, p.normal_stress, p.material.friction_angle, kTest, !p.packing);
@@ -299,6 +304,7 @@ std::vector<const ConfigKey*> wall_shear_keys() {
                                      &kGrooveSurface.rolling,
                                      &kGrooveSurface.stiffness,
                                      &kNormalStress,
+                                     &kNormalStiffness,
                                      &kInertial,
                                      &kVelocity,
                                      &kDisplacement,

@@ -25,7 +25,8 @@ struct WallShearParams : PreparationSettings {
   ShearBoxGeometry geometry;
   double roughness = 1.0;             // -, R_n (when no groove type is given)
   int groove_type = 0;                // 1–5 (Fig. 26), 0: the roughness series
-  double normal_stress = 100e3;       // Pa, σn
+  double normal_stress = 100e3;       // Pa, σn (σn0 at constant normal stiffness)
+  double normal_stiffness = 0.0;      // Pa/m, k of σn = σn0 + k·Δh; 0: constant σn
   double velocity = 0.0;              // m/s, of the box along +x
   double displacement = 7e-3;         // m, final u_x
   double record_displacement = 1e-5;  // m, between records
@@ -35,6 +36,12 @@ struct WallShearParams : PreparationSettings {
   double servo_max_speed = 0.2;       // m/s, of the top wall while shearing
   double servo_gain = 0.5;            // -, of the top wall while shearing
   RunOutputSettings outputs;
+
+  // Pa, the normal stress the top wall holds at a rise Δh (m) of the specimen since
+  // shearing began: σn0, or at constant normal stiffness σn0 + k·Δh.
+  double normal_stress_at(double rise) const {
+    return normal_stiffness > 0.0 ? normal_stress + normal_stiffness * rise : normal_stress;
+  }
 };
 
 // Reads every key from `c` (rejecting unknown ones).
