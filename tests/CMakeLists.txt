@@ -19,6 +19,15 @@ foreach(layer unit physics scenario cli)
   endif()
 endforeach()
 
+# The docs' references: every relative link and named docs/runs/ record exists, every
+# command of the README's table answers --help (tools/docs/check_docs.py).
+if(Python_EXECUTABLE)
+  add_test(NAME Docs.LinksRecordsAndCommandsExist
+           COMMAND ${Python_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/docs/check_docs.py ${CMAKE_SOURCE_DIR}
+                   $<TARGET_FILE:sandwall>)
+  set_tests_properties(Docs.LinksRecordsAndCommandsExist PROPERTIES LABELS cli)
+endif()
+
 # The domain decomposition against one process, under the MPI launcher with 1–4
 # ranks (more ranks than cores: oversubscribed, one OpenMP thread each; and 2 ranks of
 # 2 threads). The launcher's own settings travel in its environment: root may run it
