@@ -8,33 +8,19 @@ With one run the pictures go to RUN_DIR/plots/; with several, one picture compar
 them (written to --out, default the current directory). Needs matplotlib (Debian's
 python3-matplotlib, run with /usr/bin/python3).
 """
-import csv
-import json
 import os
 import sys
 
-try:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-except ImportError:
-    sys.exit("oedometer.py: matplotlib is not installed (apt-get install python3-matplotlib); no plots written")
-
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import run_arguments  # noqa: E402  (the command line shared with the other per-run tools)
+import run_arguments  # noqa: E402  (the command line and the run's files, shared with the other tools)
+
+plt = run_arguments.pyplot("oedometer.py")
 
 
 def load(run):
-    with open(os.path.join(run, "series.csv")) as f:
-        rows = list(csv.DictReader(f))
-    summary = {}
-    path = os.path.join(run, "summary.json")
-    if os.path.exists(path):
-        with open(path) as f:
-            summary = json.load(f)
-    col = lambda k: [float(r[k]) for r in rows]
-    return {"eps": [100 * v for v in col("eps_v_compression")], "sv": [v / 1e3 for v in col("sigma_v_Pa")],
-            "k0": col("K0"), "e": col("void_ratio"), "summary": summary}
+    c, summary = run_arguments.read_run(run)
+    return {"eps": [100 * v for v in c["eps_v_compression"]], "sv": [v / 1e3 for v in c["sigma_v_Pa"]],
+            "k0": c["K0"], "e": c["void_ratio"], "summary": summary}
 
 
 def main():

@@ -1,10 +1,14 @@
-"""The command line shared by the per-run plotting tools (wall_shear.py, triaxial.py):
-RUN_DIR [RUN_DIR ...] [--out DIR] [--labels a,b,...] [--name NAME], and a tool's own
-switches. With one run the picture goes to RUN_DIR/plots/; with several, to --out
-(default the current directory).
+"""What the per-run plotting tools share (wall_shear.py, triaxial.py, oedometer.py):
+the command line RUN_DIR [RUN_DIR ...] [--out DIR] [--labels a,b,...] [--name NAME],
+and a tool's own switches — with one run the picture goes to RUN_DIR/plots/, with
+several to --out (default the current directory) —; pyplot, or the message that
+matplotlib is missing; a run's series (by column name) and summary.
 """
 import argparse
+import csv
+import json
 import os
+import sys
 
 
 def parse(doc, default_name, switches=None):
@@ -24,3 +28,28 @@ def parse(doc, default_name, switches=None):
     os.makedirs(out, exist_ok=True)
     path = os.path.join(out, a.name + ".png")
     return (a.runs, labels, path, a) if switches else (a.runs, labels, path)
+
+
+def pyplot(tool):
+    """matplotlib's pyplot on the Agg backend, or an exit naming the package `tool` needs."""
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        sys.exit(f"{tool}: matplotlib is not installed (apt-get install python3-matplotlib); no plots written")
+    return plt
+
+
+def read_run(run):
+    """A run's series.csv as {column: [float]} (found by name) and its summary.json
+    ({} while it runs)."""
+    with open(os.path.join(run, "series.csv")) as f:
+        rows = list(csv.DictReader(f))
+    summary = {}
+    path = os.path.join(run, "summary.json")
+    if os.path.exists(path):
+        with open(path) as f:
+            summary = json.load(f)
+    columns = {name: [float(r[name]) for r in rows] for name in (rows[0].keys() if rows else [])}
+    return columns, summary
