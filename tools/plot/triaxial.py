@@ -8,38 +8,24 @@ With one run the pictures go to RUN_DIR/plots/; with several, one picture compar
 them (written to --out, default the current directory). Needs matplotlib (Debian's
 python3-matplotlib, run with /usr/bin/python3).
 """
-import csv
-import json
 import os
 import sys
 
-try:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-except ImportError:
-    sys.exit("triaxial.py: matplotlib is not installed (apt-get install python3-matplotlib); no plots written")
-
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import run_arguments  # noqa: E402  (the command line shared with the other per-run tools)
+import run_arguments  # noqa: E402  (the command line and the run's files, shared with the other tools)
+
+plt = run_arguments.pyplot("triaxial.py")
 
 
 def load(run):
-    with open(os.path.join(run, "series.csv")) as f:
-        rows = list(csv.DictReader(f))
-    summary = {}
-    path = os.path.join(run, "summary.json")
-    if os.path.exists(path):
-        with open(path) as f:
-            summary = json.load(f)
-    col = lambda k: [float(r[k]) for r in rows]
-    if rows and "eps_v_dilation" not in rows[0]:
+    c, summary = run_arguments.read_run(run)
+    if "eps_v_dilation" not in c:
         # Runs of earlier versions: `axial_strain`, and `volumetric_strain` compression positive.
-        eps1, ev = col("axial_strain"), [-v for v in col("volumetric_strain")]
+        eps1, ev = c.get("axial_strain", []), [-v for v in c.get("volumetric_strain", [])]
     else:
-        eps1, ev = col("eps_1_compression"), col("eps_v_dilation")
-    return {"eps1": [100 * v for v in eps1], "s1": [v / 1e3 for v in col("sigma1_Pa")],
-            "s3": [v / 1e3 for v in col("sigma3_Pa")], "q": [v / 1e3 for v in col("q_Pa")],
+        eps1, ev = c["eps_1_compression"], c["eps_v_dilation"]
+    return {"eps1": [100 * v for v in eps1], "s1": [v / 1e3 for v in c["sigma1_Pa"]],
+            "s3": [v / 1e3 for v in c["sigma3_Pa"]], "q": [v / 1e3 for v in c["q_Pa"]],
             "ev": [100 * v for v in ev], "summary": summary}
 
 

@@ -11,41 +11,27 @@ the interface's own friction, without the damping's drag on the box's load
 (docs/engine.md "Shear box"). Needs matplotlib (Debian's
 python3-matplotlib, run with /usr/bin/python3).
 """
-import csv
-import json
 import math
 import os
 import sys
 
-try:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-except ImportError:
-    sys.exit("wall_shear.py: matplotlib is not installed (apt-get install python3-matplotlib); no plots written")
-
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import run_arguments  # noqa: E402  (the command line shared with the other per-run tools)
+import run_arguments  # noqa: E402  (the command line and the run's files, shared with the other tools)
+
+plt = run_arguments.pyplot("wall_shear.py")
 
 
 def load(run):
-    """A run's curves (u_x in mm, φw in °, εv in % dilation positive, σn in kPa) and
-    its summary ({} while it runs)."""
-    with open(os.path.join(run, "series.csv")) as f:
-        rows = list(csv.DictReader(f))
-    summary = {}
-    path = os.path.join(run, "summary.json")
-    if os.path.exists(path):
-        with open(path) as f:
-            summary = json.load(f)
-    col = lambda k: [float(r[k]) for r in rows]
+    """A run's curves (u_x in mm, φw in °, εv in % dilation positive, σn and τ in kPa)
+    and its summary ({} while it runs)."""
+    c, summary = run_arguments.read_run(run)
     # Runs of earlier versions named the dilation-positive strain `eps_v`.
-    dilation = "eps_v_dilation" if rows and "eps_v_dilation" in rows[0] else "eps_v"
+    dilation = c.get("eps_v_dilation", c.get("eps_v", []))
     bottom = None
-    if rows and "T_bottom_N" in rows[0]:
-        bottom = [math.degrees(math.atan2(float(r["T_bottom_N"]), float(r["N_bottom_N"]))) for r in rows]
-    return {"u": [1e3 * v for v in col("u_x_m")], "phi": col("phi_w_deg"), "ev": [100 * v for v in col(dilation)],
-            "sn": [v / 1e3 for v in col("sigma_n_Pa")], "tau": [v / 1e3 for v in col("tau_Pa")],
+    if "T_bottom_N" in c:
+        bottom = [math.degrees(math.atan2(t, n)) for t, n in zip(c["T_bottom_N"], c["N_bottom_N"])]
+    return {"u": [1e3 * v for v in c["u_x_m"]], "phi": c["phi_w_deg"], "ev": [100 * v for v in dilation],
+            "sn": [v / 1e3 for v in c["sigma_n_Pa"]], "tau": [v / 1e3 for v in c["tau_Pa"]],
             "phi_bottom": bottom, "summary": summary}
 
 
