@@ -12,35 +12,36 @@
 namespace sandwall {
 
 void write_checkpoint(const RunDirectory& dir, const World& world, nlohmann::json driver, const SeriesMark& series,
-                      const std::string& note) {
+                      const std::string& note, const CheckpointFiles& files) {
   if (!writes_run_files()) return;
   std::filesystem::create_directories(dir.file("checkpoint"));
-  const std::string name = fmt::format("state-{:012d}.bin", world.step_count());
+  const std::string name = fmt::format("{}{:012d}.bin", files.state_prefix, world.step_count());
   world.save_state(dir.file("checkpoint/" + name), note);
   driver["state_file"] = name;
   driver["series_bytes"] = series.bytes;
   driver["series_digest"] = digest_hex(series.digest);
   driver["step"] = world.step_count();
-  dir.write_json("checkpoint/driver.json", sealed(std::move(driver)));
+  dir.write_json("checkpoint/" + files.driver, sealed(std::move(driver)));
   for (const auto& entry : std::filesystem::directory_iterator(dir.file("checkpoint")))
-    if (entry.path().filename().string().rfind("state-", 0) == 0 && entry.path().filename() != name)
+    if (entry.path().filename().string().rfind(files.state_prefix, 0) == 0 && entry.path().filename() != name)
       std::filesystem::remove(entry.path());
 }
 
-void remove_checkpoint(const RunDirectory& dir) {
+void remove_checkpoint(const RunDirectory& dir, const CheckpointFiles& files) {
   if (!writes_run_files()) return;
   const std::string folder = dir.file("checkpoint");
   std::error_code ec;
   if (!std::filesystem::is_directory(folder, ec)) return;
   for (const auto& entry : std::filesystem::directory_iterator(folder)) {
     const std::string name = entry.path().filename().string();
-    if (name.rfind("driver.json", 0) == 0 || name.rfind("state-", 0) == 0) std::filesystem::remove(entry.path());
+    if (name.rfind(files.driver, 0) == 0 || name.rfind(files.state_prefix, 0) == 0)
+      std::filesystem::remove(entry.path());
   }
   if (std::filesystem::is_empty(folder)) std::filesystem::remove(folder);
 }
 
-std::optional<nlohmann::json> read_checkpoint(const RunDirectory& dir) {
-  const std::string path = dir.file("checkpoint/driver.json");
+std::optional<nlohmann::json> read_checkpoint(const RunDirectory& dir, const CheckpointFiles& files) {
+  const std::string path = dir.file("checkpoint/" + files.driver);
   if (!std::filesystem::exists(path)) return std::nullopt;
   std::ifstream in(path);
   nlohmann::json driver;

@@ -58,6 +58,8 @@ const std::vector<std::string> kRunFiles{
     // the run's own
     "config.effective.toml", "log.txt", "series.csv", "cycles.csv", "summary.json", "specimen.state",
     "specimen.state.json", "failure.state", "checkpoint/driver.json", "checkpoint/state-*.bin",
+    // a loading of the user's own (own_loading.hpp)
+    "own_test.json", "checkpoint/own_loading.json", "checkpoint/own_loading-state-*.bin",
     // snapshots and analysis are labelled peak, end, u_<mm>mm, path_<mm>mm or cycle_<n> (run_outputs.hpp)
     "snapshots/index.json", "snapshots/peak.state", "snapshots/end.state", "snapshots/u_*mm.state",
     "snapshots/path_*mm.state", "snapshots/cycle_*.state", "vtk/spheres_*.vtu", "vtk/contacts_*.vtu", "vtk/walls_*.vtu",
@@ -106,6 +108,8 @@ bool written_by_a_run(const std::string& relative) {
 
 }  // namespace
 
+void RunDirectory::unlock() { lock_fd_.reset(); }
+
 void RunDirectory::lock(const std::string& command) {
   if (!writes_run_files()) return;  // the writer holds it for the run
   const std::string path = file("run.lock");
@@ -119,6 +123,10 @@ void RunDirectory::lock(const std::string& command) {
     ::close(fd);
     while (!holder.empty() && (holder.back() == '\n' || holder.back() == ' ')) holder.pop_back();
     if (error != EWOULDBLOCK) throw InputError(path + ": cannot lock the run directory (" + std::strerror(error) + ")");
+    if (holder.rfind("pid " + std::to_string(::getpid()) + ",", 0) == 0)
+      throw InputError(path_ + ": in use by this process (" + holder +
+                       "): a test opened on it earlier is still open; in Python close() it (or open it with "
+                       "`with`), or choose another run directory");
     throw InputError(path_ + ": in use by another sandwall process (" + (holder.empty() ? "unknown" : holder) +
                      "); wait for it to finish or stop it, or choose another run directory");
   }

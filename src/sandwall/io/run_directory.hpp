@@ -36,6 +36,9 @@ class RunDirectory {
   // InputError naming the holder. The operating system releases it when the process
   // ends, however it ends.
   void lock(const std::string& command);
+  // Gives the lock up before this process ends (a test closed in Python); copies of
+  // this RunDirectory that share it hold it until they go.
+  void unlock();
 
   // A new run in this directory: an InputError if it holds anything already (but
   // the configuration and log of a run that stopped at an input error), unless
