@@ -90,6 +90,13 @@ class LabTest {
   const std::string& run_directory() const { return lab_.dir.path(); }
   // Whether the test shows its progress (LabTestOptions::progress).
   bool shows_progress() const { return lab_.options.progress; }
+  // Its run directory, for a loading of the user's own in it (own_loading.hpp), and
+  // the note every state of the run carries (LabRun::state_note).
+  const RunDirectory& directory() const { return lab_.dir; }
+  const std::string& state_note() const { return lab_.state_note; }
+  // Gives the run directory's lock up: the test writes nothing more (a loading of the
+  // user's own closed from Python, so that the same process may open the directory again).
+  void close_directory() { lab_.dir.unlock(); }
 
   // The specimen's World (the same object through all stages; its arrays are
   // replaced where a stage places a fresh specimen).

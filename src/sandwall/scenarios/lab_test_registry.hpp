@@ -41,6 +41,9 @@ struct LabTestKind {
   std::string sweep_plot_script;           // … and one drawing a sweep's table ("": none)
   std::vector<std::string> sweep_columns;  // the summary keys a sweep tabulates, in order
   bool analysed = false;                   // whether `sandwall analyze` (the shear zone's micro-scale analysis) applies
+  // The key of the stress the specimen is prepared at ("triaxial.confining_stress"):
+  // what sandwall.prepare(stress=...) sets, whatever the container.
+  std::string preparation_stress_key;
 };
 
 // The keys of the sections every test reads ([run], [material], [grains], [time],

@@ -284,6 +284,7 @@ std::vector<const ConfigKey*> oedometer_keys() {
 LabTestKind oedometer_kind() {
   LabTestKind kind = specimen_test_kind<OedometerRun>(kTest, read_settings, make_cube, kTraits, oedometer_keys,
                                                       kSeries.markdown(), "oedometer.py");
+  kind.preparation_stress_key = "oedometer.initial_stress";
   kind.sweep_columns = {
       "e0",     "constrained_modulus_loading_MPa", "compression_index_Cc", "swelling_index_Cs", "K0_loading", "K0_jaky",
       "spheres"};

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "sandwall/core/error.hpp"
+#include "sandwall/io/run_directory.hpp"
 #include "sandwall/scenarios/lab_test_registry.hpp"
 
 namespace sandwall {
@@ -25,6 +26,14 @@ std::string resume_scenario(const std::string& run_dir, bool progress, bool plot
   const std::string config_path = run_dir + "/config.effective.toml";
   if (!std::filesystem::exists(config_path))
     throw InputError(run_dir + ": not a run directory (no config.effective.toml)");
+  // A loading written in Python is continued by its script (own_loading.hpp): a resume
+  // here would run the test's own loading over its series.
+  if (std::filesystem::exists(run_dir + "/own_test.json")) {
+    const nlohmann::json own = read_json(run_dir + "/own_test.json");
+    throw InputError(run_dir + ": a test of your own ('" + own.value("own_test", std::string("?")) +
+                     "', a loading written in Python on the " + own.value("test", std::string("?")) +
+                     " test's specimen); run its script again to continue it (docs/python.md \"Your own test\")");
+  }
   if (std::filesystem::exists(run_dir + "/summary.json") &&
       !std::filesystem::exists(run_dir + "/checkpoint/driver.json"))
     throw InputError(run_dir + ": this run has finished (summary.json exists); nothing to resume");

@@ -191,6 +191,7 @@ CubeSpecimen triaxial_cube(Config& config) { return make_cube(read_triaxial_sett
 LabTestKind triaxial_kind() {
   LabTestKind kind = specimen_test_kind<TriaxialRun>("triaxial", read_triaxial_settings, make_cube, kTraits,
                                                      triaxial_keys, triaxial_series_table(), "triaxial.py");
+  kind.preparation_stress_key = "triaxial.confining_stress";
   kind.sweep_columns = {"e0", "E_MPa", "nu", "phi_max_deg", "psi_deg", "inertial_number", "spheres"};
   return kind;
 }

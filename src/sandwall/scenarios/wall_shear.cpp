@@ -279,6 +279,7 @@ LabTestKind wall_shear_kind() {
   LabTestKind kind = specimen_test_kind<WallShearRun>("wall_shear", read_wall_shear_settings, make_box, kTraits,
                                                       wall_shear_keys, wall_shear_series_table(true), "wall_shear.py");
   kind.sweep_plot_script = "sweep.py";
+  kind.preparation_stress_key = "shear.normal_stress";
   kind.sweep_columns = {"e0",
                         "phi_w_max_deg",
                         "u_x_at_peak_mm",
