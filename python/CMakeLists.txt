@@ -6,7 +6,7 @@
 # NO_EXTRAS: no link-time optimisation (minutes of serial linking for nothing the
 # module needs: the core is already optimised).
 pybind11_add_module(_sandwall MODULE NO_EXTRAS
-  src/module.cpp src/errors.cpp src/world.cpp src/servo.cpp src/lab_tests.cpp)
+  src/module.cpp src/errors.cpp src/world.cpp src/servo.cpp src/lab_tests.cpp src/own_test.cpp)
 target_link_libraries(_sandwall PRIVATE sandwall_core)
 set(package_dir ${CMAKE_BINARY_DIR}/python/sandwall)
 set_target_properties(_sandwall PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir})

@@ -32,5 +32,6 @@ from ._sandwall import (  # noqa: F401  (the compiled part, re-exported)
 )
 from .calibration import CalibrationError, calibrate  # noqa: F401
 from .lab_test import check, lab_test, resume, run  # noqa: F401
+from .own_test import OwnTest, own_test, prepare  # noqa: F401
 from .run_directory import Run, RunState, read_run  # noqa: F401
 from .units import degrees, radians  # noqa: F401

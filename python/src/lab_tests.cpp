@@ -2,14 +2,17 @@
 // line does it (same run directory, same messages), or opened and run stage by stage
 // with its specimen's World in reach between the stages; and a state of a finished run
 // read back into a World (docs/python.md "Lab tests", "Stage by stage").
+#include <fmt/core.h>
 #include <pybind11/stl.h>
 
 #include <optional>
 
 #include "bindings.hpp"
+#include "lab_test_types.hpp"
 #include "sandwall/core/error.hpp"
 #include "sandwall/core/interrupt.hpp"
 #include "sandwall/io/config.hpp"
+#include "sandwall/scenarios/lab_test_registry.hpp"
 #include "sandwall/scenarios/oedometer.hpp"
 #include "sandwall/scenarios/run_state.hpp"
 #include "sandwall/scenarios/scenario.hpp"
@@ -18,51 +21,24 @@
 
 namespace py = pybind11;
 
-// A test reaches Python as its interface (TriaxialTest, WallShearTest, OedometerTest):
-// the class that runs it is the registry's own and unregistered here, and pybind11
-// would otherwise fall back to LabTest.
-template <>
-struct pybind11::polymorphic_type_hook<sandwall::LabTest> {
-  template <class Interface>
-  static const Interface* as(const sandwall::LabTest* src, const std::type_info*& type) {
-    const auto* t = dynamic_cast<const Interface*>(src);
-    if (t) type = &typeid(Interface);
-    return t;
-  }
-  static const void* get(const sandwall::LabTest* src, const std::type_info*& type) {
-    type = src ? &typeid(sandwall::LabTest) : nullptr;
-    if (const auto* t = as<sandwall::TriaxialTest>(src, type)) return t;
-    if (const auto* t = as<sandwall::WallShearTest>(src, type)) return t;
-    if (const auto* t = as<sandwall::OedometerTest>(src, type)) return t;
-    return src;
-  }
-};
-
 namespace sandwall::python {
-namespace {
 
-// A configuration from a file, or from TOML text, with "section.key=value"
-// assignments over it (as `--set`).
 Config configuration(const std::optional<std::string>& path, const std::optional<std::string>& text,
-                     const std::vector<std::string>& assignments, const std::string& function = "sandwall.run") {
+                     const std::vector<std::string>& assignments, const std::string& function,
+                     std::optional<double> stress) {
   Config c = path ? Config::from_file(*path) : Config::from_string(text.value_or(""), "<python>");
   c.name_overrides("argument {} of " + function);
   for (const auto& a : assignments) c.set(a);
+  // The preparation's stress by the key of the test's own (triaxial.confining_stress,
+  // shear.normal_stress, oedometer.initial_stress).
+  if (stress) c.set(fmt::format("{}={:.17g}", find_lab_test(c).preparation_stress_key, *stress));
   return c;
 }
 
-// progress=False: no progress lines and no stage lines on stdout for the call (the
-// run's log.txt has them all).
-class QuietLog {
- public:
-  explicit QuietLog(bool progress) : before_(set_log_echo(progress)) {}
-  ~QuietLog() { set_log_echo(before_); }
-  QuietLog(const QuietLog&) = delete;
-  QuietLog& operator=(const QuietLog&) = delete;
+QuietLog::QuietLog(bool progress) : before_(set_log_echo(progress)) {}
+QuietLog::~QuietLog() { set_log_echo(before_); }
 
- private:
-  bool before_;
-};
+namespace {
 
 // One of the cube's six walls by its name ("x-" … "z+", the World's own names) or
 // its index 0–5 in that order.
@@ -217,12 +193,13 @@ void bind_lab_tests(py::module_& m) {
   m.def(
       "_open_lab_test",
       [](const std::optional<std::string>& path, const std::vector<std::string>& assignments, bool progress, bool plots,
-         bool overwrite) {
-        Config c = configuration(path, std::nullopt, assignments, "sandwall.lab_test");
+         bool overwrite, std::optional<double> stress, const std::string& function) {
+        Config c = configuration(path, std::nullopt, assignments, function, stress);
         const QuietLog quiet(progress);
         return open_lab_test(c, {progress, plots, false, overwrite});
       },
-      py::arg("path"), py::arg("assignments"), py::arg("progress"), py::arg("plots"), py::arg("overwrite"));
+      py::arg("path"), py::arg("assignments"), py::arg("progress"), py::arg("plots"), py::arg("overwrite"),
+      py::arg("stress") = py::none(), py::arg("function") = "sandwall.lab_test");
   m.def(
       "_load_run_state",
       [](const std::string& run_dir, const std::string& label) {

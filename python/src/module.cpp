@@ -11,4 +11,5 @@ PYBIND11_MODULE(_sandwall, m) {
   sandwall::python::bind_world(m);
   sandwall::python::bind_servo(m);
   sandwall::python::bind_lab_tests(m);
+  sandwall::python::bind_own_test(m);
 }
