@@ -40,45 +40,46 @@ QuietLog::~QuietLog() { set_log_echo(before_); }
 
 namespace {
 
-// One of the cube's six walls by its name ("x-" … "z+", the World's own names) or
-// its index 0–5 in that order.
-std::size_t cube_wall_index(const World& world, const py::object& wall) {
-  static const char* const names[6] = {"x-", "x+", "y-", "y+", "z-", "z+"};
+// One of the box's walls by its name (the World's own: "x-" … "z+" in the cube, "y-"
+// and "y+" in a periodic cell) or its index in that order.
+std::size_t box_wall_index(const World& world, const py::object& wall) {
+  std::string names;
+  for (const Wall& w : world.walls) names += (names.empty() ? "" : ", ") + w.name;
   if (py::isinstance<py::str>(wall)) {
     const std::string name = wall.cast<std::string>();
-    for (std::size_t i = 0; i < 6; ++i)
-      if (name == names[i] && i < world.walls.size() && world.walls[i].name == name) return i;
-    throw InputError("wall_stress: no cube wall named '" + name + "' (its walls: x-, x+, y-, y+, z-, z+)");
+    for (std::size_t i = 0; i < world.walls.size(); ++i)
+      if (world.walls[i].name == name) return i;
+    throw InputError("wall_stress: no wall of the box named '" + name + "' (its walls: " + names + ")");
   }
   if (py::isinstance<py::int_>(wall)) {
     const auto i = wall.cast<long long>();
-    if (i >= 0 && i < 6) return static_cast<std::size_t>(i);
+    if (i >= 0 && static_cast<std::size_t>(i) < world.walls.size()) return static_cast<std::size_t>(i);
   }
-  throw InputError("wall_stress: give a cube wall's name, 'x-', 'x+', 'y-', 'y+', 'z-' or 'z+'");
+  throw InputError("wall_stress: give the name of one of the box's walls: " + names);
 }
 
-// A test in the cube (the triaxial cell, the oedometer's box): its walls' stresses,
-// its size and void ratio between stages.
-template <class Test>
-void bind_cube_test(py::module_& m, const char* name, const char* doc) {
+// A test in a box (the triaxial cell, the oedometer's box or periodic cell): its
+// walls' stresses, its size and void ratio between stages, through `box(test)`.
+template <class Test, class Box>
+void bind_box_test(py::module_& m, const char* name, const char* doc, Box box) {
   py::class_<Test, LabTest>(m, name, doc)
       .def(
           "wall_stress",
-          [](Test& t, const py::object& wall) { return t.specimen().wall_stress(cube_wall_index(t.world(), wall)); },
+          [box](Test& t, const py::object& wall) { return box(t).wall_stress(box_wall_index(t.world(), wall)); },
           py::arg("wall"),
-          "The normal stress on one of the cube's walls, Pa, compression positive.\n\n"
-          "wall: its name, 'x-', 'x+', 'y-', 'y+', 'z-' or 'z+' (an index 0–5 in that order is accepted too).\n"
-          "Raises InputError for another name or index.")
+          "The normal stress on one of the box's walls, Pa, compression positive.\n\n"
+          "wall: its name, 'x-', 'x+', 'y-', 'y+', 'z-' or 'z+' (a periodic cell's: 'y-', 'y+'); its index in that "
+          "order is accepted too.\nRaises InputError for another name or index.")
       .def_property_readonly(
           "size",
-          [](Test& t) {
-            const Vec3 s = t.specimen().size();
+          [box](Test& t) {
+            const Vec3 s = box(t).size();
             return std::array<double, 3>{s.x, s.y, s.z};
           },
-          "(3,) m, the cube's edges between its walls")
+          "(3,) m, the box's edges between its walls (a periodic cell: its periods along x and z)")
       .def_property_readonly(
-          "void_ratio", [](Test& t) { return t.specimen().void_ratio(); },
-          "-, of the whole cube (the grains' volume, overlaps counted once a sphere)");
+          "void_ratio", [box](Test& t) { return box(t).void_ratio(); },
+          "-, of the whole box (the grains' volume, overlaps counted once a sphere)");
 }
 
 }  // namespace
@@ -152,12 +153,14 @@ void bind_lab_tests(py::module_& m) {
           t.run_stage(name);
         },
         stage_docs[i].c_str());
-  bind_cube_test<TriaxialTest>(m, "TriaxialTest",
-                               "The triaxial test, stage by stage; its cube's walls by name: x-, x+, y-, y+ (axial), "
-                               "z-, z+");
-  bind_cube_test<OedometerTest>(m, "OedometerTest",
-                                "The oedometer test, stage by stage; its cube's walls by name: x-, x+, y-, y+ (the "
-                                "loading wall), z-, z+");
+  bind_box_test<TriaxialTest>(m, "TriaxialTest",
+                              "The triaxial test, stage by stage; its cube's walls by name: x-, x+, y-, y+ (axial), "
+                              "z-, z+",
+                              [](TriaxialTest& t) -> const CubeSpecimen& { return t.specimen(); });
+  bind_box_test<OedometerTest>(m, "OedometerTest",
+                               "The oedometer test, stage by stage; its cube's walls by name: x-, x+, y-, y+ (the "
+                               "loading wall), z-, z+; with oedometer.lateral = 'periodic' only y-, y+",
+                               [](OedometerTest& t) -> const OedometerTest& { return t; });
   py::class_<WallShearTest, LabTest>(
       m, "WallShearTest",
       "The wall shear test, stage by stage (docs/python.md \"Stage by stage\"). Its World's walls by name: "

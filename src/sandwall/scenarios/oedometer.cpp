@@ -41,12 +41,17 @@ const K kJaky = K::real_key("oedometer.jaky_friction_deg", 30.0, Bounds::half_op
                             "run of the same grains, its summary's `phi_max_deg`)")
                     .shown("— (no comparison)");
 const WallSurfaceKeys kWalls = wall_surface_keys("oedometer.wall_", 0.0, false, "the box's six walls");
+const K kLateral = K::choice_key("oedometer.lateral", "walls", {"walls", "periodic"},
+                                 "the sides: four rigid walls, σh their stress; or periodic in x and z, σh the "
+                                 "grains' own stress (paper eq. 8), prepared one-dimensionally (docs/studies/"
+                                 "oedometer.md \"A cell with periodic sides\")");
 
 struct OedometerParams : CubeTestSettings {
   double initial_stress = 0.0, max_stress = 0.0, unload_stress = 0.0;  // Pa
   double strain_rate = 0.0;                                            // 1/s
   double record_strain = 0.0, ramp_strain = 0.0;                       // -
   std::optional<double> jaky_friction;                                 // rad
+  bool periodic = false;                                               // oedometer.lateral = "periodic"
 };
 
 OedometerParams read_settings(Config& c) {
@@ -67,6 +72,9 @@ OedometerParams read_settings(Config& c) {
   p.record_strain = read_key(c, kRecord);
   p.ramp_strain = read_key(c, kRamp);
   if (c.has(kJaky.name)) p.jaky_friction = from_degrees(read_key(c, kJaky));
+  p.periodic = read_choice(c, kLateral) == "periodic";
+  if (p.periodic && p.packing)
+    c.fail(kLateral.name, "a packing (specimen.packing) is loaded into the walled box only: its box has faces");
   c.reject_unknown();
   return p;
 }
@@ -89,6 +97,39 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(LoadingState, h0, e0, step0, tim
                                                 turn_strain, turn_stress, end_estimate, inertial_sum, records, prepared,
                                                 wall_s)
 
+// The box the loading reads, the cube or the periodic cell: σv the mean of its two
+// loading walls' stresses, σh the four side walls' mean or, without side walls, the
+// grains' (σxx + σzz)/2 over the cell (paper eq. 8).
+class OedometerBox {
+ public:
+  OedometerBox(const OedometerParams& p, CubeSpecimen& cube, PeriodicCell& cell) : p_(p), cube_(cube), cell_(cell) {}
+
+  World& world() { return p_.periodic ? cell_.world : cube_.world; }
+  Vec3 size() const { return p_.periodic ? cell_.size() : cube_.size(); }
+  double void_ratio() const { return p_.periodic ? cell_.void_ratio() : cube_.void_ratio(); }
+  std::size_t top() const { return p_.periodic ? PeriodicCellWall::top : CubeWall::y_plus; }
+  double wall_stress(std::size_t wall) const { return p_.periodic ? cell_.wall_stress(wall) : cube_.wall_stress(wall); }
+  double sigma_v() const {
+    return p_.periodic ? 0.5 * (cell_.wall_stress(PeriodicCellWall::bottom) + cell_.wall_stress(PeriodicCellWall::top))
+                       : 0.5 * (cube_.wall_stress(CubeWall::y_minus) + cube_.wall_stress(CubeWall::y_plus));
+  }
+  double sigma_h() const {
+    if (p_.periodic) {
+      const Tensor3 sigma = cell_.stress();
+      return 0.5 * (sigma[0][0] + sigma[2][2]);
+    }
+    double sh = 0.0;
+    for (std::size_t wall : {CubeWall::x_minus, CubeWall::x_plus, CubeWall::z_minus, CubeWall::z_plus})
+      sh += 0.25 * cube_.wall_stress(wall);
+    return sh;
+  }
+
+ private:
+  const OedometerParams& p_;
+  CubeSpecimen& cube_;
+  PeriodicCell& cell_;
+};
+
 struct Record {
   std::uint64_t step;
   double time, strain, sigma_v, sigma_h, k0, e, coordination, unbalanced, inertial;
@@ -99,7 +140,9 @@ const SeriesColumns<Record> kSeries{{
     {"time_s", "s", "{:.9e}", "World time", &Record::time},
     {"eps_v_compression", "-", "{:.9e}", "εv = 1 − h/h0, compression positive", &Record::strain},
     {"sigma_v_Pa", "Pa", "{:.9e}", "σv, the mean of the top and bottom walls' stresses", &Record::sigma_v},
-    {"sigma_h_Pa", "Pa", "{:.9e}", "σh, the mean of the four lateral walls' stresses", &Record::sigma_h},
+    {"sigma_h_Pa", "Pa", "{:.9e}",
+     "σh, the mean of the four lateral walls' stresses (periodic sides: (σxx + σzz)/2 of the grains' stress)",
+     &Record::sigma_h},
     {"K0", "-", "{:.6f}", "σh/σv", &Record::k0},
     {"void_ratio", "-", "{:.9e}", "e of the box", &Record::e},
     {"coordination_number", "-", "{:.6f}", "mean contacts per grain", &Record::coordination},
@@ -112,8 +155,8 @@ const SeriesColumns<Record> kSeries{{
 // measure is the strain path, εv while loading, 2·εv,turn − εv while unloading.
 class Compression : public OrderedLoading {
  public:
-  Compression(const OedometerParams& p, CubeSpecimen& box, LoadingState& st, CsvSeries& series)
-      : OrderedLoading(box.world, st.prepared.order), p_(p), box_(box), st_(st), series_(series) {}
+  Compression(const OedometerParams& p, OedometerBox& box, LoadingState& st, CsvSeries& series)
+      : OrderedLoading(box.world(), st.prepared.order), p_(p), box_(box), st_(st), series_(series) {}
 
   double strain() const { return 1.0 - box_.size().y / st_.h0; }
   double measure() const override { return st_.unloading ? 2.0 * st_.turn_strain - strain() : strain(); }
@@ -123,11 +166,8 @@ class Compression : public OrderedLoading {
   bool finished(double) const override { return st_.done; }
 
   std::string record(double x, const std::function<const World&()>&) override {
-    const World& world = box_.world;
-    const double sv = 0.5 * (box_.wall_stress(CubeWall::y_minus) + box_.wall_stress(CubeWall::y_plus));
-    double sh = 0.0;
-    for (std::size_t wall : {CubeWall::x_minus, CubeWall::x_plus, CubeWall::z_minus, CubeWall::z_plus})
-      sh += 0.25 * box_.wall_stress(wall);
+    const World& world = box_.world();
+    const double sv = box_.sigma_v(), sh = box_.sigma_h();
     const double inertial = p_.strain_rate * p_.d50() * std::sqrt(p_.material.density / std::max(sv, 1e-30));
     if (world.step_count() > st_.step0) {
       st_.inertial_sum += inertial;
@@ -163,47 +203,66 @@ class Compression : public OrderedLoading {
 
  private:
   const OedometerParams& p_;
-  CubeSpecimen& box_;
+  OedometerBox& box_;
   LoadingState& st_;
   CsvSeries& series_;
 };
 
 const PreparationTraits kTraits{"σv0", "isotropic", kCubeSpecimenKeys, false};
+const PreparationTraits kPeriodicTraits{"σv0", "one-dimensional", kCubeSpecimenKeys, false};
+
+PeriodicCell make_cell(const OedometerParams& p) {
+  return PeriodicCell::place(p.grains, p.material, p.world, p.placement, p.compaction.target_void_ratio.value_or(0.55),
+                             p.run.seed, p.wall_surface);
+}
 
 // The test's own data (specimen_test.hpp, TestRun).
 struct OedometerData {
   explicit OedometerData(OedometerParams params) : p(std::move(params)) {}
   OedometerParams p;
-  CubeSpecimen box;
-  Specimen& container() { return box; }
+  CubeSpecimen cube;
+  PeriodicCell cell;
+  OedometerBox box{p, cube, cell};
+  Specimen& container() { return p.periodic ? static_cast<Specimen&>(cell) : cube; }
   LoadingState st;
   std::optional<CsvSeries> series;
 };
 
 class OedometerRun final : public TestRun<OedometerData, OedometerTest> {
  public:
-  explicit OedometerRun(const TestRequest& r) : TestRun(r, read_settings, make_cube, kTraits) {
+  explicit OedometerRun(const TestRequest& r)
+      : TestRun(r, read_settings, make_cube,
+                r.config.text(kLateral.name, "walls") == "periodic" ? kPeriodicTraits : kTraits) {
     resume_loading(st, series, kSeries.header());
   }
-  World& world() override { return box.world; }
-  CubeSpecimen& specimen() override { return box; }
+  World& world() override { return box.world(); }
+  double wall_stress(std::size_t wall) const override { return box.wall_stress(wall); }
+  Vec3 size() const override { return box.size(); }
+  double void_ratio() const override { return box.void_ratio(); }
+  bool periodic_sides() const override { return p.periodic; }
 
  protected:
-  void place_fresh() override { box = make_cube(p); }
+  void place_fresh() override {
+    if (p.periodic)
+      cell = make_cell(p);
+    else
+      cube = make_cube(p);
+  }
   std::string placing_line() const override {
-    return fmt::format("preparing {} grains ({}) at σv0 = {:.0f} kPa", p.grains.count, p.grains.distribution.describe(),
-                       p.initial_stress / 1e3);
+    return fmt::format("preparing {} grains ({}) at σv0 = {:.0f} kPa{}", p.grains.count,
+                       p.grains.distribution.describe(), p.initial_stress / 1e3,
+                       p.periodic ? " in a cell periodic in x and z, one-dimensionally" : "");
   }
   std::string packing_line() const override {
-    return fmt::format("packing {}: {} grains, e = {:.4f}", p.packing->packing.path, box.world.particles.size(),
-                       box.void_ratio());
+    return fmt::format("packing {}: {} grains, e = {:.4f}", p.packing->packing.path, cube.world.particles.size(),
+                       cube.void_ratio());
   }
   void shear() override;
   void summarise() override;
 };
 
 void OedometerRun::shear() {
-  World& world = box.world;
+  World& world = box.world();
   if (!loading_checkpoint()) {
     st.prepared = prepared();
     st.h0 = box.size().y;
@@ -222,9 +281,9 @@ void OedometerRun::shear() {
   world.controllers.clear();
   const double speed = p.strain_rate * st.h0;  // m/s
   const double ramp_time = 2.0 * p.ramp_strain / p.strain_rate;
-  world.controllers.push_back([speed, ramp_time, &st = st](World& w) {
+  world.controllers.push_back([speed, ramp_time, top = box.top(), &st = st](World& w) {
     const double ramp = ramp_time > 0.0 ? std::min(1.0, (w.time() - st.time0 + w.time_step()) / ramp_time) : 1.0;
-    w.walls[CubeWall::y_plus].velocity = {0, st.unloading ? speed : -ramp * speed, 0};
+    w.walls[top].velocity = {0, st.unloading ? speed : -ramp * speed, 0};
   });
   Compression compression(p, box, st, *series);
   st.wall_s =
@@ -247,6 +306,7 @@ void OedometerRun::summarise() {
       {"e0", st.e0},
       {"h0_m", st.h0},
       {"box_m", {box.size().x, st.h0, box.size().z}},
+      {"lateral", p.periodic ? "periodic" : "walls"},
       {"initial_stress_kPa", p.initial_stress / 1e3},
       {"max_stress_kPa", r.max_stress / 1e3},
       {"unload_stress_kPa", p.unload_stress / 1e3},
@@ -275,8 +335,8 @@ void OedometerRun::summarise() {
 }
 
 std::vector<const ConfigKey*> oedometer_keys() {
-  return {&kInitial, &kMax,  &kUnload,         &kInertial,      &kRate,           &kRecord,
-          &kRamp,    &kJaky, &kWalls.friction, &kWalls.rolling, &kWalls.stiffness};
+  return {&kInitial,        &kMax,           &kUnload,          &kInertial, &kRate, &kRecord, &kRamp, &kJaky,
+          &kWalls.friction, &kWalls.rolling, &kWalls.stiffness, &kLateral};
 }
 
 }  // namespace
@@ -285,6 +345,12 @@ LabTestKind oedometer_kind() {
   LabTestKind kind = specimen_test_kind<OedometerRun>(kTest, read_settings, make_cube, kTraits, oedometer_keys,
                                                       kSeries.markdown(), "oedometer.py");
   kind.preparation_stress_key = "oedometer.initial_stress";
+  // The box a state of a run is read into: the cube, or the periodic cell.
+  kind.container = [](Config& config) -> std::unique_ptr<Specimen> {
+    const OedometerParams p = read_settings(config);
+    if (p.periodic) return std::make_unique<PeriodicCell>(make_cell(p));
+    return std::make_unique<CubeSpecimen>(make_cube(p));
+  };
   kind.sweep_columns = {
       "e0",     "constrained_modulus_loading_MPa", "compression_index_Cc", "swelling_index_Cs", "K0_loading", "K0_jaky",
       "spheres"};
