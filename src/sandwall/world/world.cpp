@@ -39,7 +39,30 @@ std::size_t World::add_sphere(const Vec3& centre, double radius, std::uint16_t m
     throw InputError("sphere " + std::to_string(particles.size()) + ": material index " + std::to_string(material) +
                      " does not exist (add the material first)");
   rebuild_needed_ = true;
+  if (!clumps.body_of.empty()) clumps.body_of.push_back(Clumps::kNoBody);
   return particles.add(centre, radius, materials[material].density, material);
+}
+
+std::uint32_t World::add_clump_template(ClumpTemplate shape) {
+  clumps.templates.push_back(std::move(shape));
+  return static_cast<std::uint32_t>(clumps.templates.size() - 1);
+}
+
+std::size_t World::add_clump(std::uint32_t shape, const Vec3& centre, const Quaternion& orientation,
+                             std::uint16_t material) {
+  const std::string body = "clump " + std::to_string(clumps.size());
+  if (shape >= clumps.templates.size())
+    throw InputError(body + ": template " + std::to_string(shape) + " does not exist (add the template first)");
+  if (!is_finite(centre)) throw InputError(body + ": centre is not finite");
+  if (material >= materials.size())
+    throw InputError(body + ": material index " + std::to_string(material) +
+                     " does not exist (add the material first)");
+  if (settings.planar) throw InputError(body + ": clumps in plane motion are not built (their members turn in 3D)");
+  const double n = std::sqrt(orientation.w * orientation.w + norm2(orientation.v));
+  if (!(std::abs(n - 1.0) < 1e-9))
+    throw InputError(fmt::format("{}: orientation is not a unit quaternion (|q| = {:.12g})", body, n));
+  rebuild_needed_ = true;
+  return clumps.add(particles, shape, centre, orientation, materials[material].density, material);
 }
 
 std::size_t World::add_wall(Wall wall) {
@@ -63,6 +86,7 @@ void World::sort_spatially() {
 void World::reorder_spheres(const std::vector<std::uint32_t>& order) {
   if (exchange_) throw InputError("spheres cannot be reordered in one part of a decomposed specimen");
   particles.permute(order);
+  clumps.renumber(order);
   if (!prepared_) return;
   std::vector<std::uint32_t> new_index(order.size());
   for (std::uint32_t k = 0; k < order.size(); ++k) new_index[order[k]] = k;
@@ -78,6 +102,8 @@ void World::renumber_contacts(const std::vector<std::uint32_t>& new_index) {
 
 void World::set_radii(const std::vector<double>& radius) {
   if (exchange_) throw InputError("radii cannot yet be changed in a specimen decomposed between processes");
+  if (!clumps.empty())
+    throw InputError("radii cannot yet be changed in a World with clumps (a body's growth is not built)");
   double growth = 0.0, r_max = 0.0;
   for (std::size_t i = 0; i < particles.size(); ++i) {
     growth = std::max(growth, radius[i] - particles.radius[i]);
@@ -92,6 +118,11 @@ void World::set_radii(const std::vector<double>& radius) {
 
 std::size_t World::remove_spheres(const std::vector<std::uint8_t>& remove) {
   if (exchange_) throw InputError("spheres cannot yet be removed from a specimen decomposed between processes");
+  if (!clumps.empty())
+    for (std::uint32_t s = 0; s < particles.size(); ++s)
+      if (remove[s] != 0 && clumps.body_of[s] != Clumps::kNoBody)
+        throw InputError("sphere " + std::to_string(s) + " is a member of clump " + std::to_string(clumps.body_of[s]) +
+                         ": removing clumps is not built yet");
   std::vector<std::uint32_t> new_index(particles.size(), kRemovedSphere);
   std::vector<std::uint32_t> kept;
   for (std::uint32_t s = 0; s < particles.size(); ++s)
@@ -124,6 +155,7 @@ void World::replace_rows(ParticleStore spheres, PairTable pair_rows, WallContact
 
 void World::validate() const {
   if (materials.empty()) throw InputError("the world has no material");
+  if (exchange_ && !clumps.empty()) throw InputError("clumps cannot yet be decomposed between processes");
   for (const Material& m : materials) {
     const std::string where = "material '" + m.name + "': ";
     if (!(m.density > 0.0)) throw InputError(where + "density must be positive");
@@ -238,8 +270,10 @@ void World::check_first_overlaps() const {
 void World::rebuild_neighbors() {
   // Wrapping changes a position by a whole period; the pair table stores the image
   // shift found now, and the displacement field (unwrapped) is untouched.
-  if (domain.any_periodic())
+  if (domain.any_periodic()) {
     for (Vec3& p : particles.position) p = domain.wrapped(p);
+    if (!clumps.empty()) clumps.after_wrap(particles, domain);
+  }
   // A part of a decomposed specimen: its spheres and their histories are now those
   // of its slab and the ghosts around it.
   if (exchange_) exchange_->redistribute(*this);
@@ -250,6 +284,9 @@ void World::rebuild_neighbors() {
   // of those adding to the whole table.
   pairs.drop_forces();
   std::vector<NeighborPair> found_pairs = find_neighbors_grid(particles.position, particles.radius, skin_, domain);
+  // Members of one body are never a pair: the body holds them.
+  if (!clumps.empty())
+    std::erase_if(found_pairs, [&](const NeighborPair& p) { return clumps.same_body(p.first, p.second); });
   if (exchange_)
     std::erase_if(found_pairs, [&](const NeighborPair& p) { return !exchange_->keeps_pair(p.first, p.second); });
   pairs.rebuild(std::move(found_pairs), n);
@@ -333,7 +370,13 @@ void World::step() {
     exchange_->add_work(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     exchange_after_motion();
   } else {
+    if (!clumps.empty()) clumps.keep_member_states(particles, member_states_);
     advance_spheres();
+    // The bodies from their members' forces, the members put back where they are.
+    if (!clumps.empty())
+      max_sphere_drift2_ =
+          std::max(max_sphere_drift2_, clumps.advance(particles, member_states_, dt_, settings.local_damping,
+                                                      settings.gravity, position_at_rebuild_));
   }
   for (auto& control : controllers) control(*this);
   for (Wall& w : walls) w.translation += dt_ * w.velocity;
@@ -489,10 +532,12 @@ void World::run(std::uint64_t steps) {
 }
 
 double World::kinetic_energy() const {
-  double e = 0.0;
-  for (std::size_t i = 0; i < particles.size(); ++i)
+  double e = clumps.kinetic_energy();
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    if (!clumps.body_of.empty() && clumps.body_of[i] != Clumps::kNoBody) continue;  // counted with its body
     e += 0.5 * particles.mass[i] * norm2(particles.velocity[i]) +
          0.5 / particles.inverse_inertia[i] * norm2(particles.angular_velocity[i]);
+  }
   return e;
 }
 
@@ -506,6 +551,9 @@ std::uint64_t World::state_hash() const {
     fnv1a_bytes(h, &w.translation, sizeof(Vec3));
     fnv1a_bytes(h, &w.force, sizeof(Vec3));
   }
+  // The bodies' rotational state, which their members' arrays do not fix alone.
+  fnv1a_bytes(h, clumps.angular_momentum.data(), clumps.angular_momentum.size() * sizeof(Vec3));
+  fnv1a_bytes(h, clumps.orientation.data(), clumps.orientation.size() * sizeof(Quaternion));
   return h;
 }
 

@@ -27,6 +27,7 @@
 #include "sandwall/particles/particle_store.hpp"
 #include "sandwall/walls/wall.hpp"
 #include "sandwall/walls/wall_contact_table.hpp"
+#include "sandwall/world/clumps.hpp"
 #include "sandwall/world/domain_exchange.hpp"
 #include "sandwall/world/force_row_stores.hpp"
 #include "sandwall/world/team_balance.hpp"
@@ -74,6 +75,8 @@ class World {
 
   PairTable pairs;
   WallContactTable wall_contacts;
+  // Rigid bodies of member spheres (clumps.hpp); none in a World of spheres.
+  Clumps clumps;
 
   // Controllers run after the forces are known and before the walls move (stage 4).
   // They read wall resultants and set wall velocities; the spheres of this step have
@@ -83,6 +86,14 @@ class World {
   std::uint16_t add_material(const Material& m);
   std::size_t add_sphere(const Vec3& centre, double radius, std::uint16_t material = 0);
   std::size_t add_wall(Wall wall);
+  // A clump's shape (clump_template.hpp), once for all the bodies of that shape;
+  // returns its index.
+  std::uint32_t add_clump_template(ClumpTemplate shape);
+  // A rigid body of template `shape` with its centroid at `centre` (m), turned by
+  // `orientation` (body → fixed frame), at rest, its members spheres of `material`;
+  // returns the body's index. InputError in plane motion (not built for bodies).
+  std::size_t add_clump(std::uint32_t shape, const Vec3& centre, const Quaternion& orientation = {},
+                        std::uint16_t material = 0);
 
   // Reorders the spheres along a Morton curve of their current positions for memory
   // locality (see spatial_order.hpp); `particles.id` keeps each sphere's original
@@ -192,10 +203,11 @@ class World {
   bool uniform_pair_law_ = false;
   std::vector<Vec3> position_at_rebuild_;
   std::vector<Vec3> wall_translation_at_rebuild_;
-  double max_sphere_drift2_ = 0.0;  // m², since the last rebuild
-  double radius_growth_ = 0.0;      // m, largest growth of a radius since the last rebuild (set_radii)
-  double wall_grid_radius_ = 0.0;   // m, the R_max the mesh grids were built for
-  TeamBalance balance_;             // the team's split of a step (advance_spheres)
+  double max_sphere_drift2_ = 0.0;      // m², since the last rebuild
+  Clumps::MemberStates member_states_;  // the clumps' members before a step (Clumps::advance)
+  double radius_growth_ = 0.0;          // m, largest growth of a radius since the last rebuild (set_radii)
+  double wall_grid_radius_ = 0.0;       // m, the R_max the mesh grids were built for
+  TeamBalance balance_;                 // the team's split of a step (advance_spheres)
   DomainExchange* exchange_ = nullptr;
 
   void validate() const;

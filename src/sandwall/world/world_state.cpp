@@ -12,7 +12,9 @@
 // the R_max the mesh grids were built for — without them a state saved while grains
 // grow resumed with another neighbour-rebuild schedule. Version 1–3 files (no note
 // and no checksum; no lever; no growth bookkeeping: zero growth, grids for the
-// loaded radii, exact for a state saved after the growth) are still read.
+// loaded radii, exact for a state saved after the growth) are still read. Version 5
+// adds the clumps (clumps.hpp): their templates and bodies. It is written only by a
+// World that has bodies; a World of spheres writes version 4, the bytes it wrote before.
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -33,7 +35,8 @@ namespace sandwall {
 namespace {
 
 constexpr char kMagic[16] = "SANDWALL-STATE";
-constexpr std::uint32_t kVersion = 4;
+constexpr std::uint32_t kVersion = 5;
+constexpr std::uint32_t kSpheresOnlyVersion = 4;  // what a World without clumps writes
 constexpr std::uint32_t kOldestVersion = 1;
 constexpr std::uint64_t kNoteLimit = 1u << 20;  // bytes of the setup note
 
@@ -279,6 +282,66 @@ void material_fields(IO& io, M& m, std::uint32_t version) {
   if (version >= 3) io.value(m.rolling_limit_radius);
 }
 
+// The clumps, version 5: the templates flattened (per template its members' offsets
+// and radii, then its volume, principal moments, equivalent diameter, centroid and
+// rotation), then every array of the bodies and members.
+template <class IO>
+void clump_fields(IO& io, Clumps& c) {
+  constexpr bool writing = std::is_same_v<IO, Writer>;
+  std::vector<std::uint32_t> start{0};
+  std::vector<double> numbers, inertia;
+  std::vector<Vec3> vectors;
+  if constexpr (writing) {
+    for (const ClumpTemplate& t : c.templates) {
+      start.push_back(start.back() + static_cast<std::uint32_t>(t.members.size()));
+      for (const ClumpMember& m : t.members) {
+        vectors.push_back(m.offset);
+        numbers.push_back(m.radius);
+      }
+      vectors.push_back(t.centroid);
+      numbers.insert(numbers.end(), {t.volume, t.principal_inertia[0], t.principal_inertia[1], t.principal_inertia[2],
+                                     t.equivalent_diameter});
+      for (const auto& row : t.rotation) numbers.insert(numbers.end(), row.begin(), row.end());
+    }
+    for (const auto& i : c.inertia) inertia.insert(inertia.end(), i.begin(), i.end());
+  }
+  io.array(start);
+  io.array(numbers);
+  io.array(vectors);
+  io.array(c.shape);
+  io.array(c.member_start);
+  io.array(c.position);
+  io.array(c.velocity);
+  io.array(c.angular_momentum);
+  io.array(c.orientation);
+  io.array(c.mass);
+  io.array(inertia);
+  io.array(c.member);
+  io.array(c.member_shift);
+  io.array(c.body_of);
+  if constexpr (!writing) {
+    const std::size_t templates = start.empty() ? 0 : start.size() - 1;
+    if (start.empty() || vectors.size() != start.back() + templates ||
+        numbers.size() != start.back() + 14 * templates || inertia.size() != 3 * c.shape.size())
+      throw InputError("corrupt state file (clump templates of inconsistent lengths)");
+    c.templates.assign(templates, {});
+    std::size_t v = 0, n = 0;
+    for (std::size_t k = 0; k < templates; ++k) {
+      ClumpTemplate& t = c.templates[k];
+      for (std::uint32_t m = start[k]; m < start[k + 1]; ++m) t.members.push_back({vectors[v++], numbers[n++]});
+      t.centroid = vectors[v++];
+      t.volume = numbers[n++];
+      for (double& i : t.principal_inertia) i = numbers[n++];
+      t.equivalent_diameter = numbers[n++];
+      for (auto& row : t.rotation)
+        for (double& x : row) x = numbers[n++];
+    }
+    c.inertia.resize(c.shape.size());
+    for (std::size_t b = 0; b < c.shape.size(); ++b)
+      c.inertia[b] = {inertia[3 * b], inertia[3 * b + 1], inertia[3 * b + 2]};
+  }
+}
+
 // A state file open for reading, after its magic and format version (both checked).
 struct StateFile {
   explicit StateFile(const std::string& path)
@@ -335,6 +398,7 @@ void World::state_fields(IO& io, std::uint32_t version) {
     io.value(radius_growth_);
     io.value(wall_grid_radius_);
   }
+  if (version >= 5) clump_fields(io, clumps);
 }
 
 void World::save_state(const std::string& path, const std::string& note) const {
@@ -345,13 +409,14 @@ void World::save_state(const std::string& path, const std::string& note) const {
     if (!out) throw IoError(path + ": cannot open the state file for writing");
     Writer w(out);
     out.write(kMagic, sizeof kMagic);
-    w.value(kVersion);
+    const std::uint32_t version = clumps.empty() ? kSpheresOnlyVersion : kVersion;
+    w.value(version);
     w.text(note);
     w.value<std::uint64_t>(materials.size());
-    for (Material m : materials) material_fields(w, m, kVersion);
+    for (Material m : materials) material_fields(w, m, version);
     w.value<std::uint64_t>(walls.size());
     for (const Wall& wall : walls) wall_fields(w, const_cast<Wall&>(wall));  // the writer only reads
-    const_cast<World*>(this)->state_fields(w, kVersion);                     // the writer only reads
+    const_cast<World*>(this)->state_fields(w, version);                      // the writer only reads
     w.checksum();
     out.flush();
     if (!out) {
@@ -404,6 +469,25 @@ void World::check_loaded_state(const std::string& path) const {
     if (!is_finite(p.position[i]) || !is_finite(p.velocity[i]) || !is_finite(p.angular_velocity[i]))
       fail("sphere " + std::to_string(i) + " is not finite");
     if (p.material[i] >= materials.size()) fail("sphere " + std::to_string(i) + " has no material");
+  }
+
+  if (!clumps.empty() || !clumps.body_of.empty()) {
+    const Clumps& c = clumps;
+    const std::size_t nb = c.size(), nm = c.member.size();
+    if (c.member_start.size() != nb + 1 || c.member_start.front() != 0 || c.member_start.back() != nm ||
+        c.position.size() != nb || c.velocity.size() != nb || c.angular_momentum.size() != nb ||
+        c.orientation.size() != nb || c.mass.size() != nb || c.inertia.size() != nb || c.member_shift.size() != nm ||
+        c.body_of.size() != n)
+      fail("clump arrays of inconsistent lengths");
+    for (std::size_t b = 0; b < nb; ++b) {
+      if (c.shape[b] >= c.templates.size()) fail("a clump of a template that does not exist");
+      if (c.member_start[b + 1] - c.member_start[b] != c.templates[c.shape[b]].members.size())
+        fail("a clump with another number of members than its template");
+      if (!(c.mass[b] > 0.0) || !(c.inertia[b][0] > 0.0 && c.inertia[b][1] > 0.0 && c.inertia[b][2] > 0.0))
+        fail("a clump without positive mass and moments");
+      for (std::uint32_t k = c.member_start[b]; k < c.member_start[b + 1]; ++k)
+        if (c.member[k] >= n || c.body_of[c.member[k]] != b) fail("a clump member that is not its sphere");
+    }
   }
 
   const std::size_t np = pairs.size();
@@ -482,6 +566,7 @@ std::string World::load_state(const std::string& path) {
   radius_growth_ = 0.0;
   wall_grid_radius_ = -1.0;  // none saved: the grids of the loaded radii
   state_fields(r, version);
+  if (version < 5) clumps = Clumps{};  // a file of spheres only
   if (version >= 2) r.verify_checksum();
   check_loaded_state(path);
   pairs.set_domain(domain);

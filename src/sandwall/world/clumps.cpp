@@ -1,0 +1,149 @@
+#include "sandwall/world/clumps.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sandwall/dynamics/rigid_rotation.hpp"
+
+namespace sandwall {
+namespace {
+
+double sign(double v) { return static_cast<double>((v > 0.0) - (v < 0.0)); }
+
+// Paper eq. (7) on each component of a body's resultant: it loses α_d·|F_k| against
+// the direction of the mid-step velocity estimate (as a sphere's, integrator.hpp).
+Vec3 damped(const Vec3& f, const Vec3& mid_step_velocity, double alpha) {
+  return {f.x - alpha * sign(mid_step_velocity.x) * std::abs(f.x),
+          f.y - alpha * sign(mid_step_velocity.y) * std::abs(f.y),
+          f.z - alpha * sign(mid_step_velocity.z) * std::abs(f.z)};
+}
+
+// I⁻¹·v in the fixed frame for a body at orientation q.
+Vec3 inverse_inertia_times(const Quaternion& q, const std::array<double, 3>& inertia, const Vec3& v) {
+  const Vec3 b = to_body(q, v);
+  return to_fixed(q, {b.x / inertia[0], b.y / inertia[1], b.z / inertia[2]});
+}
+
+}  // namespace
+
+Vec3 Clumps::angular_velocity(std::size_t b) const {
+  return sandwall::angular_velocity(orientation[b], angular_momentum[b], inertia[b]);
+}
+
+Vec3 Clumps::member_position(std::size_t b, std::size_t k) const {
+  const ClumpTemplate& t = templates[shape[b]];
+  return position[b] + to_fixed(orientation[b], t.members[k - member_start[b]].offset) + member_shift[k];
+}
+
+std::size_t Clumps::add(ParticleStore& spheres, std::uint32_t t, const Vec3& centre, const Quaternion& q,
+                        double density, std::uint16_t material) {
+  const ClumpTemplate& shape_of = templates[t];
+  const std::size_t body = size();
+  if (member_start.empty()) member_start.push_back(0);
+  body_of.resize(spheres.size(), kNoBody);
+  shape.push_back(t);
+  position.push_back(centre);
+  velocity.push_back({});
+  angular_momentum.push_back({});
+  orientation.push_back(q);
+  mass.push_back(density * shape_of.volume);
+  inertia.push_back({density * shape_of.principal_inertia[0], density * shape_of.principal_inertia[1],
+                     density * shape_of.principal_inertia[2]});
+  for (const ClumpMember& m : shape_of.members) {
+    const std::size_t i = spheres.add(centre + to_fixed(q, m.offset), m.radius, density, material);
+    spheres.orientation[i] = q;
+    member.push_back(static_cast<std::uint32_t>(i));
+    member_shift.push_back({});
+    body_of.push_back(static_cast<std::uint32_t>(body));
+  }
+  member_start.push_back(static_cast<std::uint32_t>(member.size()));
+  return body;
+}
+
+void Clumps::keep_member_states(const ParticleStore& spheres, MemberStates& before) const {
+  before.displacement.resize(member.size());
+  before.rotation.resize(member.size());
+  for (std::size_t k = 0; k < member.size(); ++k) {
+    before.displacement[k] = spheres.displacement[member[k]];
+    before.rotation[k] = spheres.rotation[member[k]];
+  }
+}
+
+double Clumps::advance(ParticleStore& s, const MemberStates& before, double dt, double local_damping,
+                       const Vec3& gravity, const std::vector<Vec3>& reference) {
+  double worst = 0.0;
+  for (std::size_t b = 0; b < size(); ++b) {
+    const ClumpTemplate& t = templates[shape[b]];
+    const Quaternion q_old = orientation[b];
+    // The resultant and its moment about the centroid, the members' own weights taken
+    // out and the body's put in; the arms are the members' offsets where the forces
+    // were found (the orientation of the step before).
+    Vec3 f = mass[b] * gravity, torque{};
+    for (std::uint32_t k = member_start[b]; k < member_start[b + 1]; ++k) {
+      const std::uint32_t i = member[k];
+      const Vec3 on_member = s.force[i] - s.mass[i] * gravity;
+      f += on_member;
+      torque += s.torque[i] + cross(to_fixed(q_old, t.members[k - member_start[b]].offset), on_member);
+    }
+    if (local_damping > 0.0) {
+      f = damped(f, velocity[b] + (0.5 * dt / mass[b]) * f, local_damping);
+      const Vec3 omega_mid = angular_velocity(b) + (0.5 * dt) * inverse_inertia_times(q_old, inertia[b], torque);
+      torque = damped(torque, omega_mid, local_damping);
+    }
+    velocity[b] += (dt / mass[b]) * f;
+    const Vec3 dx = dt * velocity[b];
+    position[b] += dx;
+    angular_momentum[b] += dt * torque;
+    orientation[b] = rotate_freely(q_old, angular_momentum[b], inertia[b], dt);
+    const Vec3 omega = angular_velocity(b);
+    for (std::uint32_t k = member_start[b]; k < member_start[b + 1]; ++k) {
+      const std::uint32_t i = member[k];
+      const Vec3 offset = t.members[k - member_start[b]].offset;
+      const Vec3 arm = to_fixed(orientation[b], offset);
+      s.position[i] = position[b] + arm + member_shift[k];
+      s.velocity[i] = velocity[b] + cross(omega, arm);
+      s.angular_velocity[i] = omega;
+      s.orientation[i] = orientation[b];
+      s.displacement[i] = before.displacement[k] + dx + (arm - to_fixed(q_old, offset));
+      s.rotation[i] = before.rotation[k] + dt * omega;
+      worst = std::max(worst, norm2(s.position[i] - reference[i]));
+    }
+  }
+  return worst;
+}
+
+void Clumps::after_wrap(ParticleStore& s, const Domain& domain) {
+  const Vec3 period = domain.upper - domain.lower;
+  const auto whole_periods = [&](const Vec3& d) {
+    return Vec3{domain.periodic[0] ? std::round(d.x / period.x) * period.x : 0.0,
+                domain.periodic[1] ? std::round(d.y / period.y) * period.y : 0.0,
+                domain.periodic[2] ? std::round(d.z / period.z) * period.z : 0.0};
+  };
+  for (std::size_t b = 0; b < size(); ++b) {
+    position[b] = domain.wrapped(position[b]);
+    for (std::uint32_t k = member_start[b]; k < member_start[b + 1]; ++k) {
+      member_shift[k] = {};
+      member_shift[k] = whole_periods(s.position[member[k]] - member_position(b, k));
+      s.position[member[k]] = member_position(b, k);  // rigid to round-off, in the member's image
+    }
+  }
+}
+
+void Clumps::renumber(const std::vector<std::uint32_t>& order) {
+  if (empty()) return;
+  std::vector<std::uint32_t> new_index(order.size());
+  for (std::uint32_t k = 0; k < order.size(); ++k) new_index[order[k]] = k;
+  for (std::uint32_t& i : member) i = new_index[i];
+  std::vector<std::uint32_t> moved(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) moved[k] = body_of[order[k]];
+  body_of = std::move(moved);
+}
+
+double Clumps::kinetic_energy() const {
+  double e = 0.0;
+  for (std::size_t b = 0; b < size(); ++b)
+    e += 0.5 * mass[b] * norm2(velocity[b]) + 0.5 * dot(angular_velocity(b), angular_momentum[b]);
+  return e;
+}
+
+}  // namespace sandwall
