@@ -9,6 +9,7 @@
 
 #include <cmath>
 
+#include "sandwall/core/error.hpp"
 #include "sandwall/dynamics/rigid_rotation.hpp"
 #include "sandwall/world/world.hpp"
 #include "test_support.hpp"
@@ -86,6 +87,30 @@ TEST(Clump, FallsWithGravityItsBodysWeightNotItsMembersSum) {
   w.run(1000);
   EXPECT_NEAR(w.clumps.velocity[0].y / (-kG * 1000 * 1e-6), 1.0, 1e-12);
   EXPECT_NEAR(norm(w.clumps.angular_momentum[0]), 0.0, 1e-30);
+}
+
+TEST(Clump, GrowsInPlaceAsOneBody) {
+  World w;
+  w.settings.time_step = 1e-6;
+  w.add_material(table1());
+  const std::uint32_t shape = w.add_clump_template(three_spheres());
+  const Vec3 centre{0.01, 0.0, -0.02};
+  w.add_clump(shape, centre, rotated(Quaternion{}, Vec3{0.3, 0.1, 0.2}), 0, 0.5);
+  w.prepare();
+  const double mass = w.clumps.mass[0], moment = w.clumps.inertia[0][1];
+  const std::vector<Vec3> before = w.particles.position;
+  std::vector<double> radii = w.particles.radius;
+  for (double& r : radii) r *= 2.0;
+  w.set_radii(radii);
+  EXPECT_NEAR(w.clumps.mass[0] / mass, 8.0, 1e-12);
+  EXPECT_NEAR(w.clumps.inertia[0][1] / moment, 32.0, 1e-12);
+  EXPECT_EQ(w.clumps.scale[0], 1.0);
+  // About its centroid: every member twice as far from it.
+  for (std::size_t i = 0; i < 3; ++i)
+    EXPECT_NEAR(norm(w.particles.position[i] - centre) / norm(before[i] - centre), 2.0, 1e-12);
+  // Its members grow together or not at all.
+  radii[1] *= 1.1;
+  EXPECT_THROW(w.set_radii(radii), InputError);
 }
 
 namespace {

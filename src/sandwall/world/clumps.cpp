@@ -32,11 +32,11 @@ Vec3 Clumps::angular_velocity(std::size_t b) const {
 
 Vec3 Clumps::member_position(std::size_t b, std::size_t k) const {
   const ClumpTemplate& t = templates[shape[b]];
-  return position[b] + to_fixed(orientation[b], t.members[k - member_start[b]].offset) + member_shift[k];
+  return position[b] + to_fixed(orientation[b], scale[b] * t.members[k - member_start[b]].offset) + member_shift[k];
 }
 
 std::size_t Clumps::add(ParticleStore& spheres, std::uint32_t t, const Vec3& centre, const Quaternion& q,
-                        double density, std::uint16_t material) {
+                        double density, std::uint16_t material, double size_of_body) {
   const ClumpTemplate& shape_of = templates[t];
   const std::size_t body = size();
   if (member_start.empty()) member_start.push_back(0);
@@ -46,11 +46,14 @@ std::size_t Clumps::add(ParticleStore& spheres, std::uint32_t t, const Vec3& cen
   velocity.push_back({});
   angular_momentum.push_back({});
   orientation.push_back(q);
-  mass.push_back(density * shape_of.volume);
-  inertia.push_back({density * shape_of.principal_inertia[0], density * shape_of.principal_inertia[1],
-                     density * shape_of.principal_inertia[2]});
+  scale.push_back(size_of_body);
+  const double s3 = size_of_body * size_of_body * size_of_body, s5 = s3 * size_of_body * size_of_body;
+  mass.push_back(density * shape_of.volume * s3);
+  inertia.push_back({density * shape_of.principal_inertia[0] * s5, density * shape_of.principal_inertia[1] * s5,
+                     density * shape_of.principal_inertia[2] * s5});
   for (const ClumpMember& m : shape_of.members) {
-    const std::size_t i = spheres.add(centre + to_fixed(q, m.offset), m.radius, density, material);
+    const std::size_t i =
+        spheres.add(centre + to_fixed(q, size_of_body * m.offset), size_of_body * m.radius, density, material);
     spheres.orientation[i] = q;
     member.push_back(static_cast<std::uint32_t>(i));
     member_shift.push_back({});
@@ -58,6 +61,27 @@ std::size_t Clumps::add(ParticleStore& spheres, std::uint32_t t, const Vec3& cen
   }
   member_start.push_back(static_cast<std::uint32_t>(member.size()));
   return body;
+}
+
+double Clumps::resize(ParticleStore& s, std::size_t b, double size, double density) {
+  const ClumpTemplate& t = templates[shape[b]];
+  const double before = scale[b], s3 = size * size * size, s5 = s3 * size * size;
+  scale[b] = size;
+  mass[b] = density * t.volume * s3;
+  inertia[b] = {density * t.principal_inertia[0] * s5, density * t.principal_inertia[1] * s5,
+                density * t.principal_inertia[2] * s5};
+  const Vec3 omega = angular_velocity(b);
+  double reach = 0.0;
+  for (std::uint32_t k = member_start[b]; k < member_start[b + 1]; ++k) {
+    const ClumpMember& m = t.members[k - member_start[b]];
+    const std::uint32_t i = member[k];
+    s.set_radius(i, size * m.radius, density);
+    s.position[i] = member_position(b, k);
+    s.velocity[i] = velocity[b] + cross(omega, s.position[i] - member_shift[k] - position[b]);
+    s.angular_velocity[i] = omega;
+    reach = std::max(reach, (size - before) * (m.radius + norm(m.offset)));
+  }
+  return reach;
 }
 
 void Clumps::keep_member_states(const ParticleStore& spheres, MemberStates& before) const {
@@ -83,7 +107,7 @@ double Clumps::advance(ParticleStore& s, const MemberStates& before, double dt, 
       const std::uint32_t i = member[k];
       const Vec3 on_member = s.force[i] - s.mass[i] * gravity;
       f += on_member;
-      torque += s.torque[i] + cross(to_fixed(q_old, t.members[k - member_start[b]].offset), on_member);
+      torque += s.torque[i] + cross(to_fixed(q_old, scale[b] * t.members[k - member_start[b]].offset), on_member);
     }
     if (local_damping > 0.0) {
       f = damped(f, velocity[b] + (0.5 * dt / mass[b]) * f, local_damping);
@@ -98,7 +122,7 @@ double Clumps::advance(ParticleStore& s, const MemberStates& before, double dt, 
     const Vec3 omega = angular_velocity(b);
     for (std::uint32_t k = member_start[b]; k < member_start[b + 1]; ++k) {
       const std::uint32_t i = member[k];
-      const Vec3 offset = t.members[k - member_start[b]].offset;
+      const Vec3 offset = scale[b] * t.members[k - member_start[b]].offset;
       const Vec3 arm = to_fixed(orientation[b], offset);
       s.position[i] = position[b] + arm + member_shift[k];
       s.velocity[i] = velocity[b] + cross(omega, arm);

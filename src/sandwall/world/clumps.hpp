@@ -37,6 +37,7 @@ struct Clumps {
   std::vector<Vec3> velocity;                  // m/s, at the half step
   std::vector<Vec3> angular_momentum;          // N·m·s, fixed frame, at the half step
   std::vector<Quaternion> orientation;         // body → fixed frame
+  std::vector<double> scale;                   // -, the body's size over its template's (a grain grown in place)
   std::vector<double> mass;                    // kg
   std::vector<std::array<double, 3>> inertia;  // kg·m², principal, about the body axes
   // Per member, in its template's order.
@@ -59,11 +60,17 @@ struct Clumps {
   // turned into the fixed frame, its shift.
   Vec3 member_position(std::size_t body, std::size_t k) const;
 
-  // Adds a body of template `t` with its centroid at `centre`, turned by `q`, at rest,
-  // its members appended to `spheres` (`density` of their material, kg/m³); returns
-  // the body's index.
+  // Adds a body of template `t` at `size` times its size, with its centroid at
+  // `centre`, turned by `q`, at rest, its members appended to `spheres` (`density` of
+  // their material, kg/m³); returns the body's index.
   std::size_t add(ParticleStore& spheres, std::uint32_t t, const Vec3& centre, const Quaternion& q, double density,
-                  std::uint16_t material);
+                  std::uint16_t material, double size = 1.0);
+
+  // Grows (or shrinks) body b in place to `size` times its template: its members'
+  // radii and offsets, its mass (∝ size³) and moments (∝ size⁵); its centroid,
+  // velocity and angular momentum stay. Returns the largest distance a member's
+  // surface moved outwards (its radius' growth and its centre's move), m.
+  double resize(ParticleStore& spheres, std::size_t b, double size, double density);
 
   // Keeps the members' places before a step (`before`): the spheres' integration
   // moves them as free spheres, which advance() then undoes.

@@ -49,7 +49,7 @@ std::uint32_t World::add_clump_template(ClumpTemplate shape) {
 }
 
 std::size_t World::add_clump(std::uint32_t shape, const Vec3& centre, const Quaternion& orientation,
-                             std::uint16_t material) {
+                             std::uint16_t material, double size) {
   const std::string body = "clump " + std::to_string(clumps.size());
   if (shape >= clumps.templates.size())
     throw InputError(body + ": template " + std::to_string(shape) + " does not exist (add the template first)");
@@ -58,11 +58,13 @@ std::size_t World::add_clump(std::uint32_t shape, const Vec3& centre, const Quat
     throw InputError(body + ": material index " + std::to_string(material) +
                      " does not exist (add the material first)");
   if (settings.planar) throw InputError(body + ": clumps in plane motion are not built (their members turn in 3D)");
+  if (!(size > 0.0) || !std::isfinite(size))
+    throw InputError(fmt::format("{}: size {:.6g} is not positive", body, size));
   const double n = std::sqrt(orientation.w * orientation.w + norm2(orientation.v));
   if (!(std::abs(n - 1.0) < 1e-9))
     throw InputError(fmt::format("{}: orientation is not a unit quaternion (|q| = {:.12g})", body, n));
   rebuild_needed_ = true;
-  return clumps.add(particles, shape, centre, orientation, materials[material].density, material);
+  return clumps.add(particles, shape, centre, orientation, materials[material].density, material, size);
 }
 
 std::size_t World::add_wall(Wall wall) {
@@ -102,13 +104,31 @@ void World::renumber_contacts(const std::vector<std::uint32_t>& new_index) {
 
 void World::set_radii(const std::vector<double>& radius) {
   if (exchange_) throw InputError("radii cannot yet be changed in a specimen decomposed between processes");
-  if (!clumps.empty())
-    throw InputError("radii cannot yet be changed in a World with clumps (a body's growth is not built)");
+  if (radius.size() != particles.size()) throw InputError("set_radii: one radius per sphere");
   double growth = 0.0, r_max = 0.0;
   for (std::size_t i = 0; i < particles.size(); ++i) {
+    if (!clumps.body_of.empty() && clumps.body_of[i] != Clumps::kNoBody) continue;  // with its body, below
     growth = std::max(growth, radius[i] - particles.radius[i]);
     r_max = std::max(r_max, radius[i]);
     particles.set_radius(i, radius[i], materials[particles.material[i]].density);
+  }
+  // A body grows as one: its members' radii must keep its template's ratios; its
+  // members move outwards with its size.
+  for (std::size_t b = 0; b < clumps.size(); ++b) {
+    const ClumpTemplate& t = clumps.templates[clumps.shape[b]];
+    const std::uint32_t first = clumps.member_start[b];
+    const double size = radius[clumps.member[first]] / t.members[0].radius;
+    for (std::uint32_t k = first; k < clumps.member_start[b + 1]; ++k) {
+      const double r = radius[clumps.member[k]];
+      if (!(std::abs(r / (size * t.members[k - first].radius) - 1.0) < 1e-12))
+        throw InputError(
+            fmt::format("set_radii: sphere {} is a member of clump {}, whose members grow together: its "
+                        "radius must be {:.6g} m with the body's others",
+                        clumps.member[k], b, size * t.members[k - first].radius));
+      r_max = std::max(r_max, r);
+    }
+    const double density = materials[particles.material[clumps.member[first]]].density;
+    growth = std::max(growth, clumps.resize(particles, b, size, density));
   }
   if (!prepared_) return;
   radius_growth_ += growth;

@@ -89,11 +89,13 @@ class World {
   // A clump's shape (clump_template.hpp), once for all the bodies of that shape;
   // returns its index.
   std::uint32_t add_clump_template(ClumpTemplate shape);
-  // A rigid body of template `shape` with its centroid at `centre` (m), turned by
-  // `orientation` (body → fixed frame), at rest, its members spheres of `material`;
-  // returns the body's index. InputError in plane motion (not built for bodies).
+  // A rigid body of template `shape` at `size` times its size, with its centroid at
+  // `centre` (m), turned by `orientation` (body → fixed frame), at rest, its members
+  // spheres of `material`; returns the body's index. InputError in plane motion (not
+  // built for bodies). set_radii grows a body as one (its members' radii in its
+  // template's ratios).
   std::size_t add_clump(std::uint32_t shape, const Vec3& centre, const Quaternion& orientation = {},
-                        std::uint16_t material = 0);
+                        std::uint16_t material = 0, double size = 1.0);
 
   // Reorders the spheres along a Morton curve of their current positions for memory
   // locality (see spatial_order.hpp); `particles.id` keeps each sphere's original

@@ -314,6 +314,7 @@ void clump_fields(IO& io, Clumps& c) {
   io.array(c.velocity);
   io.array(c.angular_momentum);
   io.array(c.orientation);
+  io.array(c.scale);
   io.array(c.mass);
   io.array(inertia);
   io.array(c.member);
@@ -476,8 +477,8 @@ void World::check_loaded_state(const std::string& path) const {
     const std::size_t nb = c.size(), nm = c.member.size();
     if (c.member_start.size() != nb + 1 || c.member_start.front() != 0 || c.member_start.back() != nm ||
         c.position.size() != nb || c.velocity.size() != nb || c.angular_momentum.size() != nb ||
-        c.orientation.size() != nb || c.mass.size() != nb || c.inertia.size() != nb || c.member_shift.size() != nm ||
-        c.body_of.size() != n)
+        c.orientation.size() != nb || c.scale.size() != nb || c.mass.size() != nb || c.inertia.size() != nb ||
+        c.member_shift.size() != nm || c.body_of.size() != n)
       fail("clump arrays of inconsistent lengths");
     for (std::size_t b = 0; b < nb; ++b) {
       if (c.shape[b] >= c.templates.size()) fail("a clump of a template that does not exist");
