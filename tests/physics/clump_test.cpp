@@ -9,6 +9,7 @@
 
 #include <cmath>
 
+#include "sandwall/analysis/balance.hpp"
 #include "sandwall/core/error.hpp"
 #include "sandwall/dynamics/rigid_rotation.hpp"
 #include "sandwall/world/world.hpp"
@@ -209,4 +210,17 @@ TEST(Clump, AStateSavedMidRunResumesToTheSameBits) {
   c.world.run(20000);
   EXPECT_EQ(c.world.state_hash(), a.world.state_hash());
   EXPECT_EQ(c.world.clumps.orientation[0].w, a.world.clumps.orientation[0].w);
+}
+
+TEST(Clump, AtRestOnALevelFloorItsUnbalancedForceIsTheBodysNotItsMembers) {
+  ClumpOnIncline c(0.0, 35.0);
+  c.world.settings.local_damping = 0.08;
+  c.world.run(100000);
+  // Each member's own resultant is not small — its wall force carries half the body's
+  // weight, not its sphere's: measured 0.093 of the body's weight — but the body's is:
+  // the ratio measured 1.1e-9 after 0.026 s.
+  const Vec3 member = c.world.particles.force[0];
+  EXPECT_GT(norm(member) / (c.world.clumps.mass[0] * kG), 0.05);
+  EXPECT_LT(unbalanced_force_ratio(c.world), 1e-3);
+  EXPECT_NEAR(coordination_number(c.world), 0.0, 0.0);  // one grain, no grain contact
 }

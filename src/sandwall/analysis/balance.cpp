@@ -47,8 +47,18 @@ double unbalanced_force_ratio_of_parts(const World& world, DomainExchange& excha
 double unbalanced_force_ratio(const World& world) {
   if (DomainExchange* exchange = world.exchange()) return unbalanced_force_ratio_of_parts(world, *exchange);
   const ParticleStore& s = world.particles;
+  // Per grain: a free sphere's resultant, a clump's (its members' forces hold one
+  // another only through the body).
+  const Clumps& c = world.clumps;
   double resultant = 0.0;
-  for (const Vec3& f : s.force) resultant += norm(f);
+  std::size_t grains = 0;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (c.body_of.empty() || c.body_of[i] == Clumps::kNoBody) {
+      resultant += norm(s.force[i]);
+      ++grains;
+    }
+  for (std::size_t b = 0; b < c.size(); ++b) resultant += norm(c.resultant(s, b, world.settings.gravity));
+  grains += c.size();
   double contact = 0.0;
   std::size_t count = 0;
   for (std::size_t p = 0; p < world.pairs.size(); ++p)
@@ -63,7 +73,7 @@ double unbalanced_force_ratio(const World& world) {
       ++count;
     }
   if (count == 0 || contact == 0.0) return 1.0;
-  return (resultant / static_cast<double>(s.size())) / (contact / static_cast<double>(count));
+  return (resultant / static_cast<double>(grains)) / (contact / static_cast<double>(count));
 }
 
 std::size_t sphere_count(const World& world) {
@@ -83,9 +93,10 @@ double coordination_number(const World& world) {
       contacts += world.pairs.touching[p] && exchange->owns(world.pairs.first[p]) ? 1 : 0;
     contacts = exchange->sum(contacts);
   }
-  const std::size_t spheres = sphere_count(world);
-  if (spheres == 0) return 0.0;
-  return 2.0 * static_cast<double>(contacts) / static_cast<double>(spheres);
+  // Per grain: a clump counts once, its members' contacts with other grains all its own.
+  const std::size_t grains = sphere_count(world) - world.clumps.member.size() + world.clumps.size();
+  if (grains == 0) return 0.0;
+  return 2.0 * static_cast<double>(contacts) / static_cast<double>(grains);
 }
 
 }  // namespace sandwall

@@ -5,12 +5,13 @@
 
 namespace sandwall {
 
-// Unbalanced force ratio: mean |resultant force on a sphere| over mean |contact
-// force| (YADE's unbalancedForce). Tends to 0 at equilibrium; 1 means nothing balances.
-// Reads the resultants of the last step (gravity included, damping excluded).
+// Unbalanced force ratio: mean |resultant force on a grain| (a free sphere, or a
+// clump as one body) over mean |contact force| (YADE's unbalancedForce). Tends to 0 at equilibrium; 1 means nothing
+// balances. Reads the resultants of the last step (gravity included, damping excluded).
 double unbalanced_force_ratio(const World& world);
 
-// Coordination number c = 2·N_contacts / N_spheres (sphere–sphere contacts).
+// Coordination number c = 2·N_contacts / N_grains (sphere–sphere contacts; a clump is
+// one grain, its members' contacts with other grains its own).
 double coordination_number(const World& world);
 
 // The spheres of the whole specimen.

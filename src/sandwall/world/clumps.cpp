@@ -63,6 +63,24 @@ std::size_t Clumps::add(ParticleStore& spheres, std::uint32_t t, const Vec3& cen
   return body;
 }
 
+Vec3 Clumps::resultant(const ParticleStore& s, std::size_t b, const Vec3& gravity) const {
+  Vec3 f = mass[b] * gravity;
+  for (std::uint32_t k = member_start[b]; k < member_start[b + 1]; ++k)
+    f += s.force[member[k]] - s.mass[member[k]] * gravity;
+  return f;
+}
+
+Vec3 Clumps::moment(const ParticleStore& s, std::size_t b, const Vec3& gravity) const {
+  const ClumpTemplate& t = templates[shape[b]];
+  Vec3 m{};
+  for (std::uint32_t k = member_start[b]; k < member_start[b + 1]; ++k) {
+    const std::uint32_t i = member[k];
+    const Vec3 arm = to_fixed(orientation[b], scale[b] * t.members[k - member_start[b]].offset);
+    m += s.torque[i] + cross(arm, s.force[i] - s.mass[i] * gravity);
+  }
+  return m;
+}
+
 double Clumps::resize(ParticleStore& s, std::size_t b, double size, double density) {
   const ClumpTemplate& t = templates[shape[b]];
   const double before = scale[b], s3 = size * size * size, s5 = s3 * size * size;
@@ -99,16 +117,7 @@ double Clumps::advance(ParticleStore& s, const MemberStates& before, double dt, 
   for (std::size_t b = 0; b < size(); ++b) {
     const ClumpTemplate& t = templates[shape[b]];
     const Quaternion q_old = orientation[b];
-    // The resultant and its moment about the centroid, the members' own weights taken
-    // out and the body's put in; the arms are the members' offsets where the forces
-    // were found (the orientation of the step before).
-    Vec3 f = mass[b] * gravity, torque{};
-    for (std::uint32_t k = member_start[b]; k < member_start[b + 1]; ++k) {
-      const std::uint32_t i = member[k];
-      const Vec3 on_member = s.force[i] - s.mass[i] * gravity;
-      f += on_member;
-      torque += s.torque[i] + cross(to_fixed(q_old, scale[b] * t.members[k - member_start[b]].offset), on_member);
-    }
+    Vec3 f = resultant(s, b, gravity), torque = moment(s, b, gravity);
     if (local_damping > 0.0) {
       f = damped(f, velocity[b] + (0.5 * dt / mass[b]) * f, local_damping);
       const Vec3 omega_mid = angular_velocity(b) + (0.5 * dt) * inverse_inertia_times(q_old, inertia[b], torque);

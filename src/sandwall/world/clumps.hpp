@@ -72,6 +72,12 @@ struct Clumps {
   // surface moved outwards (its radius' growth and its centre's move), m.
   double resize(ParticleStore& spheres, std::size_t b, double size, double density);
 
+  // The resultant on body b from its members' gathered forces (their own weights
+  // taken out, the body's put in), and its moment about the centroid (the members'
+  // arms at the orientation the forces were found at), N and N·m.
+  Vec3 resultant(const ParticleStore& spheres, std::size_t b, const Vec3& gravity) const;
+  Vec3 moment(const ParticleStore& spheres, std::size_t b, const Vec3& gravity) const;
+
   // Keeps the members' places before a step (`before`): the spheres' integration
   // moves them as free spheres, which advance() then undoes.
   struct MemberStates {
