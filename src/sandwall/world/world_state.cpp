@@ -322,8 +322,10 @@ void clump_fields(IO& io, Clumps& c) {
   io.array(c.body_of);
   if constexpr (!writing) {
     const std::size_t templates = start.empty() ? 0 : start.size() - 1;
-    if (start.empty() || vectors.size() != start.back() + templates ||
-        numbers.size() != start.back() + 14 * templates || inertia.size() != 3 * c.shape.size())
+    bool rising = !start.empty() && start.front() == 0;
+    for (std::size_t k = 0; rising && k < templates; ++k) rising = start[k] < start[k + 1];  // a member at least
+    if (!rising || vectors.size() != start.back() + templates || numbers.size() != start.back() + 14 * templates ||
+        inertia.size() != 3 * c.shape.size())
       throw InputError("corrupt state file (clump templates of inconsistent lengths)");
     c.templates.assign(templates, {});
     std::size_t v = 0, n = 0;
@@ -475,19 +477,31 @@ void World::check_loaded_state(const std::string& path) const {
   if (!clumps.empty() || !clumps.body_of.empty()) {
     const Clumps& c = clumps;
     const std::size_t nb = c.size(), nm = c.member.size();
-    if (c.member_start.size() != nb + 1 || c.member_start.front() != 0 || c.member_start.back() != nm ||
-        c.position.size() != nb || c.velocity.size() != nb || c.angular_momentum.size() != nb ||
-        c.orientation.size() != nb || c.scale.size() != nb || c.mass.size() != nb || c.inertia.size() != nb ||
-        c.member_shift.size() != nm || c.body_of.size() != n)
+    if (!is_row_index(c.member_start, nb, nm) || c.position.size() != nb || c.velocity.size() != nb ||
+        c.angular_momentum.size() != nb || c.orientation.size() != nb || c.scale.size() != nb || c.mass.size() != nb ||
+        c.inertia.size() != nb || c.member_shift.size() != nm || c.body_of.size() != n)
       fail("clump arrays of inconsistent lengths");
     for (std::size_t b = 0; b < nb; ++b) {
       if (c.shape[b] >= c.templates.size()) fail("a clump of a template that does not exist");
       if (c.member_start[b + 1] - c.member_start[b] != c.templates[c.shape[b]].members.size())
         fail("a clump with another number of members than its template");
-      if (!(c.mass[b] > 0.0) || !(c.inertia[b][0] > 0.0 && c.inertia[b][1] > 0.0 && c.inertia[b][2] > 0.0))
-        fail("a clump without positive mass and moments");
+      if (!(c.mass[b] > 0.0) || !(c.inertia[b][0] > 0.0 && c.inertia[b][1] > 0.0 && c.inertia[b][2] > 0.0) ||
+          !(c.scale[b] > 0.0) || !std::isfinite(c.mass[b]) || !std::isfinite(c.scale[b]))
+        fail("a clump without positive mass, moments and size");
+      const ClumpTemplate& t = c.templates[c.shape[b]];
+      for (const ClumpMember& m : t.members)
+        if (!(m.radius > 0.0) || !std::isfinite(m.radius) || !is_finite(m.offset)) fail("a clump template's member");
+      if (!(t.volume > 0.0) || !(t.principal_inertia[0] > 0.0) || !(t.principal_inertia[1] > 0.0) ||
+          !(t.principal_inertia[2] > 0.0) || !std::isfinite(t.principal_inertia[2]))
+        fail("a clump template without positive volume and moments");
+      const Quaternion& q = c.orientation[b];
+      if (!is_finite(c.position[b]) || !is_finite(c.velocity[b]) || !is_finite(c.angular_momentum[b]) ||
+          !std::isfinite(q.w) || !is_finite(q.v) || !(std::abs(q.w * q.w + norm2(q.v) - 1.0) < 1e-6) ||
+          !std::isfinite(c.inertia[b][0]) || !std::isfinite(c.inertia[b][1]) || !std::isfinite(c.inertia[b][2]))
+        fail("clump " + std::to_string(b) + " is not finite or not a rotation");
       for (std::uint32_t k = c.member_start[b]; k < c.member_start[b + 1]; ++k)
-        if (c.member[k] >= n || c.body_of[c.member[k]] != b) fail("a clump member that is not its sphere");
+        if (c.member[k] >= n || c.body_of[c.member[k]] != b || !is_finite(c.member_shift[k]))
+          fail("a clump member that is not its sphere");
     }
   }
 
