@@ -361,13 +361,17 @@ WallShearParams read_wall_shear_settings(Config& c) {
     p.displacement = read_key(c, kDisplacement);
     g.travel = p.displacement;
   }
-  read_bottom_profile(c, p, d_max);
   // The grains that fill the box, and the bottom wall's mesh (2 triangles a segment)
-  // over the box's length, its travel both ways and the margins.
-  check_memory(c, p.packing ? std::string("specimen.packing") : largest_box_key(c, g),
-               p.packing ? static_cast<double>(p.packing->packing.centres.size())
-                         : g.length * g.height * g.width / (1.0 + g.estimated_void_ratio) /
-                               mean_grain_volume(p.grains.distribution),
+  // over the box's length, its travel both ways and the margins. The grains first: the
+  // wall's roughness is measured over the box's length, which a box beyond the
+  // machine's memory would make take minutes before it is refused.
+  const std::string box_key = p.packing ? std::string("specimen.packing") : largest_box_key(c, g);
+  const double grains = p.packing ? static_cast<double>(p.packing->packing.centres.size())
+                                  : g.length * g.height * g.width / (1.0 + g.estimated_void_ratio) /
+                                        mean_grain_volume(p.grains.distribution);
+  check_memory(c, box_key, grains, 0.0);
+  read_bottom_profile(c, p, d_max);
+  check_memory(c, box_key, grains,
                2.0 * g.bottom.segments_over(0.0, g.length + g.travel + g.travel_back + 8.0 * d_max));
   p.record_displacement = read_key(c, kRecord);
   p.ramp_displacement = read_key(c, kRamp, (p.cyclic() ? kCyclicRampD50 : kRampD50) * d50);
