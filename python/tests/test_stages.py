@@ -120,7 +120,7 @@ def test_the_oedometer_between_its_stages_is_its_box(run_dir):
     for k, wall in enumerate(("x-", "x+", "y-", "y+", "z-", "z+")):
         assert abs(test.wall_stress(wall) / 50e3 - 1.0) < 0.01
         assert test.wall_stress(wall) == test.wall_stress(k)  # by name or by its index: the same wall
-    with pytest.raises(sw.InputError, match="no cube wall named 'top'"):
+    with pytest.raises(sw.InputError, match="no wall of the box named 'top'"):
         test.wall_stress("top")
     e0 = test.void_ratio
     test.shear()

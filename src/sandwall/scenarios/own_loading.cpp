@@ -114,7 +114,12 @@ void OwnLoading::require(bool prepared, const std::string& call) const {
 
 void OwnLoading::prepare() {
   require(false, "prepare()");
-  while (test_->next_stage() != "shear") test_->run_stage(test_->next_stage());
+  for (std::string stage = test_->next_stage(); stage == "place" || stage == "compact" || stage == "consolidate";
+       stage = test_->next_stage())
+    test_->run_stage(stage);
+  if (test_->next_stage() != "shear")
+    throw InputError(test_->run_directory() + ": the " + base_ + " test there is past its preparation (next stage '" +
+                     test_->next_stage() + "'); a loading of your own starts from the prepared specimen");
   const RunDirectory& dir = test_->directory();
   World& world = test_->world();
   const std::optional<nlohmann::json> driver = read_checkpoint(dir, kOwnCheckpoint);
