@@ -23,6 +23,20 @@ def series(run):
     return {k: [float(r[k]) for r in rows] for k in ("u_x_m", "phi_w_deg", "eps_v_dilation")}
 
 
+def residual_error(s, start=3e-3, end=7e-3, block=0.5e-3):
+    """°, the standard error of φw's mean over [start, end] from the means of its blocks
+    of `block` (a correlated signal: the blocks, not the records, are the samples)."""
+    means = []
+    x0 = start
+    while x0 < end - 1e-12:
+        v = [p for x, p in zip(s["u_x_m"], s["phi_w_deg"]) if x0 <= x < x0 + block]
+        if v:
+            means.append(sum(v) / len(v))
+        x0 += block
+    m = sum(means) / len(means)
+    return (sum((b - m) ** 2 for b in means) / (len(means) - 1)) ** 0.5 / len(means) ** 0.5
+
+
 def at(s, u):
     """εv (%) at u_x = u (m): the first record past it."""
     for x, e in zip(s["u_x_m"], s["eps_v_dilation"]):
@@ -40,15 +54,17 @@ def main(out, runs):
         rows.append({"I": s["inertial_number"], "run": run, "peak": s["phi_w_max_deg"],
                      "peak_bottom": s["bottom_wall"]["phi_w_max_deg"], "u_peak": s["u_x_at_peak_mm"],
                      "res": s["phi_w_res_deg"], "res_bottom": s["bottom_wall"]["phi_w_res_deg"],
+                     "res_error": residual_error(ser),
                      "ev4": at(ser, 4e-3), "ev7": s["eps_v_dilation_final_pct"], "steps": s["shear_steps"],
                      "wall_s": s["shear_wall_s"], "series": ser})
     rows.sort(key=lambda r: -r["I"])
-    lines = ["| I (mean) | φw,max box / bottom | u_x at peak | φw,res box / bottom (3–7 mm) | εv at 4 mm | εv at 7 mm "
+    lines = ["| I (mean) | φw,max box / bottom | u_x at peak | φw,res box (± s.e. of 0.5-mm blocks) / bottom (3–7 mm) "
+             "| εv at 4 mm | εv at 7 mm "
              "| shear steps | shear wall time (1 thread) |",
              "|---|---|---|---|---|---|---|---|"]
     for r in rows:
         lines.append(f"| {r['I']:.3g} | {r['peak']:.2f}° / {r['peak_bottom']:.2f}° | {r['u_peak']:.2f} mm | "
-                     f"{r['res']:.2f}° / {r['res_bottom']:.2f}° | {r['ev4']:.2f} % | {r['ev7']:.2f} % | "
+                     f"{r['res']:.2f}° ± {r['res_error']:.2f}° / {r['res_bottom']:.2f}° | {r['ev4']:.2f} % | {r['ev7']:.2f} % | "
                      f"{r['steps']:,} | {r['wall_s']:,.0f} s |")
     if len(rows) >= 2:
         a, b = rows[-2], rows[-1]
