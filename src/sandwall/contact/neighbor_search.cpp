@@ -24,9 +24,12 @@ struct Grid {
   Vec3 period;  // box length along periodic axes (0 elsewhere)
   std::array<bool, 3> periodic{};
 
+  // Clamped before the conversion: a place far outside the grid, or not a number (a
+  // corrupt state's), must not overflow the int.
   int cell_coordinate(const Vec3& p, int k) const {
-    const int c = static_cast<int>(std::floor((p[k] - origin[k]) / cell_size[k]));
-    return std::clamp(c, 0, cells[k] - 1);
+    const double c = std::floor((p[k] - origin[k]) / cell_size[k]);
+    if (!(c >= 0.0)) return 0;  // below the grid, or not a number
+    return static_cast<int>(std::min(c, static_cast<double>(cells[k] - 1)));
   }
   std::size_t index(int cx, int cy, int cz) const {
     return (static_cast<std::size_t>(cz) * cells[1] + cy) * cells[0] + cx;

@@ -50,8 +50,12 @@ MeshGrid::MeshGrid(const TriMesh& mesh, double cell) {
 
 std::array<int, 3> MeshGrid::coordinate(const Vec3& p) const {
   std::array<int, 3> c{};
-  for (int k = 0; k < 3; ++k)
-    c[k] = std::clamp(static_cast<int>(std::floor((p[k] - origin_[k]) / cell_)), 0, cells_[k] - 1);
+  // Clamped before the conversion: a place far outside, or not a number, must not
+  // overflow the int.
+  for (int k = 0; k < 3; ++k) {
+    const double cell = std::floor((p[k] - origin_[k]) / cell_);
+    c[k] = cell >= 0.0 ? static_cast<int>(std::min(cell, static_cast<double>(cells_[k] - 1))) : 0;
+  }
   return c;
 }
 

@@ -502,6 +502,13 @@ void World::check_loaded_state(const std::string& path) const {
       for (std::uint32_t k = c.member_start[b]; k < c.member_start[b + 1]; ++k)
         if (c.member[k] >= n || c.body_of[c.member[k]] != b || !is_finite(c.member_shift[k]))
           fail("a clump member that is not its sphere");
+      // Each member where its body has it: a state the World wrote holds them there to
+      // the bit (every step and rebuild puts them there).
+      for (std::uint32_t k = c.member_start[b]; k < c.member_start[b + 1]; ++k) {
+        const Vec3 there = c.member_position(b, k), here = p.position[c.member[k]];
+        if (!is_finite(there) || !(norm(there - here) <= 1e-9 * p.radius[c.member[k]] + 1e-12 * norm(here)))
+          fail("clump " + std::to_string(b) + " has a member away from where the body holds it");
+      }
     }
   }
 
