@@ -9,6 +9,16 @@
 #include "sandwall/core/error.hpp"
 
 namespace sandwall {
+
+DrawnGrains draw_grains(const GrainSettings& grains, Random& random) {
+  DrawnGrains d;
+  d.radii.resize(grains.count);
+  for (double& r : d.radii) {
+    r = 0.5 * grains.distribution.sample_diameter(random);
+    d.solid_volume += 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  }
+  return d;
+}
 namespace {
 
 using K = ConfigKey;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "sandwall/contact/material.hpp"
+#include "sandwall/core/random.hpp"
 #include "sandwall/io/config.hpp"
 #include "sandwall/io/config_key.hpp"
 #include "sandwall/particles/grain_size_distribution.hpp"
@@ -25,6 +26,14 @@ struct GrainSettings {
   GrainSizeDistribution distribution = GrainSizeDistribution::linear(0.25e-3, 0.75e-3);
   std::size_t count = 0;
 };
+
+// `grains.count` radii drawn from the distribution, in the order they are drawn, and
+// their spheres' total volume (m, m³): the grains a container places.
+struct DrawnGrains {
+  std::vector<double> radii;
+  double solid_volume = 0.0;
+};
+DrawnGrains draw_grains(const GrainSettings& grains, Random& random);
 
 struct RunSettings {
   std::string output;  // run directory

@@ -36,11 +36,9 @@ CubeSpecimen CubeSpecimen::place(const GrainSettings& grains, const Material& ma
   configure_world(w, settings, material);
   const std::size_t n = grains.count;
   Random random(seed);
-  std::vector<double> radii(n);
-  for (double& r : radii) {
-    r = 0.5 * grains.distribution.sample_diameter(random);
-    s.solid_volume += 4.0 / 3.0 * std::numbers::pi * r * r * r;
-  }
+  const DrawnGrains drawn = draw_grains(grains, random);
+  const std::vector<double>& radii = drawn.radii;
+  s.solid_volume = drawn.solid_volume;
   Vec3 size;
   if (placement.method == PlacementMethod::growth) {
     // Random places at the reduced size f in the cube the specimen is estimated to

@@ -25,11 +25,11 @@ PeriodicCell PeriodicCell::place(const GrainSettings& grains, const Material& ma
   configure_world(w, settings, material);
   const std::size_t n = grains.count;
   Random random(seed);
-  std::vector<double> radii(n);
+  const DrawnGrains drawn = draw_grains(grains, random);
+  const std::vector<double>& radii = drawn.radii;
+  s.solid_volume = drawn.solid_volume;
   double r_max = 0.0, r_sum = 0.0;
-  for (double& r : radii) {
-    r = 0.5 * grains.distribution.sample_diameter(random);
-    s.solid_volume += 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  for (double r : radii) {
     r_max = std::max(r_max, r);
     r_sum += r;
   }
