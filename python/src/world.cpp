@@ -445,7 +445,22 @@ void bind_world(py::module_& m) {
       .def_readwrite("max_overlap_fraction", &WorldSettings::max_overlap_fraction,
                      "-, the blow-up guard: an overlap beyond this fraction of the smaller radius stops the run")
       .def_readwrite("planar", &WorldSettings::planar,
-                     "plane motion: the spheres move in the x–y plane and turn about z only (a 2D run)");
+                     "plane motion: the spheres move in the x–y plane and turn about z only (a 2D run)")
+      .def_property(
+          "morton_cells",
+          [](const WorldSettings& s) {
+            return std::string(s.morton_cells == MortonCells::near_cubes ? "near_cubes" : "box_proportions");
+          },
+          [](WorldSettings& s, const std::string& v) {
+            if (v == "near_cubes")
+              s.morton_cells = MortonCells::near_cubes;
+            else if (v == "box_proportions")
+              s.morton_cells = MortonCells::box_proportions;
+            else
+              throw InputError("WorldSettings.morton_cells: '" + v + "' is neither 'near_cubes' nor 'box_proportions'");
+          },
+          "the cells of the Morton curve sort_spatially orders along: 'near_cubes' (a World built now) or "
+          "'box_proportions' (a state of an earlier version); a loaded state sets it");
 
   py::class_<World>(
       m, "World",
@@ -582,6 +597,12 @@ void bind_world(py::module_& m) {
       .def_property_readonly("time_step", &World::time_step, "s")
       .def_property_readonly("critical_time_step", &World::critical_time_step, "s, last estimate")
       .def_property_readonly("contact_count", &World::contact_count, "touching sphere pairs")
+      .def_property_readonly("sums_in_pair_pass", &World::sums_in_pair_pass,
+                             "whether the last step added the contact forces to the spheres in the pair pass "
+                             "(docs/engine.md \"One step\")")
+      .def_property_readonly("gathered_sphere_count", &World::gathered_sphere_count,
+                             "spheres that pairs of two threads' ranges touch, which the last step, summing in the "
+                             "pair pass, summed from their rows; 0 with one thread or where it gathered every sphere")
       .def("kinetic_energy", &World::kinetic_energy, "The spheres' kinetic energy, translation and rotation, J.")
       .def("state_hash", &World::state_hash,
            "A 64-bit hash of the dynamic state: the same on any thread count (the determinism check).")

@@ -240,3 +240,28 @@ def test_plane_motion_keeps_spheres_in_their_plane():
     assert np.all(w.velocity[:, 2] == 0.0)
     assert np.all(w.angular_velocity[:, :2] == 0.0)
     assert np.all(w.position[:, 0] > x0), "they still move in the plane"
+
+
+def test_the_sphere_order_cells_are_a_setting_a_state_keeps(tmp_path):
+    # Spheres on a line of 40 along x and 2 across z: in near-cube cells the curve
+    # halves the line first (the lower half of x comes first), in the cells of the
+    # box's proportions it halves the 2 across z first.
+    def line_of_spheres(cells):
+        w = sw.World()
+        w.add_material(sw.Material())
+        centres = np.array([[1.0e-3 * i, 0.0, 1.0e-3 * k] for i in range(40) for k in range(2)])
+        w.add_spheres(centres, np.full(len(centres), 0.4e-3))
+        w.settings.morton_cells = cells
+        return w
+
+    for cells, first_half in (("near_cubes", lambda x: x[:, 0] < 20e-3), ("box_proportions", lambda x: x[:, 2] == 0.0)):
+        w = line_of_spheres(cells)
+        assert w.settings.morton_cells == cells
+        w.sort_spatially()
+        assert np.all(first_half(w.position[:40])), cells
+        w.save_state(str(tmp_path / "line.state"))
+        loaded = line_of_spheres("near_cubes" if cells == "box_proportions" else "box_proportions")
+        loaded.load_state(str(tmp_path / "line.state"))
+        assert loaded.settings.morton_cells == cells
+    with pytest.raises(sw.InputError, match="neither"):
+        sw.World().settings.morton_cells = "cubes"

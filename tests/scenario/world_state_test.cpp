@@ -2,6 +2,8 @@
 // bit as the saved one does.
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include "sandwall/core/error.hpp"
 #include "sandwall/io/packing_file.hpp"
 #include "test_support.hpp"
@@ -116,6 +118,49 @@ TEST(WorldState, IdenticalStatesWriteIdenticalFiles) {
   EXPECT_EQ(bytes, read_all(temp_path("same_b.state")));
   World c = build();
   EXPECT_EQ(c.load_state(temp_path("same_a.state")), "note");
+}
+
+namespace {
+
+// The format version a state file says it is (the four bytes after the magic).
+std::uint32_t file_version(const std::string& path) {
+  const std::string bytes = read_all(path);
+  std::uint32_t v = 0;
+  std::memcpy(&v, bytes.data() + 16, sizeof v);
+  return v;
+}
+
+}  // namespace
+
+// A state keeps the cells of its spheres' Morton order (world_state.cpp, version 6): a
+// World sorting in the cells of the box's proportions — every run of a version before
+// the near-cube cells — writes the version 4 file it wrote then, and a World loading it
+// sorts as that run did; one sorting in near cubes writes version 6 and loads them.
+// The spheres lie in a box 8 × 2 × 1 (the first 2,000 of the packing squeezed), so that
+// the two orders differ.
+TEST(WorldState, AStateKeepsTheCellsOfItsSpheresOrder) {
+  const auto elongated = [](MortonCells cells) {
+    World w = build();
+    for (Vec3& x : w.particles.position) x = {8.0 * x.x, 2.0 * x.y, x.z};
+    w.settings.morton_cells = cells;
+    return w;
+  };
+  const auto order_ids = [](World w) {
+    w.sort_spatially();
+    return w.particles.id;
+  };
+  EXPECT_NE(order_ids(elongated(MortonCells::box_proportions)), order_ids(elongated(MortonCells::near_cubes)));
+  for (const MortonCells cells : {MortonCells::box_proportions, MortonCells::near_cubes}) {
+    const World saved = elongated(cells);
+    const std::string path = temp_path("cells.state");
+    saved.save_state(path);
+    EXPECT_EQ(file_version(path), cells == MortonCells::box_proportions ? 4u : 6u);
+    World loaded = build();
+    EXPECT_EQ(loaded.settings.morton_cells, MortonCells::near_cubes);  // a World built now
+    loaded.load_state(path);
+    EXPECT_EQ(loaded.settings.morton_cells, cells);
+    EXPECT_EQ(order_ids(loaded), order_ids(saved));
+  }
 }
 
 namespace {

@@ -83,7 +83,7 @@ void World::sort_spatially() {
       lo[k] = std::min(lo[k], p[k]);
       hi[k] = std::max(hi[k], p[k]);
     }
-  reorder_spheres(morton_order(particles.position, lo, hi));
+  reorder_spheres(morton_order(particles.position, lo, hi, settings.morton_cells));
 }
 
 void World::reorder_spheres(const std::vector<std::uint32_t>& order) {

@@ -25,6 +25,7 @@
 #include "sandwall/core/domain.hpp"
 #include "sandwall/dynamics/integrator.hpp"
 #include "sandwall/particles/particle_store.hpp"
+#include "sandwall/particles/spatial_order.hpp"
 #include "sandwall/walls/wall.hpp"
 #include "sandwall/walls/wall_contact_table.hpp"
 #include "sandwall/world/clumps.hpp"
@@ -61,6 +62,10 @@ struct WorldSettings {
   ForceRowStores force_row_stores = ForceRowStores::automatic;
   // Where each sphere's contact forces are summed (force_summing.hpp; the same bits).
   ForceSumming force_summing = ForceSumming::automatic;
+  // The cells of the Morton curve the spheres are sorted along (sort_spatially): a
+  // World built now takes near_cubes; a state file keeps the rule of the run that wrote
+  // it, so that its later sorts fall as they would have (world_state.cpp).
+  MortonCells morton_cells = MortonCells::near_cubes;
   // Plane motion (a 2D run with spheres, as in YADE's blocked degrees of freedom):
   // the spheres move in the x–y plane and turn about z only — the force along z and
   // the torques about x and y are taken up by the constraint, and those velocity
@@ -107,8 +112,10 @@ class World {
   // m, each grain's diameter in that order: a sphere's, a clump's equivalent-volume one.
   std::vector<double> grain_diameters() const;
 
-  // Reorders the spheres along a Morton curve of their current positions for memory
-  // locality (see spatial_order.hpp); `particles.id` keeps each sphere's original
+  // Reorders the spheres along a Morton curve of their current positions, in the
+  // cells of settings.morton_cells, for memory locality (see spatial_order.hpp) and
+  // for a split between threads that cuts the box across its longest axis
+  // (sphere_team.cpp); `particles.id` keeps each sphere's original
   // index. At any time: every contact keeps its history (PairTable::renumber_spheres).
   // Sums over a sphere's contacts then run in another order, so the bits after a
   // reordering differ from those without it in the last places.

@@ -15,6 +15,11 @@
 // loaded radii, exact for a state saved after the growth) are still read. Version 5
 // adds the clumps (clumps.hpp): their templates and bodies. It is written only by a
 // World that has bodies; a World of spheres writes version 4, the bytes it wrote before.
+// Version 6 adds the cells of the spheres' Morton order (WorldSettings::morton_cells),
+// after the clumps: a World sorting in the near-cube cells writes it, one that sorts in
+// the cells of the box's proportions writes version 4 or 5 as before, and a file
+// before version 6 loads with those — a run stopped by a version before the near-cube
+// cells sorts again as it would have.
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -35,8 +40,9 @@ namespace sandwall {
 namespace {
 
 constexpr char kMagic[16] = "SANDWALL-STATE";
-constexpr std::uint32_t kVersion = 5;
-constexpr std::uint32_t kSpheresOnlyVersion = 4;  // what a World without clumps writes
+constexpr std::uint32_t kVersion = 6;
+constexpr std::uint32_t kClumpsVersion = 5;       // what a World with clumps wrote before version 6
+constexpr std::uint32_t kSpheresOnlyVersion = 4;  // what a World without clumps wrote before version 6
 constexpr std::uint32_t kOldestVersion = 1;
 constexpr std::uint64_t kNoteLimit = 1u << 20;  // bytes of the setup note
 
@@ -402,6 +408,7 @@ void World::state_fields(IO& io, std::uint32_t version) {
     io.value(wall_grid_radius_);
   }
   if (version >= 5) clump_fields(io, clumps);
+  if (version >= 6) io.value(settings.morton_cells);
 }
 
 void World::save_state(const std::string& path, const std::string& note) const {
@@ -412,7 +419,9 @@ void World::save_state(const std::string& path, const std::string& note) const {
     if (!out) throw IoError(path + ": cannot open the state file for writing");
     Writer w(out);
     out.write(kMagic, sizeof kMagic);
-    const std::uint32_t version = clumps.empty() ? kSpheresOnlyVersion : kVersion;
+    const std::uint32_t version = settings.morton_cells != MortonCells::box_proportions ? kVersion
+                                  : clumps.empty()                                      ? kSpheresOnlyVersion
+                                                                                        : kClumpsVersion;
     w.value(version);
     w.text(note);
     w.value<std::uint64_t>(materials.size());
@@ -586,9 +595,13 @@ std::string World::load_state(const std::string& path) {
                      std::to_string(walls.size()) + "; load it into the configuration that wrote it");
   for (Wall& wall : walls) wall_fields(r, wall);
   radius_growth_ = 0.0;
-  wall_grid_radius_ = -1.0;  // none saved: the grids of the loaded radii
+  wall_grid_radius_ = -1.0;                              // none saved: the grids of the loaded radii
+  settings.morton_cells = MortonCells::box_proportions;  // a file before version 6
   state_fields(r, version);
   if (version < 5) clumps = Clumps{};  // a file of spheres only
+  if (settings.morton_cells != MortonCells::box_proportions && settings.morton_cells != MortonCells::near_cubes)
+    throw InputError(path + ": corrupt state file (Morton cells " +
+                     std::to_string(static_cast<int>(settings.morton_cells)) + ")");
   if (version >= 2) r.verify_checksum();
   check_loaded_state(path);
   pairs.set_domain(domain);
