@@ -99,9 +99,10 @@ std::optional<PackingSpecimen> read_packing_specimen(Config& c, bool shear_box) 
       c.fail("specimen.packing_drop_outside", "applies to the wall shear box only (the cube is the packing's box)");
   }
   s.packing = read_packing(path);
-  // A grain's diameter: a sphere's, a clump's equivalent-volume one (its union
-  // integrated coarsely, to 1e-4: a median and a largest size need no more); the
-  // largest grain's extent is its bounding sphere's diameter.
+  // A grain's diameter: a sphere's, a clump's equivalent-volume one (its union exact
+  // where its members overlap two at a time, else integrated coarsely, to 1e-4: a
+  // median and a largest size need no more); the largest grain's extent is its
+  // bounding sphere's diameter.
   std::vector<double> d;
   double extent = 0.0;
   const Packing& pk = s.packing;
