@@ -2,7 +2,7 @@
 # editor completes and checks it. SI units throughout, angles in radians; the docstrings
 # of the module itself say what each does (help(sandwall.World)). Kept complete by
 # python/tests/test_stubs.py.
-from typing import Callable, ClassVar, Sequence
+from typing import Callable, ClassVar, Literal, Sequence
 
 import numpy as np
 import numpy.typing as npt
@@ -129,6 +129,7 @@ class WorldSettings:
     threads: int
     max_overlap_fraction: float
     planar: bool
+    morton_cells: Literal["near_cubes", "box_proportions"]
 
 class World:
     def __init__(self) -> None: ...
@@ -180,6 +181,10 @@ class World:
     def critical_time_step(self) -> float: ...
     @property
     def contact_count(self) -> int: ...
+    @property
+    def sums_in_pair_pass(self) -> bool: ...
+    @property
+    def gathered_sphere_count(self) -> int: ...
     def kinetic_energy(self) -> float: ...
     def state_hash(self) -> int: ...
     def unbalanced_force_ratio(self) -> float: ...
