@@ -93,3 +93,20 @@ TEST(RigidRotation, ATurnAboutAPrincipalAxisIsARotationAtItsConstantRate) {
   EXPECT_NEAR(std::atan2(x.y, x.x), 0.8, 1e-12);
   EXPECT_NEAR(norm(angular_velocity(q, l, kInertia) - Vec3{0, 0, 0.8}), 0.0, 1e-14);
 }
+
+// The same at turns of any size a step: small ones take the sine and cosine from their
+// Taylor polynomials, larger than 1/32 rad (half an angle beyond 1/64) from the library
+// (rigid_rotation.cpp); on either side of the switch the turn is the exact one.
+TEST(RigidRotation, ATurnOfAnySizeAStepIsExact) {
+  const double omega = 0.8;  // rad/s about z
+  const Vec3 l{0.0, 0.0, kInertia[2] * omega};
+  for (const double dt : {1e-3, 0.0390, 0.0391, 0.5}) {
+    Quaternion q{};
+    const int steps = 100;
+    for (int s = 0; s < steps; ++s) q = rotate_freely(q, l, kInertia, dt);
+    const Vec3 x = to_fixed(q, {1, 0, 0});
+    EXPECT_NEAR(std::remainder(std::atan2(x.y, x.x) - omega * steps * dt, 2.0 * std::numbers::pi), 0.0, 1e-13)
+        << "dt " << dt;
+    EXPECT_NEAR(std::abs(q.w * q.w + norm2(q.v) - 1.0), 0.0, 1e-15);
+  }
+}
