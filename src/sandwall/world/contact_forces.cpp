@@ -146,6 +146,13 @@ inline void pair_contact(const Law& law, std::size_t p, PairTable& t, const Part
   if (sums != nullptr) add_pair(*sums, a, b, f.force_on_second, f.torque_on_first, f.torque_on_second);
 }
 
+// Whether every pair of rows [p, p + kLanes) has its second sphere in the same image.
+SANDWALL_LANE_INLINE bool same_image_block(const PairTable& t, std::size_t p) {
+  bool same = true;
+  for (std::size_t i = 0; i < kLanes; ++i) same &= t.image[p + i] == kSameImage;
+  return same;
+}
+
 // Rows [p, p + kLanes) of the pair table at once: the same arithmetic as
 // pair_contact, lane by lane. A row written is either a touching contact's new
 // state or, for a contact that has just separated, zeros; the history of rows apart
@@ -157,9 +164,11 @@ inline void pair_contacts_lanes(const Law& law, std::size_t p, PairTable& t, con
   const std::uint32_t* a = t.first.data() + p;
   const std::uint32_t* b = t.second.data() + p;
   const Vec3Lanes pa = gather_lanes(s.position, a);
-  // Without periodic axes every shift is zero: adding zero lanes gives the same
-  // bits as gathering them from the image table.
-  const Vec3Lanes shift = t.periodic ? gather_lanes(t.image_shifts.data(), t.image.data() + p) : Vec3Lanes{};
+  // Without periodic axes every shift is zero, and so in a block of pairs all in the
+  // same image (most of a periodic box's): adding zero lanes gives the same bits as
+  // gathering them from the image table, without the gather.
+  const Vec3Lanes shift =
+      t.periodic && !same_image_block(t, p) ? gather_lanes(t.image_shifts.data(), t.image.data() + p) : Vec3Lanes{};
   const Vec3Lanes d = gather_lanes(s.position, b) + shift - pa;
   const LaneReal ra = gather_lanes(s.radius, a), rb = gather_lanes(s.radius, b);
   const LaneReal dist2 = norm2(d);
