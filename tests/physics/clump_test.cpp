@@ -12,6 +12,7 @@
 #include "sandwall/analysis/balance.hpp"
 #include "sandwall/core/error.hpp"
 #include "sandwall/dynamics/rigid_rotation.hpp"
+#include "sandwall/world/time_step.hpp"
 #include "sandwall/world/world.hpp"
 #include "test_support.hpp"
 
@@ -223,6 +224,35 @@ TEST(Clump, AtRestOnALevelFloorItsUnbalancedForceIsTheBodysNotItsMembers) {
   EXPECT_GT(norm(member) / (c.world.clumps.mass[0] * kG), 0.05);
   EXPECT_LT(unbalanced_force_ratio(c.world), 1e-3);
   EXPECT_NEAR(coordination_number(c.world), 0.0, 0.0);  // one grain, no grain contact
+}
+
+// The critical time step of a body (body_time_step.hpp): the clump lying on the floor,
+// both members pressed on it with stiffness K at r = (±a, −ρ, 0) from the centroid
+// (ρ = R − δ/2, the arm to the contact point). The body translates at √(M/(2K)); its
+// contacts' rotational stiffness is diag(2Kρ², 2Ka², 2Ka² + 2Kρ²) (a wall's K_t = K),
+// about its principal axes — x the line of centres —, so its fastest turn has
+// ω² = max of each over its moment. Both are below what its members alone would say
+// (each a sphere of its own mass on its own contact).
+TEST(Clump, ItsCriticalTimeStepIsThatOfItsBody) {
+  ClumpOnIncline c(0.0, 35.0);
+  World& w = c.world;
+  w.run(1);
+  ASSERT_EQ(w.wall_contacts.candidate_count(), 2u);
+  const double k = w.wall_contacts.normal_stiffness[w.wall_contacts.slot_start[0]];
+  ASSERT_NEAR(w.wall_contacts.normal_stiffness[w.wall_contacts.slot_start[1]], k, 1e-9 * k);
+  const Vec3 arm = w.wall_contacts.contact_point[w.wall_contacts.slot_start[0]] - w.clumps.position[0];
+  const double a = std::abs(arm.x), rho = std::abs(arm.y);
+  ASSERT_NEAR(a, 0.5 * ClumpOnIncline::kDistance, 1e-9);
+  const std::array<double, 3>& inertia = w.clumps.inertia[0];
+  const double turn = std::max(
+      {2 * k * rho * rho / inertia[0], 2 * k * a * a / inertia[1], (2 * k * a * a + 2 * k * rho * rho) / inertia[2]});
+  const double body = std::min(std::sqrt(w.clumps.mass[0] / (2 * k)), 1.0 / std::sqrt(turn));
+  const double r = ClumpOnIncline::kRadius;
+  const double members =
+      std::min(std::sqrt(w.particles.mass[0] / k), std::sqrt(1.0 / (w.particles.inverse_inertia[0] * k * r * r)));
+  EXPECT_NEAR(estimate_critical_time_step(w), body, 1e-12 * body);
+  // Measured 0.946: here the members' estimate would have been 6 % too long.
+  EXPECT_LT(body, 0.97 * members);
 }
 
 // Grains that left a box are removed (World::remove_spheres): a clump goes with all its

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "sandwall/core/error.hpp"
+#include "sandwall/world/body_time_step.hpp"
 #include "sandwall/world/domain_exchange.hpp"
 
 namespace sandwall {
@@ -19,6 +20,9 @@ CriticalStepParts critical_time_step_parts(const World& world) {
   const WorldSettings& settings = world.settings;
   const std::size_t n = particles.size();
   std::vector<double> translational(n, 0.0), rotational(n, 0.0);
+  // A clump's members are bounded as spheres and their bodies as bodies (body_time_step.hpp).
+  const bool bodies = !world.clumps.empty();
+  BodyStiffness body_stiffness(world);
   const auto add = [&](std::size_t i, const ContactResponse& r, double arm, double radius_product, double beta) {
     translational[i] += r.normal_stiffness;
     rotational[i] += r.tangential_stiffness * arm * arm + beta * r.tangential_stiffness * radius_product;
@@ -54,6 +58,15 @@ CriticalStepParts critical_time_step_parts(const World& world) {
             beta = law.rolling.stiffness_coefficient;
           add(a, r, ra, k.radius_product, beta);
           add(b, r, rb, k.radius_product, beta);
+          if (bodies) {
+            const Vec3 xa = particles.position[a], xb = particles.position[b];
+            const Vec3 normal = (1.0 / (ra + rb - overlap)) * (xb + pairs.shift(p) - xa);  // from A to B
+            const double rolling = beta * r.tangential_stiffness * k.radius_product;
+            body_stiffness.add(a, xa + (ra - 0.5 * overlap) * normal, normal, r.normal_stiffness,
+                               r.tangential_stiffness, rolling);
+            body_stiffness.add(b, xb - (rb - 0.5 * overlap) * normal, normal, r.normal_stiffness,
+                               r.tangential_stiffness, rolling);
+          }
         },
         world.pair_law(particles.material[a], particles.material[b]));
   }
@@ -75,6 +88,10 @@ CriticalStepParts critical_time_step_parts(const World& world) {
       }
       translational[s] += kn;
       rotational[s] += kn * particles.radius[s] * particles.radius[s];
+      if (bodies) {
+        const Vec3 to_wall = wall_contacts.contact_point[slot] - particles.position[s];
+        body_stiffness.add(s, wall_contacts.contact_point[slot], (1.0 / norm(to_wall)) * to_wall, kn, kn, 0.0);
+      }
     }
   }
   CriticalStepParts parts;
@@ -92,6 +109,7 @@ CriticalStepParts critical_time_step_parts(const World& world) {
     const Material& m = world.materials[particles.material[i]];
     parts.p_wave_step = std::min(parts.p_wave_step, particles.radius[i] * std::sqrt(m.density / m.contact_modulus));
   }
+  if (bodies) parts.contact_step = std::min(parts.contact_step, body_stiffness.critical_step());
   return parts;
 }
 
