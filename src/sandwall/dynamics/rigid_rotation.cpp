@@ -9,8 +9,9 @@ double& component(Vec3& v, int k) { return k == 0 ? v.x : (k == 1 ? v.y : v.z); 
 
 // sin x and cos x, |x| ≤ 1/64 by their Taylor polynomials, beyond by the library: a
 // grain's turn in one step is a small angle (ω·dt ~ 1e-5), and the polynomials' next
-// terms, x⁹/9! and x⁸/8!, are below 1e-19 of the value there — within rounding — at a
-// tenth of the library's cost.
+// terms, x⁹/9! and x⁸/8!, are below 1e-19 of the value there — within rounding —
+// without the library's two calls (with the change of frame below, the clump step
+// 1.14 × faster, docs/performance.md "Clumps").
 struct SinCos {
   double sin, cos;
 };

@@ -146,7 +146,8 @@ inline void pair_contact(const Law& law, std::size_t p, PairTable& t, const Part
   if (sums != nullptr) add_pair(*sums, a, b, f.force_on_second, f.torque_on_first, f.torque_on_second);
 }
 
-// Whether every pair of rows [p, p + kLanes) has its second sphere in the same image.
+// Whether every pair of rows [p, p + kLanes) has its second sphere in the first's own
+// image (no periodic shift).
 SANDWALL_LANE_INLINE bool same_image_block(const PairTable& t, std::size_t p) {
   bool same = true;
   for (std::size_t i = 0; i < kLanes; ++i) same &= t.image[p + i] == kSameImage;
