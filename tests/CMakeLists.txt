@@ -60,8 +60,8 @@ endif()
 if(SANDWALL_HAVE_MPI)
   # What does not yet run across ranks says so, on every rank, and stops them all.
   # The wall shear test on 2 and 3 ranks, killed and resumed on another rank count, the
-  # triaxial test on 3 ranks and the 2D mode on 2, against one process: the run
-  # directories' files byte for byte.
+  # triaxial test on 3 ranks and the 2D mode on 2, and both tests with clumps, against
+  # one process: the run directories' files byte for byte.
   add_test(NAME Decomposition.LabTestsOnRanksAreTheOneProcessRuns
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/lab_tests_on_ranks.sh $<TARGET_FILE:sandwall> ${MPIEXEC_EXECUTABLE}
                    ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/mpi_lab_tests)
@@ -79,12 +79,4 @@ if(SANDWALL_HAVE_MPI)
   set_tests_properties(Decomposition.AnErrorOnOneRankStopsAll PROPERTIES LABELS mpi TIMEOUT 120
                        ENVIRONMENT "${mpi_environment};OMP_NUM_THREADS=1"
                        PASS_REGULAR_EXPRESSION "sandwall \\(rank [01] of 2\\): error: .*no_such_packing")
-  # Clumps do not yet run across ranks: refused once placed, before the preparation.
-  add_test(NAME Decomposition.ClumpsAreRefusedOnRanks
-           COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:sandwall> run
-                   ${CMAKE_SOURCE_DIR}/examples/triaxial/quick.toml --set grains.count=60 --set "grains.shape=\"clump2\""
-                   --quiet --overwrite --output ${CMAKE_CURRENT_BINARY_DIR}/mpi_clumps)
-  set_tests_properties(Decomposition.ClumpsAreRefusedOnRanks PROPERTIES LABELS mpi TIMEOUT 120
-                       ENVIRONMENT "${mpi_environment};OMP_NUM_THREADS=1"
-                       PASS_REGULAR_EXPRESSION "error: a specimen of clumps \\(60 of them\\) cannot yet be decomposed")
 endif()

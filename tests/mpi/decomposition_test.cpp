@@ -18,6 +18,7 @@
 #include "sandwall/core/random.hpp"
 #include "sandwall/distributed/communicator.hpp"
 #include "sandwall/distributed/world_part.hpp"
+#include "sandwall/particles/clump_shapes.hpp"
 #include "sandwall/world/world.hpp"
 
 namespace sandwall {
@@ -61,6 +62,46 @@ World thrown_specimen() {
   return w;
 }
 
+// The thrown specimen's box with rigid clumps instead (the built-in two-sphere
+// shape, α = 1.5, equivalent diameters 0.7–0.85 mm), turned at random, thrown and
+// spinning: a body's members lie on both sides of a cut, bodies change rank with all
+// their members, and a rank holds members of bodies it does not own as ghosts.
+World thrown_clumps() {
+  World w;
+  Material sand;  // Table 1, rolling resistance off, as clumps usually have it
+  sand.rolling = false;
+  w.add_material(sand);
+  WallSurface rough;
+  rough.rolling = false;
+  const Vec3 lo{0.0, 0.0, 0.0}, hi{20e-3, 12e-3, 8e-3};
+  w.add_wall(make_plane_wall("x-", lo, {1, 0, 0}, rough));
+  w.add_wall(make_plane_wall("x+", hi, {-1, 0, 0}, rough));
+  w.add_wall(make_plane_wall("y-", lo, {0, 1, 0}, rough));
+  w.add_wall(make_plane_wall("y+", hi, {0, -1, 0}, rough));
+  w.domain = {lo, hi, {false, false, true}};
+  w.settings.gravity = {-50.0, 0.0, 0.0};
+  const std::uint32_t shape = w.add_clump_template(unit_clump_template(builtin_clump_members("clump2", 1.5)));
+  Random random(11);
+  for (int i = 0; i < 14; ++i)
+    for (int j = 0; j < 9; ++j)
+      for (int k = 0; k < 6; ++k) {
+        const Vec3 at{(i + 0.6) * 1.35e-3, (j + 0.6) * 1.28e-3, (k + 0.5) * 8e-3 / 6};
+        const Vec3 turn{random.uniform(-3.0, 3.0), random.uniform(-3.0, 3.0), random.uniform(-3.0, 3.0)};
+        const std::size_t b = w.add_clump(shape, at, rotated(Quaternion{}, turn), 0, random.uniform(0.7e-3, 0.85e-3));
+        w.clumps.velocity[b] = {-1.0 + random.uniform(-0.3, 0.3), random.uniform(-0.3, 0.3),
+                                random.uniform(-0.3, 0.3)};
+        const double spin = 50.0 * w.clumps.inertia[b][1];  // ~50 rad/s
+        w.clumps.angular_momentum[b] = {random.uniform(-spin, spin), random.uniform(-spin, spin),
+                                        random.uniform(-spin, spin)};
+      }
+  w.controllers.push_back([](World& world) {
+    Wall& right = world.walls[1];
+    right.velocity = {1e-1 * (std::abs(right.force.x) - 0.05), 0.0, 0.0};
+  });
+  w.sort_spatially();
+  return w;
+}
+
 // The thrown specimen, stronger gravity (2,000 m/s²), 8,000 steps in one process:
 // packed against the x− wall, ~1,500 touching pairs and ~140 wall contacts with
 // their histories, still settling (a rebuild every ~30 steps).
@@ -76,6 +117,25 @@ World packed_specimen() {
   return w;
 }
 
+// The clumps likewise, 12,000 steps (they start farther from the wall, at a smaller
+// time step): ~1,200 touching pairs and ~210 wall contacts, still settling; then
+// sorted again.
+World clump_packing_setup() {
+  World w = thrown_clumps();
+  w.settings.gravity = {-2000.0, 0.0, 0.0};
+  return w;
+}
+
+World packed_clumps() {
+  World w = clump_packing_setup();
+  w.run(12000);
+  // Sorted again, as a lab test does when its grains have moved: pairs that turn
+  // have their histories reversed, and must not leave −0 in the columns the law does
+  // not use (which parts of other lengths then treat otherwise).
+  w.sort_spatially();
+  return w;
+}
+
 struct Outcome {
   std::uint64_t hash = 0;
   std::uint64_t rebuilds = 0;
@@ -84,40 +144,63 @@ struct Outcome {
 
 constexpr std::uint64_t kSteps = 3000;
 
-TEST(Decomposition, SlabsGiveTheSameBitsAsOneProcess) {
-  // Rank 0: the whole specimen alone, no exchange.
+// Steps the specimen `make` gives `steps` in one process (rank 0) and in slabs on
+// every rank: the same state hash, rebuilds and time step; the test exercises what it
+// claims — spheres (and bodies) changed ranks, many rebuilds ran, and the grains
+// reached the wall and one another (more than `contacts` touching pairs at the end).
+void same_bits_as_one_process(World (*make)(), std::uint64_t steps, std::size_t contacts) {
   Outcome alone;
+  std::size_t touching = 0;
   if (ranks->rank() == 0) {
-    World whole = thrown_specimen();
-    whole.run(kSteps);
+    World whole = make();
+    whole.run(steps);
     alone = {whole.state_hash(), whole.rebuild_count(), whole.time_step()};
+    touching = whole.contact_count();
   }
-  const World template_world = thrown_specimen();
+  const World template_world = make();
   std::unique_ptr<WorldPart> part = split_world(template_world, *ranks);
   const std::vector<std::uint32_t> owned_at_start = part->exchange->global_index();
-  part->world.run(kSteps);
+  const std::vector<std::uint32_t> bodies_at_start = part->exchange->global_body();
+  part->world.run(steps);
   const std::uint64_t hash = part->exchange->state_hash(part->world);
 
-  // The test exercises what it claims: spheres changed ranks, and many rebuilds ran.
   std::vector<std::uint32_t> owned_now;
   for (std::size_t i = 0; i < part->world.particles.size(); ++i)
     if (part->exchange->owns(static_cast<std::uint32_t>(i))) owned_now.push_back(part->exchange->global_index()[i]);
-  std::uint64_t arrived = 0;
+  std::uint64_t arrived = 0, bodies_arrived = 0;
   for (std::uint32_t g : owned_now)
     arrived += std::binary_search(owned_at_start.begin(), owned_at_start.end(), g) ? 0 : 1;
-  const std::uint64_t migrated = ranks->sum(arrived);
+  for (std::uint32_t b : part->exchange->global_body())
+    bodies_arrived += std::binary_search(bodies_at_start.begin(), bodies_at_start.end(), b) ? 0 : 1;
+  const std::uint64_t migrated = ranks->sum(arrived), bodies_migrated = ranks->sum(bodies_arrived);
+  const bool clumps = !template_world.clumps.empty();
   if (ranks->size() > 1) {
     EXPECT_GT(migrated, 50u) << "too few spheres changed rank to test migration";
+    if (clumps) {
+      EXPECT_GT(bodies_migrated, 25u) << "too few bodies changed rank to test their migration";
+    }
   }
   if (ranks->rank() == 0) {
-    std::printf("%d ranks: %llu rebuilds, %llu spheres changed rank, hash %016llx\n", ranks->size(),
-                static_cast<unsigned long long>(alone.rebuilds), static_cast<unsigned long long>(migrated),
+    std::printf("%d ranks%s: %llu rebuilds, %zu touching pairs, %llu spheres (%llu bodies) changed rank, hash %016llx\n",
+                ranks->size(), clumps ? ", clumps" : "", static_cast<unsigned long long>(alone.rebuilds), touching,
+                static_cast<unsigned long long>(migrated), static_cast<unsigned long long>(bodies_migrated),
                 static_cast<unsigned long long>(hash));
     EXPECT_GT(alone.rebuilds, 20u);
+    EXPECT_GT(touching, contacts);
     EXPECT_EQ(part->world.rebuild_count(), alone.rebuilds);
     EXPECT_EQ(part->world.time_step(), alone.time_step);
     EXPECT_EQ(hash, alone.hash) << "ranks: " << ranks->size() << ", spheres that changed rank: " << migrated;
   }
+}
+
+TEST(Decomposition, SlabsGiveTheSameBitsAsOneProcess) { same_bits_as_one_process(thrown_specimen, kSteps, 0); }
+
+// A body is owned whole by one rank, its members ghosts elsewhere (docs/engine.md
+// "Domain decomposition"): the bodies' angular momenta and orientations are in the hash.
+// Under the packing's gravity, 10,000 steps: the bodies fall through the cuts, reach
+// the wall and pack against it (~900 touching pairs).
+TEST(Decomposition, ClumpsInSlabsGiveTheSameBitsAsOneProcess) {
+  same_bits_as_one_process(clump_packing_setup, 10000, 500);
 }
 
 TEST(Decomposition, WallSumsAreTheWholeSpecimensOnEveryRank) {
@@ -144,10 +227,10 @@ std::string file_bytes(const std::string& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-// The whole specimen loaded from `path` on every rank, cut into this run's slabs,
-// stepped `steps` more: the whole state hash.
-std::uint64_t resumed_on_ranks(const std::string& path, std::uint64_t steps) {
-  World loaded = packing_setup();
+// The whole specimen loaded from `path` on every rank (into the World `setup` gives),
+// cut into this run's slabs, stepped `steps` more: the whole state hash.
+std::uint64_t resumed_on_ranks(const std::string& path, std::uint64_t steps, World (*setup)()) {
+  World loaded = setup();
   loaded.load_state(path);
   std::unique_ptr<WorldPart> part = split_world(loaded, *ranks);
   part->world.run(steps);
@@ -169,10 +252,10 @@ constexpr std::uint64_t kSavedAt = 1000, kResumedSteps = 1000;
 // the same step, byte for byte, and resumes — on this many ranks, on one process,
 // and on the rank counts of the runs before this one — where the uninterrupted run
 // ends.
-TEST(Decomposition, AStateSavedOnRanksIsTheOneProcessStateByteForByte) {
-  const World packed = packed_specimen();
+void state_saved_on_ranks_is_the_one_process_state(const World& packed, World (*setup)(), const std::string& name,
+                                                   std::size_t contacts, std::size_t wall_contacts) {
   const std::string dir = state_directory();
-  const std::string stem = dir.empty() ? std::string("decomposition_test") : dir + "/thrown";
+  const std::string stem = dir.empty() ? "decomposition_test_" + name : dir + "/" + name;
   const std::string alone_path = stem + "_alone_" + std::to_string(ranks->size()) + ".state";
   const std::string united_path = stem + "_on_" + std::to_string(ranks->size()) + "_ranks.state";
   std::uint64_t uninterrupted = 0;
@@ -181,8 +264,8 @@ TEST(Decomposition, AStateSavedOnRanksIsTheOneProcessStateByteForByte) {
     World whole = packed;
     whole.run(kSavedAt);
     // What the state holds is what the test checks travels: contacts with history.
-    EXPECT_GT(whole.contact_count(), 1000u);
-    EXPECT_GT(whole.wall_contacts.touching_count(), 100u);
+    EXPECT_GT(whole.contact_count(), contacts);
+    EXPECT_GT(whole.wall_contacts.touching_count(), wall_contacts);
     whole.save_state(alone_path);
     const std::uint64_t rebuilds = whole.rebuild_count();
     whole.run(kResumedSteps);
@@ -207,9 +290,9 @@ TEST(Decomposition, AStateSavedOnRanksIsTheOneProcessStateByteForByte) {
   // ranks and on one process: all three end where the uninterrupted run ends.
   part->world.run(kResumedSteps);
   const std::uint64_t continued = part->exchange->state_hash(part->world);
-  const std::uint64_t resumed = resumed_on_ranks(united_path, kResumedSteps);
+  const std::uint64_t resumed = resumed_on_ranks(united_path, kResumedSteps, setup);
   if (ranks->rank() == 0) {
-    World alone = packing_setup();
+    World alone = setup();
     alone.load_state(united_path);
     alone.run(kResumedSteps);
     EXPECT_EQ(continued, uninterrupted);
@@ -228,20 +311,28 @@ TEST(Decomposition, AStateSavedOnRanksIsTheOneProcessStateByteForByte) {
     if (saved_on == ranks->size()) continue;
     const std::string path = stem + "_on_" + std::to_string(saved_on) + "_ranks.state";
     if (!std::ifstream(path)) continue;
-    const std::uint64_t h = resumed_on_ranks(path, kResumedSteps);
+    const std::uint64_t h = resumed_on_ranks(path, kResumedSteps, setup);
     ++resumed_counts;
     if (ranks->rank() == 0) {
       EXPECT_EQ(h, uninterrupted) << "saved on " << saved_on << " ranks, resumed on " << ranks->size();
     }
   }
-  if (ranks->rank() == 0) std::printf("resumed the states of %d other rank counts\n", resumed_counts);
+  if (ranks->rank() == 0) std::printf("%s: resumed the states of %d other rank counts\n", name.c_str(), resumed_counts);
+}
+
+TEST(Decomposition, AStateSavedOnRanksIsTheOneProcessStateByteForByte) {
+  state_saved_on_ranks_is_the_one_process_state(packed_specimen(), packing_setup, "thrown", 1000, 100);
+}
+
+// The same with clumps: the bodies travel into the whole and out of it again.
+TEST(Decomposition, AStateOfClumpsSavedOnRanksIsTheOneProcessStateByteForByte) {
+  state_saved_on_ranks_is_the_one_process_state(packed_clumps(), clump_packing_setup, "clumps", 1000, 100);
 }
 
 // The measures a record reads of a part (analysis/balance.hpp) are the whole
 // specimen's, to the bit, on every rank: the unbalanced force ratio's sums run in one
 // process's order, the counts are summed over the ranks.
-TEST(Decomposition, RecordedMeasuresOfAPartAreTheWholeSpecimens) {
-  const World packed = packed_specimen();
+void recorded_measures_are_the_whole_specimens(const World& packed, std::size_t contacts) {
   std::unique_ptr<WorldPart> part = split_world(packed, *ranks);
   part->world.run(500);
   const double ratio = unbalanced_force_ratio(part->world);
@@ -251,11 +342,20 @@ TEST(Decomposition, RecordedMeasuresOfAPartAreTheWholeSpecimens) {
   if (ranks->rank() == 0) {
     World whole = packed;
     whole.run(500);
-    EXPECT_GT(whole.contact_count(), 1000u);
+    EXPECT_GT(whole.contact_count(), contacts);
     EXPECT_EQ(ratio, unbalanced_force_ratio(whole));
     EXPECT_EQ(coordination, coordination_number(whole));
     EXPECT_EQ(spheres, whole.particles.size());
   }
+}
+
+TEST(Decomposition, RecordedMeasuresOfAPartAreTheWholeSpecimens) {
+  recorded_measures_are_the_whole_specimens(packed_specimen(), 1000);
+}
+
+// With clumps a grain is a body: its resultant, one grain in the coordination number.
+TEST(Decomposition, RecordedMeasuresOfAPartOfClumpsAreTheWholeSpecimens) {
+  recorded_measures_are_the_whole_specimens(packed_clumps(), 1000);
 }
 
 }  // namespace

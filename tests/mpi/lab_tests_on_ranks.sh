@@ -6,7 +6,10 @@
 #     files and summary (but its wall times), byte for byte;
 #   - a run on 3 ranks killed after its first checkpoint and resumed on 2 ranks, and
 #     one on 2 ranks killed and resumed by one process: the same again;
-# the quick triaxial test by one process and by 3 ranks; the 2D mode on 2 ranks.
+# the quick triaxial test by one process and by 3 ranks; the 2D mode on 2 ranks; with
+# clumps (the built-in two-sphere shape) the wall shear test (0.3 mm) by one process
+# and by 3 ranks, and killed on 2 ranks and resumed by one process, and the quick
+# triaxial test, prepared on every rank, by one process and by 2 ranks.
 # Usage: lab_tests_on_ranks.sh SANDWALL MPIEXEC SOURCE_DIR WORK_DIR
 set -euo pipefail
 sandwall=$1 mpiexec=$2 source=$3 work=$4
@@ -96,4 +99,25 @@ planar=("$source/examples/paper/wall_shear_2d.toml" --set box.length_d50=40 --se
 reference=$(fingerprint "$work/planar_alone")
 "$mpiexec" -np 2 "$sandwall" run "${planar[@]}" --output "$work/planar_ranks2" > /dev/null
 compare "2D mode on 2 ranks" "$work/planar_ranks2"
+# Clumps: a body is owned whole by one rank, its members ghosts on the others.
+clumps=(--set 'grains.shape="clump2"' --set material.rolling=false --set wall.rolling=false
+  --set box.wall_rolling=false)
+"$sandwall" run "$source/examples/quick/wall_shear_Rn1.toml" "${box[@]}" "${clumps[@]}" --set shear.displacement=0.05e-3 \
+  --set shear.residual_from=0 --output "$work/clump_specimen" --quiet --threads 1 > /dev/null
+shear=("$source/examples/quick/wall_shear_Rn1.toml" "${box[@]}" "${clumps[@]}" --set shear.displacement=0.3e-3
+  --set shear.residual_from=0.1e-3 --set "specimen.load=\"$work/clump_specimen/specimen.state\""
+  --set checkpoint.every_steps=2000 --quiet --threads 1)
+"$sandwall" run "${shear[@]}" --output "$work/clumps_alone" > /dev/null
+reference=$(fingerprint "$work/clumps_alone")
+"$mpiexec" -np 3 "$sandwall" run "${shear[@]}" --output "$work/clumps_ranks3" > /dev/null
+compare "clumps on 3 ranks" "$work/clumps_ranks3"
+killed_after_checkpoint "$work/clumps_from2to1" "$mpiexec" -np 2 "$sandwall" run "${shear[@]}" --output "$work/clumps_from2to1"
+"$sandwall" resume "$work/clumps_from2to1" --quiet --threads 1 > /dev/null
+compare "clumps killed on 2 ranks, resumed by one process" "$work/clumps_from2to1"
+triaxial=("$source/examples/triaxial/quick.toml" --set grains.count=100 --set 'grains.shape="clump2"' --quiet
+  --threads 1)
+"$sandwall" run "${triaxial[@]}" --output "$work/clump_triaxial_alone" > /dev/null
+reference=$(fingerprint "$work/clump_triaxial_alone")
+"$mpiexec" -np 2 "$sandwall" run "${triaxial[@]}" --output "$work/clump_triaxial_ranks2" > /dev/null
+compare "triaxial test of clumps on 2 ranks" "$work/clump_triaxial_ranks2"
 exit $status

@@ -7,18 +7,24 @@ namespace sandwall {
 namespace {
 
 // The unbalanced force ratio's three sums over one part of a decomposed specimen,
-// added in the whole specimen's order (DomainExchange::sum_in_order): the spheres by
+// added in the whole specimen's order (DomainExchange::sum_in_order): the free
+// spheres by index, then the bodies (each owned, with its members, by one part) by
 // index; the touching pairs by (first, second), then the attached wall slots by
 // (sphere, wall, slot) — the order of World's tables in one process.
 double unbalanced_force_ratio_of_parts(const World& world, DomainExchange& exchange) {
   const ParticleStore& s = world.particles;
+  const Clumps& c = world.clumps;
   std::vector<OrderedTerm> resultants, contacts;
   std::uint64_t spheres = 0, count = 0;
   for (std::uint32_t i = 0; i < s.size(); ++i)
-    if (exchange.owns(i)) {
-      resultants.push_back({{exchange.global_index(i), 0}, norm(s.force[i])});
+    if (exchange.owns(i) && (c.body_of.empty() || c.body_of[i] == Clumps::kNoBody)) {
+      resultants.push_back({{0, exchange.global_index(i)}, norm(s.force[i])});
       ++spheres;
     }
+  for (std::uint32_t b = 0; b < c.size(); ++b) {
+    resultants.push_back({{1, exchange.global_body(b)}, norm(c.resultant(s, b, world.settings.gravity))});
+    ++spheres;
+  }
   const PairTable& pairs = world.pairs;
   for (std::size_t p = 0; p < pairs.size(); ++p)
     if (pairs.touching[p] && exchange.owns(pairs.first[p])) {
@@ -86,15 +92,18 @@ std::size_t sphere_count(const World& world) {
 
 double coordination_number(const World& world) {
   std::uint64_t contacts = world.contact_count();
+  // Per grain: a clump counts once, its members' contacts with other grains all its own.
+  std::uint64_t members = world.clumps.member.size(), bodies = world.clumps.size();
   if (DomainExchange* exchange = world.exchange()) {
-    // Each pair once: on the part that owns its first sphere.
+    // Each pair once: on the part that owns its first sphere; each body on its owner's.
     contacts = 0;
     for (std::size_t p = 0; p < world.pairs.size(); ++p)
       contacts += world.pairs.touching[p] && exchange->owns(world.pairs.first[p]) ? 1 : 0;
     contacts = exchange->sum(contacts);
+    members = exchange->sum(members);
+    bodies = exchange->sum(bodies);
   }
-  // Per grain: a clump counts once, its members' contacts with other grains all its own.
-  const std::size_t grains = sphere_count(world) - world.clumps.member.size() + world.clumps.size();
+  const std::size_t grains = sphere_count(world) - members + bodies;
   if (grains == 0) return 0.0;
   return 2.0 * static_cast<double>(contacts) / static_cast<double>(grains);
 }

@@ -160,9 +160,14 @@ void PairTable::renumber_spheres(const std::vector<std::uint32_t>& new_index) {
       // Seen from the other sphere: the force and moment on the new B are minus those
       // on the old B, the normal is reversed, the twist about it keeps its sign, and
       // the image of the new B relative to the new A is the opposite shift.
-      h.shear_force = -h.shear_force;
-      h.rolling_moment = -h.rolling_moment;
-      h.previous_normal = -h.previous_normal;
+      // As 0 − v, not −v: a zero stays +0. A column the law has no use for (rolling
+      // without rolling resistance) is +0 from the rebuild on, and the force pass
+      // leaves it or rewrites it as +0 depending on where a row falls in its blocks
+      // (which depends on the table's length: a part of a decomposed specimen, the
+      // thread count); a −0 there would make the state files differ in it.
+      h.shear_force = Vec3{} - h.shear_force;
+      h.rolling_moment = Vec3{} - h.rolling_moment;
+      h.previous_normal = Vec3{} - h.previous_normal;
       code = static_cast<std::uint8_t>(kImageCount - 1 - code);
     }
     next.image[k] = code;

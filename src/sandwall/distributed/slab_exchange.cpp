@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <stdexcept>
 
 #include "sandwall/core/error.hpp"
 #include "sandwall/core/fnv_hash.hpp"
@@ -37,7 +38,13 @@ struct WallShareRecord {
   double stiffness;
 };
 
-constexpr char kSpheres = 's', kPairs = 'p', kWallSlots = 'w';
+constexpr char kSpheres = 's', kPairs = 'p', kWallSlots = 'w', kBodies = 'b';
+
+// A sphere as it arrives at a rebuild, with the x of its place of ownership.
+struct Arrival {
+  SphereRecord sphere;
+  double owner_x;
+};
 
 }  // namespace
 
@@ -56,26 +63,32 @@ SlabExchange::SlabExchange(const Communicator& comm, SlabDecomposition slabs, st
 }
 
 SlabExchange::SlabExchange(const Communicator& comm, SlabDecomposition slabs, std::vector<std::uint32_t> global_index,
-                           const std::vector<Vec3>& place, double halo)
+                           const std::vector<Vec3>& place, const std::vector<Vec3>& owner_place, double halo)
     : SlabExchange(comm, std::move(slabs), std::move(global_index)) {
   halo_ = halo;
-  take_places(place);
+  take_places(place, owner_place);
 }
 
-void SlabExchange::take_places(const std::vector<Vec3>& place) {
+void SlabExchange::set_bodies(std::vector<std::uint32_t> global_body) {
+  bodies_ = true;
+  global_body_ = std::move(global_body);
+}
+
+void SlabExchange::take_places(const std::vector<Vec3>& place, const std::vector<Vec3>& owner_place) {
   const int me = comm_.rank();
   ghost_.resize(place.size());
   for (auto& list : send_list_) list.clear();
   for (auto& list : receive_list_) list.clear();
   std::vector<int> holders;
   for (std::size_t k = 0; k < place.size(); ++k) {
-    const int owner = slabs_.owner(place[k].x);
+    const int owner = slabs_.owner(owner_place[k].x);
     ghost_[k] = owner != me;
     const auto local = static_cast<std::uint32_t>(k);
     if (ghost_[k]) {
       receive_list_[owner].push_back(local);
     } else {
-      // The ranks that hold it as a ghost: the same place and halo give them there.
+      // The ranks that hold it as a ghost: the same place and halo give them there
+      // (its owner among them: a member lies within the halo's reach of its body's place).
       slabs_.holders(place[k].x, halo_, holders);
       for (int d : holders)
         if (d != me) send_list_[d].push_back(local);
@@ -95,13 +108,25 @@ void SlabExchange::redistribute(World& world) {
   for (std::size_t i = 0; i < n; ++i)
     if (!ghost_[i]) own_r_max = std::max(own_r_max, p.radius[i]);
   // Every partner a neighbour list can give one of a slab's spheres lies within
-  // R_i + R_j + skin ≤ 2·R_max + skin of the slab.
-  halo_ = 2.0 * comm_.max(own_r_max) + world.skin();
+  // R_i + R_j + skin ≤ 2·R_max + skin of the sphere, and a member of a body the slab
+  // owns within the reach of its body's place of the slab.
+  const Clumps& clumps = world.clumps;
+  const double reach = bodies_ ? comm_.max(member_reach(clumps, p.position)) : 0.0;
+  halo_ = 2.0 * comm_.max(own_r_max) + world.skin() + reach;
 
-  // Ownership by position now; ghosts hold their owners' positions, so every rank
-  // finds the same owner for a sphere.
+  // Ownership by position now (a member's by its body's first member's); ghosts hold
+  // their owners' positions, and take their owners' places of ownership, so every
+  // rank finds the same owner for a sphere.
+  std::vector<double> owner_x(n);
+  if (bodies_) {
+    const std::vector<Vec3> owner_place = owner_places(clumps, p.position);
+    for (std::size_t i = 0; i < n; ++i) owner_x[i] = owner_place[i].x;
+    send_to_ghosts(owner_x);
+  } else {
+    for (std::size_t i = 0; i < n; ++i) owner_x[i] = p.position[i].x;
+  }
   std::vector<int> new_owner(n);
-  for (std::size_t i = 0; i < n; ++i) new_owner[i] = slabs_.owner(p.position[i].x);
+  for (std::size_t i = 0; i < n; ++i) new_owner[i] = slabs_.owner(owner_x[i]);
 
   std::vector<ByteWriter> out(ranks);
   std::vector<int> holders;
@@ -112,7 +137,14 @@ void SlabExchange::redistribute(World& world) {
     for (int d : holders) {
       out[d].put(kSpheres);
       out[d].put(r);
+      out[d].put(owner_x[i]);
     }
+  }
+  // A body goes, whole, to the rank that owns its members.
+  for (std::size_t b = 0; b < clumps.size(); ++b) {
+    const int d = new_owner[clumps.member[clumps.member_start[b]]];
+    out[d].put(kBodies);
+    put_body(out[d], clumps, b, global_body_[b], global_index_);
   }
   // A pair's history is exact on the rank owning its first sphere, which lists every
   // pair of its spheres; it goes to the ranks that will own either sphere, the only
@@ -145,37 +177,60 @@ void SlabExchange::redistribute(World& world) {
   std::vector<std::vector<char>> send(ranks);
   for (int d = 0; d < ranks; ++d) send[d] = std::move(out[d].bytes);
   const std::vector<std::vector<char>> received = comm_.all_to_all(send);
-  std::vector<SphereRecord> spheres;
+  std::vector<Arrival> arrivals;
   std::vector<PairRecord> pair_records;
   std::vector<WallSlotRecord> slot_records;
+  std::vector<TravellingBody> bodies;
   for (const std::vector<char>& bytes : received) {
     ByteReader in(bytes);
     while (!in.done()) {
       const char kind = in.get<char>();
-      if (kind == kSpheres)
-        spheres.push_back(in.get<SphereRecord>());
-      else if (kind == kPairs)
+      if (kind == kSpheres) {
+        const SphereRecord r = in.get<SphereRecord>();
+        arrivals.push_back({r, in.get<double>()});
+      } else if (kind == kPairs) {
         pair_records.push_back(in.get<PairRecord>());
-      else
+      } else if (kind == kBodies) {
+        bodies.push_back(get_body(in));
+      } else {
         slot_records.push_back(in.get<WallSlotRecord>());
+      }
     }
   }
 
   // The new local order: the whole specimen's.
-  std::sort(spheres.begin(), spheres.end(),
-            [](const SphereRecord& x, const SphereRecord& y) { return x.global_index < y.global_index; });
-  const std::size_t m = spheres.size();
+  std::sort(arrivals.begin(), arrivals.end(),
+            [](const Arrival& x, const Arrival& y) { return x.sphere.global_index < y.sphere.global_index; });
+  const std::size_t m = arrivals.size();
   global_index_.resize(m);
-  for (std::size_t k = 0; k < m; ++k) global_index_[k] = spheres[k].global_index;
+  std::vector<SphereRecord> spheres(m);
+  std::vector<Vec3> owner_place(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    spheres[k] = arrivals[k].sphere;
+    global_index_[k] = spheres[k].global_index;
+    owner_place[k] = {arrivals[k].owner_x, 0.0, 0.0};
+  }
   world.particles = sphere_rows(spheres);
-  // Every sphere's owner from its position now, as its sender found it.
-  take_places(world.particles.position);
+  // Every sphere's owner from its place now, as its sender found it.
+  take_places(world.particles.position, owner_place);
 
   const auto local_index = [&](std::uint32_t global) -> std::uint32_t {
     const auto it = std::lower_bound(global_index_.begin(), global_index_.end(), global);
     return it != global_index_.end() && *it == global ? static_cast<std::uint32_t>(it - global_index_.begin())
                                                       : kRemovedSphere;
   };
+
+  // The bodies this rank owns now, in the whole specimen's order, their members its own.
+  if (bodies_) {
+    std::sort(bodies.begin(), bodies.end(), [](const TravellingBody& x, const TravellingBody& y) {
+      return x.head.global_body < y.head.global_body;
+    });
+    fill_bodies(world.clumps, bodies, m, local_index);
+    global_body_.resize(bodies.size());
+    for (std::size_t b = 0; b < bodies.size(); ++b) global_body_[b] = bodies[b].head.global_body;
+    for (std::uint32_t i : world.clumps.member)
+      if (ghost_[i]) throw std::logic_error("a clump's member is not owned with its body");
+  }
 
   // The old pair table, in the new local indices, for the rebuild to merge with: a
   // pair whose spheres are not both here is too far apart to be listed again.
@@ -224,6 +279,27 @@ void SlabExchange::redistribute(World& world) {
     ++old_walls.slot_start.back();
   }
   world.wall_contacts = std::move(old_walls);
+}
+
+void SlabExchange::send_to_ghosts(std::vector<double>& value) {
+  const int ranks = comm_.size();
+  for (int d = 0; d < ranks; ++d) {
+    send_buffer_[d].resize(send_list_[d].size() * sizeof(double));
+    char* at = send_buffer_[d].data();
+    for (std::uint32_t i : send_list_[d]) {
+      std::memcpy(at, &value[i], sizeof(double));
+      at += sizeof(double);
+    }
+    receive_buffer_[d].resize(receive_list_[d].size() * sizeof(double));
+  }
+  comm_.exchange(send_buffer_, receive_buffer_);
+  for (int d = 0; d < ranks; ++d) {
+    const char* at = receive_buffer_[d].data();
+    for (std::uint32_t i : receive_list_[d]) {
+      std::memcpy(&value[i], at, sizeof(double));
+      at += sizeof(double);
+    }
+  }
 }
 
 void SlabExchange::update_ghosts(World& world) {
@@ -321,6 +397,25 @@ std::uint64_t SlabExchange::state_hash(const World& world) const {
     fnv1a_bytes(h, &w.translation, sizeof(Vec3));
     fnv1a_bytes(h, &w.force, sizeof(Vec3));
   }
+  if (!bodies_) return h;
+  struct BodyRow {
+    std::uint32_t global_body;
+    Vec3 angular_momentum;
+    Quaternion orientation;
+  };
+  const Clumps& c = world.clumps;
+  ByteWriter body_out;
+  for (std::size_t b = 0; b < c.size(); ++b)
+    body_out.put(BodyRow{global_body_[b], c.angular_momentum[b], c.orientation[b]});
+  std::vector<BodyRow> bodies;
+  for (const std::vector<char>& bytes : comm_.all_gather(body_out.bytes)) {
+    ByteReader in(bytes);
+    while (!in.done()) bodies.push_back(in.get<BodyRow>());
+  }
+  std::sort(bodies.begin(), bodies.end(),
+            [](const BodyRow& x, const BodyRow& y) { return x.global_body < y.global_body; });
+  for (const BodyRow& r : bodies) fnv1a_bytes(h, &r.angular_momentum, sizeof(Vec3));
+  for (const BodyRow& r : bodies) fnv1a_bytes(h, &r.orientation, sizeof(Quaternion));
   return h;
 }
 

@@ -10,7 +10,14 @@
 // own or hold them, the history of every pair whose first sphere it owns to the ranks
 // that will own either sphere, and its spheres' wall contacts to their new owners.
 // Between rebuilds the ghost lists are fixed and only the ghosts' positions and
-// velocities travel, each step. Built only with MPI (SANDWALL_HAVE_MPI).
+// velocities travel, each step.
+//
+// Clumps: a body is owned whole, with all its members, by the rank its first member's
+// place falls in (so that its members' forces, and with them the body's, are complete
+// there), and travels with them at a rebuild; its members lie up to the clump's
+// length from that place, and the halo grows by that reach. On other ranks its
+// members are ghosts, spheres of no body, which take their positions and velocities
+// from the owner like any ghost. Built only with MPI (SANDWALL_HAVE_MPI).
 #pragma once
 
 #include <cstdint>
@@ -32,10 +39,16 @@ class SlabExchange final : public DomainExchange {
   SlabExchange(const Communicator& comm, SlabDecomposition slabs, std::vector<std::uint32_t> global_index);
   // A part cut from a whole specimen mid-run (split_world): `global_index` are the
   // whole's indices of the part's spheres, own and ghosts, ascending, and `place`
-  // their places at the last rebuild, which decide — as that rebuild did — who owns
-  // each and who holds it within `halo` (m).
+  // their places at the last rebuild, which decide — as that rebuild did — who holds
+  // each within `halo` (m); `owner_place` (rank_records::owner_places of them) who
+  // owns each.
   SlabExchange(const Communicator& comm, SlabDecomposition slabs, std::vector<std::uint32_t> global_index,
-               const std::vector<Vec3>& place, double halo);
+               const std::vector<Vec3>& place, const std::vector<Vec3>& owner_place, double halo);
+
+  // A specimen of clumps: `global_body[b]` is the whole specimen's index of the
+  // part's body b (those it owns, ascending). Every rank of a specimen of clumps sets
+  // them, even one that owns no body.
+  void set_bodies(std::vector<std::uint32_t> global_body);
 
   bool agree_rebuild(bool local) override { return comm_.any(local); }
   void redistribute(World& world) override;
@@ -50,6 +63,7 @@ class SlabExchange final : public DomainExchange {
   std::uint64_t sum(std::uint64_t local) override { return comm_.sum(local); }
   double sum_in_order(std::vector<OrderedTerm> terms) override;
   std::uint64_t global_index(std::uint32_t sphere) const override { return global_index_[sphere]; }
+  std::uint64_t global_body(std::uint32_t body) const override { return global_body_[body]; }
   void sum_walls(World& world) override;
   void add_work(double seconds) override { work_seconds_ += seconds; }
 
@@ -67,6 +81,8 @@ class SlabExchange final : public DomainExchange {
   std::uint64_t touching_pairs(const World& world) const;
 
   const std::vector<std::uint32_t>& global_index() const { return global_index_; }
+  const std::vector<std::uint32_t>& global_body() const { return global_body_; }
+  bool has_bodies() const { return bodies_; }
   const std::vector<double>& cuts() const { return slabs_.cuts(); }  // m
   std::size_t ghost_count() const;
   // Bytes this rank sent in the last ghost update (positions and velocities).
@@ -79,6 +95,8 @@ class SlabExchange final : public DomainExchange {
   SlabDecomposition slabs_;
   std::vector<std::uint32_t> global_index_;
   std::vector<std::uint8_t> ghost_;
+  bool bodies_ = false;                    // a specimen of clumps
+  std::vector<std::uint32_t> global_body_;  // of the bodies this rank owns
   double halo_ = 0.0;                                     // m
   std::vector<std::vector<std::uint32_t>> send_list_;     // by rank: own spheres it holds as ghosts
   std::vector<std::vector<std::uint32_t>> receive_list_;  // by rank: its spheres held here
@@ -88,9 +106,12 @@ class SlabExchange final : public DomainExchange {
   double work_seconds_ = 0.0;
 
   // Ownership and ghost traffic of the part's spheres from their places at a
-  // rebuild: ghost_, and which own spheres go to which ranks, which ghosts come
-  // from where, in the local order.
-  void take_places(const std::vector<Vec3>& place);
+  // rebuild (`owner_place` deciding the owner, `place` the holders): ghost_, and
+  // which own spheres go to which ranks, which ghosts come from where, in the local
+  // order.
+  void take_places(const std::vector<Vec3>& place, const std::vector<Vec3>& owner_place);
+  // Each ghost's `value` set to its owner's.
+  void send_to_ghosts(std::vector<double>& value);
 };
 
 }  // namespace sandwall

@@ -51,6 +51,28 @@ SlabDecomposition measured_cuts(const std::vector<Vec3>& place, const SlabExchan
   return SlabDecomposition::weighted(place, weight, parts);
 }
 
+// The bodies of `whole` whose members the part owns (`own`, by the whole's sphere
+// index; `local`, the part's index of each), in the whole's order, as the part's.
+void keep_own_bodies(const World& whole, const std::vector<std::uint8_t>& own, const std::vector<std::uint32_t>& local,
+                     WorldPart& part) {
+  const Clumps& c = whole.clumps;
+  std::vector<TravellingBody> bodies;
+  std::vector<std::uint32_t> global_body;
+  std::vector<std::uint32_t> identity(whole.particles.size());
+  for (std::uint32_t g = 0; g < identity.size(); ++g) identity[g] = g;
+  for (std::size_t b = 0; b < c.size(); ++b) {
+    if (!own[c.member[c.member_start[b]]]) continue;
+    ByteWriter out;
+    put_body(out, c, b, static_cast<std::uint32_t>(b), identity);
+    ByteReader in(out.bytes);
+    bodies.push_back(get_body(in));
+    global_body.push_back(static_cast<std::uint32_t>(b));
+  }
+  fill_bodies(part.world.clumps, bodies, part.world.particles.size(),
+             [&](std::uint32_t g) { return local[g]; });
+  part.exchange->set_bodies(std::move(global_body));
+}
+
 // A prepared whole (loaded from a state file, or stepped): each part keeps its
 // spheres, own and ghosts, and the rows of the whole's tables it lists — the pairs
 // with a sphere of its own, the wall candidates of its own spheres — with every
@@ -64,9 +86,12 @@ std::unique_ptr<WorldPart> split_prepared(const World& whole, const Communicator
   const bool placed = whole.positions_at_rebuild().size() == n;
   const std::vector<Vec3>& place = placed ? whole.positions_at_rebuild() : all.position;
   const double r_max = n ? *std::max_element(all.radius.begin(), all.radius.end()) : 0.0;
-  const double halo = 2.0 * r_max + whole.skin();
-  SlabDecomposition slabs =
-      previous ? measured_cuts(place, *previous, comm.size()) : SlabDecomposition::balanced(place, comm.size());
+  // A member of a body lies within the reach of its body's place of ownership.
+  const bool bodies = !whole.clumps.body_of.empty();
+  const std::vector<Vec3> owner_place = bodies ? owner_places(whole.clumps, place) : place;
+  const double halo = 2.0 * r_max + whole.skin() + (bodies ? member_reach(whole.clumps, place) : 0.0);
+  SlabDecomposition slabs = previous ? measured_cuts(owner_place, *previous, comm.size())
+                                     : SlabDecomposition::balanced(owner_place, comm.size());
   const int me = comm.rank();
   std::vector<std::uint32_t> local(n, kRemovedSphere);  // the part's index of each sphere of the whole
   std::vector<std::uint8_t> own(n, 0);
@@ -77,12 +102,15 @@ std::unique_ptr<WorldPart> split_prepared(const World& whole, const Communicator
     if (std::find(holders.begin(), holders.end(), me) == holders.end()) continue;
     local[g] = static_cast<std::uint32_t>(rows.size());
     rows.push_back(g);
-    own[g] = slabs.owner(place[g].x) == me ? 1 : 0;
+    own[g] = slabs.owner(owner_place[g].x) == me ? 1 : 0;
   }
   ParticleStore spheres = all;
   spheres.permute(rows);
-  std::vector<Vec3> part_place(rows.size());
-  for (std::size_t k = 0; k < rows.size(); ++k) part_place[k] = place[rows[k]];
+  std::vector<Vec3> part_place(rows.size()), part_owner_place(rows.size());
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    part_place[k] = place[rows[k]];
+    part_owner_place[k] = owner_place[rows[k]];
+  }
 
   const PairTable& pairs = whole.pairs;
   const bool forces = pairs.force_on_second.size() == pairs.size();
@@ -135,7 +163,9 @@ std::unique_ptr<WorldPart> split_prepared(const World& whole, const Communicator
   part->world = whole;
   part->world.replace_rows(std::move(spheres), std::move(part_pairs), std::move(part_walls),
                            placed ? part_place : std::vector<Vec3>{});
-  part->exchange = std::make_unique<SlabExchange>(comm, std::move(slabs), std::move(rows), part_place, halo);
+  part->exchange =
+      std::make_unique<SlabExchange>(comm, std::move(slabs), std::move(rows), part_place, part_owner_place, halo);
+  if (bodies) keep_own_bodies(whole, own, local, *part);
   part->world.set_exchange(part->exchange.get());
   return part;
 }
@@ -145,9 +175,6 @@ std::unique_ptr<WorldPart> split_prepared(const World& whole, const Communicator
 std::unique_ptr<WorldPart> split_world(const World& whole, const Communicator& comm, const SlabExchange* previous) {
   if (whole.domain.periodic[0]) throw InputError("a specimen periodic along x cannot yet be cut into slabs along x");
   if (whole.exchange()) throw InputError("a World split between ranks already is split again");
-  if (!whole.clumps.empty())
-    throw InputError(
-        "clumps cannot yet be decomposed between MPI ranks (docs/engine.md \"Clumps\"): run on one process");
   if (whole.prepared()) return split_prepared(whole, comm, previous);
   auto part = std::make_unique<WorldPart>();
   World& w = part->world;
@@ -158,15 +185,25 @@ std::unique_ptr<WorldPart> split_world(const World& whole, const Communicator& c
   if (!(w.settings.skin > 0.0)) w.settings.skin = whole.automatic_skin();
   w.controllers = whole.controllers;
 
-  SlabDecomposition slabs = SlabDecomposition::balanced(whole.particles.position, comm.size());
+  w.clumps.templates = whole.clumps.templates;
   const ParticleStore& all = whole.particles;
+  const bool bodies = !whole.clumps.body_of.empty();
+  const std::vector<Vec3> owner_place = bodies ? owner_places(whole.clumps, all.position) : all.position;
+  SlabDecomposition slabs = SlabDecomposition::balanced(owner_place, comm.size());
   std::vector<std::uint32_t> own;
+  std::vector<std::uint8_t> is_own(all.size(), 0);
+  std::vector<std::uint32_t> local(all.size(), kRemovedSphere);
   for (std::uint32_t k = 0; k < all.size(); ++k)
-    if (slabs.owner(all.position[k].x) == comm.rank()) own.push_back(k);
+    if (slabs.owner(owner_place[k].x) == comm.rank()) {
+      local[k] = static_cast<std::uint32_t>(own.size());
+      own.push_back(k);
+      is_own[k] = 1;
+    }
   ParticleStore mine = all;
   mine.permute(own);  // the rows of `own`, in their order
   w.particles = std::move(mine);
   part->exchange = std::make_unique<SlabExchange>(comm, std::move(slabs), std::move(own));
+  if (bodies) keep_own_bodies(whole, is_own, local, *part);
   w.set_exchange(part->exchange.get());
   return part;
 }
@@ -309,6 +346,25 @@ World unite_world(const World& part, const SlabExchange& exchange) {
   World whole = part;
   whole.set_exchange(nullptr);
   whole.replace_rows(sphere_rows(sorted), std::move(whole_pairs), std::move(whole_walls), std::move(whole_place));
+  if (exchange.has_bodies()) {
+    // Each body from the rank that owns it, in the whole specimen's order; a member's
+    // index in the whole is its global index.
+    const Clumps& c = part.clumps;
+    ByteWriter body_bytes;
+    for (std::size_t b = 0; b < c.size(); ++b) put_body(body_bytes, c, b, exchange.global_body()[b], global_index);
+    std::vector<TravellingBody> bodies;
+    for (const std::vector<char>& bytes : comm.all_gather(body_bytes.bytes)) {
+      ByteReader in(bytes);
+      while (!in.done()) bodies.push_back(get_body(in));
+    }
+    std::sort(bodies.begin(), bodies.end(), [](const TravellingBody& x, const TravellingBody& y) {
+      return x.head.global_body < y.head.global_body;
+    });
+    for (std::size_t b = 0; b < bodies.size(); ++b)
+      if (bodies[b].head.global_body != b)
+        throw std::logic_error("the parts of a decomposed specimen do not hold clump " + std::to_string(b) + " once");
+    fill_bodies(whole.clumps, bodies, sorted.size(), [](std::uint32_t g) { return g; });
+  }
   return whole;
 }
 

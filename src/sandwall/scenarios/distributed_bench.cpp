@@ -6,19 +6,25 @@
 
 #include "sandwall/distributed/world_part.hpp"
 #include "sandwall/io/packing_file.hpp"
+#include "sandwall/scenarios/packing_specimen.hpp"
 #include "sandwall/world/time_step.hpp"
 
 namespace sandwall {
 
 DistributedBenchResult run_distributed_bench(const BenchOptions& options, const Communicator& comm) {
   // Every rank builds the whole specimen as one process does, then keeps its slab.
-  const Packing packing = read_packing(options.packing);
+  // A packing of clumps benchmarks its bodies, each owned whole by one rank; the
+  // walls stand on [0, box], as in run_throughput_bench.
+  Packing packing = read_packing(options.packing);
+  for (Vec3& x : packing.centres) x = x - packing.lower;
   const std::size_t n = packing.centres.size();
   std::unique_ptr<WorldPart> part;
+  std::size_t clumps = 0;
   {
     World whole;
     configure_bench_world(whole, options, packing.box);
-    for (std::size_t i = 0; i < n; ++i) whole.add_sphere(packing.centres[i], packing.radii[i]);
+    add_packing_grains(whole, packing, {false, false, false}, [](double) { return 0.0; });
+    clumps = whole.clumps.size();
     whole.sort_spatially();
     part = split_world(whole, comm);
   }
@@ -36,6 +42,7 @@ DistributedBenchResult run_distributed_bench(const BenchOptions& options, const 
 
   BenchResult& r = result.whole;
   r.spheres = n;
+  r.clumps = clumps;
   r.steps = options.steps;
   r.threads = options.threads;
   r.seconds = comm.max(seconds);

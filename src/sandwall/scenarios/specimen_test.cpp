@@ -186,12 +186,6 @@ void SpecimenTest::place() {
     dir.log(placing_line());
     placed_ = true;
   }
-  // Refused here, before a preparation every rank would do in vain.
-  if (!specimen_.world.clumps.empty() && lab_.options.ranks && lab_.options.ranks->size() > 1)
-    throw InputError(fmt::format(
-        "a specimen of clumps ({} of them) cannot yet be decomposed between MPI ranks (docs/engine.md \"Clumps\"): "
-        "run it on one process, without mpirun",
-        specimen_.world.clumps.size()));
 }
 
 void SpecimenTest::compact() {

@@ -19,6 +19,8 @@
 //                    the order one process adds them in (the recorded measures of
 //                    the whole specimen, analysis/balance.hpp);
 //   global_index     a sphere's index in the whole specimen (the keys' source);
+//   global_body      a body's index among the whole specimen's clumps (a part
+//                    holds the bodies it owns);
 //   sum_walls        the walls' resultants over every part's contacts, in the whole
 //                    specimen's candidate order;
 //   add_work         the seconds this part spent on its spheres' and contacts' work
@@ -55,6 +57,7 @@ class DomainExchange {
   virtual std::uint64_t sum(std::uint64_t local) = 0;
   virtual double sum_in_order(std::vector<OrderedTerm> terms) = 0;
   virtual std::uint64_t global_index(std::uint32_t sphere) const = 0;
+  virtual std::uint64_t global_body(std::uint32_t body) const = 0;
   virtual void sum_walls(World& world) = 0;
   virtual void add_work(double seconds) = 0;
 };

@@ -214,7 +214,6 @@ void World::replace_rows(ParticleStore spheres, PairTable pair_rows, WallContact
 
 void World::validate() const {
   if (materials.empty()) throw InputError("the world has no material");
-  if (exchange_ && !clumps.empty()) throw InputError("clumps cannot yet be decomposed between processes");
   for (const Material& m : materials) {
     const std::string where = "material '" + m.name + "': ";
     if (!(m.density > 0.0)) throw InputError(where + "density must be positive");
@@ -424,8 +423,13 @@ void World::step() {
   // Stages 2, 3 and 5 for the spheres and the walls' sums; then the walls'
   // controllers and motion.
   if (exchange_) {
+    // A part's bodies are those it owns, with all their members (their forces
+    // complete here); the drift is taken after the ghosts took their owners' places.
     const auto start = std::chrono::steady_clock::now();
+    if (!clumps.empty()) clumps.keep_member_states(particles, member_states_);
     advance_spheres();
+    if (!clumps.empty())
+      clumps.advance(particles, member_states_, dt_, settings.local_damping, settings.gravity, position_at_rebuild_);
     exchange_->add_work(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     exchange_after_motion();
   } else {
