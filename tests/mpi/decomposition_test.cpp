@@ -19,6 +19,7 @@
 #include "sandwall/distributed/communicator.hpp"
 #include "sandwall/distributed/world_part.hpp"
 #include "sandwall/particles/clump_shapes.hpp"
+#include "sandwall/world/largest_overlap.hpp"
 #include "sandwall/world/world.hpp"
 
 namespace sandwall {
@@ -88,8 +89,7 @@ World thrown_clumps() {
         const Vec3 at{(i + 0.6) * 1.35e-3, (j + 0.6) * 1.28e-3, (k + 0.5) * 8e-3 / 6};
         const Vec3 turn{random.uniform(-3.0, 3.0), random.uniform(-3.0, 3.0), random.uniform(-3.0, 3.0)};
         const std::size_t b = w.add_clump(shape, at, rotated(Quaternion{}, turn), 0, random.uniform(0.7e-3, 0.85e-3));
-        w.clumps.velocity[b] = {-1.0 + random.uniform(-0.3, 0.3), random.uniform(-0.3, 0.3),
-                                random.uniform(-0.3, 0.3)};
+        w.clumps.velocity[b] = {-1.0 + random.uniform(-0.3, 0.3), random.uniform(-0.3, 0.3), random.uniform(-0.3, 0.3)};
         const double spin = 50.0 * w.clumps.inertia[b][1];  // ~50 rad/s
         w.clumps.angular_momentum[b] = {random.uniform(-spin, spin), random.uniform(-spin, spin),
                                         random.uniform(-spin, spin)};
@@ -181,10 +181,11 @@ void same_bits_as_one_process(World (*make)(), std::uint64_t steps, std::size_t 
     }
   }
   if (ranks->rank() == 0) {
-    std::printf("%d ranks%s: %llu rebuilds, %zu touching pairs, %llu spheres (%llu bodies) changed rank, hash %016llx\n",
-                ranks->size(), clumps ? ", clumps" : "", static_cast<unsigned long long>(alone.rebuilds), touching,
-                static_cast<unsigned long long>(migrated), static_cast<unsigned long long>(bodies_migrated),
-                static_cast<unsigned long long>(hash));
+    std::printf(
+        "%d ranks%s: %llu rebuilds, %zu touching pairs, %llu spheres (%llu bodies) changed rank, hash %016llx\n",
+        ranks->size(), clumps ? ", clumps" : "", static_cast<unsigned long long>(alone.rebuilds), touching,
+        static_cast<unsigned long long>(migrated), static_cast<unsigned long long>(bodies_migrated),
+        static_cast<unsigned long long>(hash));
     EXPECT_GT(alone.rebuilds, 20u);
     EXPECT_GT(touching, contacts);
     EXPECT_EQ(part->world.rebuild_count(), alone.rebuilds);
@@ -202,6 +203,57 @@ TEST(Decomposition, SlabsGiveTheSameBitsAsOneProcess) { same_bits_as_one_process
 TEST(Decomposition, ClumpsInSlabsGiveTheSameBitsAsOneProcess) {
   same_bits_as_one_process(clump_packing_setup, 10000, 500);
 }
+
+// Grains grown in place as a preparation grows them (scenarios/grain_growth.hpp): the
+// packed specimen's grains shrunk to 0.9 of their radii and grown back over 3,000
+// steps, set every 10 steps from each sphere's id, on the whole and on its parts —
+// where a part sets its own spheres and its ghosts take their owners' radii (and a
+// body's members their places). The same state hash, and the same largest overlap on
+// every rank.
+void grown_same_bits_as_one_process(const World& packed, std::size_t contacts) {
+  constexpr std::uint64_t kGrowthSteps = 3000, kSetEvery = 10;
+  std::vector<double> final_radius(packed.particles.size());  // by id
+  for (std::size_t i = 0; i < final_radius.size(); ++i)
+    final_radius[packed.particles.id[i]] = packed.particles.radius[i];
+  const auto grow = [&](World& w) {
+    std::vector<double> radius;
+    for (std::uint64_t k = 0; k < kGrowthSteps; ++k) {
+      if (k % kSetEvery == 0) {
+        const double f = 0.9 + 0.1 * static_cast<double>(k) / kGrowthSteps;
+        radius.resize(w.particles.size());  // a part's ghosts change at its rebuilds
+        for (std::size_t i = 0; i < radius.size(); ++i) radius[i] = f * final_radius[w.particles.id[i]];
+        w.set_radii(radius);
+      }
+      w.step();
+    }
+  };
+  std::uint64_t alone = 0;
+  double alone_overlap = 0.0;
+  if (ranks->rank() == 0) {
+    World whole = packed;
+    grow(whole);
+    alone = whole.state_hash();
+    alone_overlap = largest_overlap_fraction(whole);
+    EXPECT_GT(whole.contact_count(), contacts);
+  }
+  std::unique_ptr<WorldPart> part = split_world(packed, *ranks);
+  grow(part->world);
+  const std::uint64_t hash = part->exchange->state_hash(part->world);
+  const double overlap = largest_overlap_fraction(part->world);
+  EXPECT_EQ(ranks->max(overlap), ranks->min(overlap));
+  if (ranks->rank() == 0) {
+    EXPECT_EQ(hash, alone) << "grown on " << ranks->size() << " ranks";
+    EXPECT_EQ(overlap, alone_overlap);
+    EXPECT_GT(overlap, 0.0);
+  }
+}
+
+TEST(Decomposition, GrainsGrownInSlabsAreTheOneProcessGrains) {
+  grown_same_bits_as_one_process(packed_specimen(), 1000);
+}
+
+// The clumps, still settling, touch again in ~490 pairs by the end.
+TEST(Decomposition, ClumpsGrownInSlabsAreTheOneProcessClumps) { grown_same_bits_as_one_process(packed_clumps(), 400); }
 
 TEST(Decomposition, WallSumsAreTheWholeSpecimensOnEveryRank) {
   World whole = thrown_specimen();

@@ -222,9 +222,8 @@ void SlabExchange::redistribute(World& world) {
 
   // The bodies this rank owns now, in the whole specimen's order, their members its own.
   if (bodies_) {
-    std::sort(bodies.begin(), bodies.end(), [](const TravellingBody& x, const TravellingBody& y) {
-      return x.head.global_body < y.head.global_body;
-    });
+    std::sort(bodies.begin(), bodies.end(),
+              [](const TravellingBody& x, const TravellingBody& y) { return x.head.global_body < y.head.global_body; });
     fill_bodies(world.clumps, bodies, m, local_index);
     global_body_.resize(bodies.size());
     for (std::size_t b = 0; b < bodies.size(); ++b) global_body_[b] = bodies[b].head.global_body;
@@ -300,6 +299,14 @@ void SlabExchange::send_to_ghosts(std::vector<double>& value) {
       at += sizeof(double);
     }
   }
+}
+
+void SlabExchange::update_ghost_radii(World& world) {
+  ParticleStore& p = world.particles;
+  std::vector<double> radius = p.radius;
+  send_to_ghosts(radius);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (ghost_[i]) p.set_radius(i, radius[i], world.materials[p.material[i]].density);
 }
 
 void SlabExchange::update_ghosts(World& world) {

@@ -57,6 +57,7 @@ class SlabExchange final : public DomainExchange {
     return ghost_[first] == 0 || ghost_[second] == 0;
   }
   void update_ghosts(World& world) override;
+  void update_ghost_radii(World& world) override;
   double max(double local) override { return comm_.max(local); }
   double min(double local) override { return comm_.min(local); }
   bool any(bool local) override { return comm_.any(local); }
@@ -95,8 +96,8 @@ class SlabExchange final : public DomainExchange {
   SlabDecomposition slabs_;
   std::vector<std::uint32_t> global_index_;
   std::vector<std::uint8_t> ghost_;
-  bool bodies_ = false;                    // a specimen of clumps
-  std::vector<std::uint32_t> global_body_;  // of the bodies this rank owns
+  bool bodies_ = false;                                   // a specimen of clumps
+  std::vector<std::uint32_t> global_body_;                // of the bodies this rank owns
   double halo_ = 0.0;                                     // m
   std::vector<std::vector<std::uint32_t>> send_list_;     // by rank: own spheres it holds as ghosts
   std::vector<std::vector<std::uint32_t>> receive_list_;  // by rank: its spheres held here

@@ -68,8 +68,7 @@ void keep_own_bodies(const World& whole, const std::vector<std::uint8_t>& own, c
     bodies.push_back(get_body(in));
     global_body.push_back(static_cast<std::uint32_t>(b));
   }
-  fill_bodies(part.world.clumps, bodies, part.world.particles.size(),
-             [&](std::uint32_t g) { return local[g]; });
+  fill_bodies(part.world.clumps, bodies, part.world.particles.size(), [&](std::uint32_t g) { return local[g]; });
   part.exchange->set_bodies(std::move(global_body));
 }
 
@@ -357,9 +356,8 @@ World unite_world(const World& part, const SlabExchange& exchange) {
       ByteReader in(bytes);
       while (!in.done()) bodies.push_back(get_body(in));
     }
-    std::sort(bodies.begin(), bodies.end(), [](const TravellingBody& x, const TravellingBody& y) {
-      return x.head.global_body < y.head.global_body;
-    });
+    std::sort(bodies.begin(), bodies.end(),
+              [](const TravellingBody& x, const TravellingBody& y) { return x.head.global_body < y.head.global_body; });
     for (std::size_t b = 0; b < bodies.size(); ++b)
       if (bodies[b].head.global_body != b)
         throw std::logic_error("the parts of a decomposed specimen do not hold clump " + std::to_string(b) + " once");

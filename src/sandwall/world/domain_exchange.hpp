@@ -13,6 +13,8 @@
 //                    with at least one of its own spheres and the wall candidates of
 //                    its own spheres only;
 //   update_ghosts    after the spheres moved: the ghosts take their owners' state;
+//   update_ghost_radii after the radii changed (set_radii): the ghosts take their
+//                    owners' radii, masses with them;
 //   max, min, any,   reductions of values that order cannot change;
 //   sum
 //   sum_in_order     a sum over every part's terms in the order of their keys —
@@ -51,6 +53,7 @@ class DomainExchange {
   virtual bool owns(std::uint32_t sphere) const = 0;
   virtual bool keeps_pair(std::uint32_t first, std::uint32_t second) const = 0;
   virtual void update_ghosts(World& world) = 0;
+  virtual void update_ghost_radii(World& world) = 0;
   virtual double max(double local) = 0;
   virtual double min(double local) = 0;
   virtual bool any(bool local) = 0;

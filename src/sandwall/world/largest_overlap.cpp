@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "sandwall/world/domain_exchange.hpp"
+
 namespace sandwall {
 
 double largest_overlap_fraction(const World& world) {
@@ -27,6 +29,9 @@ double largest_overlap_fraction(const World& world) {
       largest = std::max(largest, overlap / r);
     }
   }
+  // A part lists every pair and wall contact of its own spheres: the largest over the
+  // parts is the whole specimen's.
+  if (DomainExchange* exchange = world.exchange()) largest = exchange->max(largest);
   return largest;
 }
 

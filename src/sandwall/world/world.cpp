@@ -136,11 +136,11 @@ std::vector<double> World::grain_diameters() const {
 }
 
 void World::set_radii(const std::vector<double>& radius) {
-  if (exchange_) throw InputError("radii cannot yet be changed in a specimen decomposed between processes");
   if (radius.size() != particles.size()) throw InputError("set_radii: one radius per sphere");
   double growth = 0.0, r_max = 0.0;
   for (std::size_t i = 0; i < particles.size(); ++i) {
     if (!clumps.body_of.empty() && clumps.body_of[i] != Clumps::kNoBody) continue;  // with its body, below
+    if (exchange_ && !exchange_->owns(static_cast<std::uint32_t>(i))) continue;     // its owner's, below
     growth = std::max(growth, radius[i] - particles.radius[i]);
     r_max = std::max(r_max, radius[i]);
     particles.set_radius(i, radius[i], materials[particles.material[i]].density);
@@ -163,7 +163,16 @@ void World::set_radii(const std::vector<double>& radius) {
     const double density = materials[particles.material[clumps.member[first]]].density;
     growth = std::max(growth, clumps.resize(particles, b, size, density));
   }
+  // A part sets its own spheres; its ghosts take their owners' radii, and — the
+  // members of a body having moved with its size — their places.
+  if (exchange_) {
+    exchange_->update_ghost_radii(*this);
+    if (!clumps.templates.empty()) exchange_->update_ghosts(*this);
+    r_max = exchange_->max(r_max);
+  }
   if (!prepared_) return;
+  // The rebuild rule's growth: this part's largest; the rule is decided on every
+  // part and or-ed (DomainExchange::agree_rebuild), which is the rule on the largest.
   radius_growth_ += growth;
   // A mesh's grid has cells of 2·R_max + skin: built again for larger spheres.
   if (r_max > wall_grid_radius_) build_wall_grids();
