@@ -87,11 +87,6 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-bool has_mesh_walls(const std::vector<Wall>& walls) {
-  return std::any_of(walls.begin(), walls.end(),
-                     [](const Wall& w) { return std::holds_alternative<MeshShape>(w.shape); });
-}
-
 }  // namespace
 
 void World::advance_spheres() {
