@@ -60,8 +60,9 @@ endif()
 if(SANDWALL_HAVE_MPI)
   # What does not yet run across ranks says so, on every rank, and stops them all.
   # The wall shear test on 2 and 3 ranks, killed and resumed on another rank count, the
-  # triaxial test on 3 ranks and the 2D mode on 2, and both tests with clumps, against
-  # one process: the run directories' files byte for byte.
+  # triaxial test on 3 ranks and the 2D mode on 2, the preparation on ranks (killed in
+  # its growth, its settling, its μ_c search and resumed on another rank count), and both
+  # tests with clumps, against one process: the run directories' files byte for byte.
   add_test(NAME Decomposition.LabTestsOnRanksAreTheOneProcessRuns
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/lab_tests_on_ranks.sh $<TARGET_FILE:sandwall> ${MPIEXEC_EXECUTABLE}
                    ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/mpi_lab_tests)

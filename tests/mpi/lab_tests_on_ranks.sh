@@ -6,7 +6,10 @@
 #     files and summary (but its wall times), byte for byte;
 #   - a run on 3 ranks killed after its first checkpoint and resumed on 2 ranks, and
 #     one on 2 ranks killed and resumed by one process: the same again;
-# the quick triaxial test by one process and by 3 ranks; the 2D mode on 2 ranks; with
+# the quick triaxial test by one process and by 3 ranks; the 2D mode on 2 ranks; the
+# wall shear test prepared on 2 ranks, killed in its growth on 3 ranks and resumed on
+# 2, killed in its settling at μ_c on 2 and resumed by one process; the μ_c search on 2
+# ranks, killed in a trial on 2 and resumed on 3; with
 # clumps (the built-in two-sphere shape) the wall shear test (0.3 mm) by one process
 # and by 3 ranks, and killed on 2 ranks and resumed by one process, and the quick
 # triaxial test, prepared on every rank, by one process and by 2 ranks.
@@ -28,7 +31,7 @@ shear=("$source/examples/quick/wall_shear_Rn1.toml" "${box[@]}" --set shear.disp
 # that carry them.
 fingerprint() {
   local dir=$1
-  (cd "$dir" && find series.csv $(ls -d snapshots vtk 2> /dev/null) -type f | sort | xargs sha256sum)
+  (cd "$dir" && find series.csv $(ls -d specimen.state snapshots vtk 2> /dev/null) -type f | sort | xargs sha256sum)
   python3 - "$dir/summary.json" <<'PY'
 import json, sys
 summary = json.load(open(sys.argv[1]))
@@ -99,6 +102,52 @@ planar=("$source/examples/paper/wall_shear_2d.toml" --set box.length_d50=40 --se
 reference=$(fingerprint "$work/planar_alone")
 "$mpiexec" -np 2 "$sandwall" run "${planar[@]}" --output "$work/planar_ranks2" > /dev/null
 compare "2D mode on 2 ranks" "$work/planar_ranks2"
+# The preparation on ranks (growth, settling at μ_c, at σn; every rank steps its
+# slab), against one process — their specimen.state too. Checkpoints every 0.12 s, to
+# stop inside the preparation.
+fresh=("$source/examples/quick/wall_shear_Rn1.toml" "${box[@]}" --set shear.displacement=0.1e-3
+  --set shear.residual_from=0.05e-3 --set checkpoint.every_minutes=0.002 --quiet --threads 1)
+"$sandwall" run "${fresh[@]}" --output "$work/fresh_alone" > /dev/null
+reference=$(fingerprint "$work/fresh_alone")
+"$mpiexec" -np 2 "$sandwall" run "${fresh[@]}" --output "$work/fresh_ranks2" > /dev/null
+compare "prepared on 2 ranks" "$work/fresh_ranks2"
+# Killed (every rank, as a crash would) once a checkpoint of the preparation's phase
+# PHASE is written (growth, compaction: a trial of the μ_c search, normal: the
+# settling after it) and WAIT seconds more.
+killed_in_preparation() {
+  local dir=$1 phase=$2 wait=$3
+  shift 3
+  "$@" > /dev/null 2>&1 &
+  local launcher=$!
+  for _ in $(seq 1 1200); do
+    if [ -f "$dir/checkpoint/driver.json" ] && grep -q "\"phase\": \"$phase\"" "$dir/checkpoint/driver.json"; then break; fi
+    sleep 0.05
+  done
+  sleep "$wait"
+  pkill -KILL -f -- "--output $dir" || true
+  wait "$launcher" && { echo "the run in $dir finished before it was killed"; status=1; }
+  grep -q '"stage": "preparation"' "$dir/checkpoint/driver.json" || { echo "no preparation checkpoint in $dir"; status=1; }
+}
+killed_in_preparation "$work/fresh_from3to2" growth 0.5 "$mpiexec" -np 3 "$sandwall" run "${fresh[@]}" --output "$work/fresh_from3to2"
+"$mpiexec" -np 2 "$sandwall" resume "$work/fresh_from3to2" --quiet --threads 1 > /dev/null
+compare "killed in the growth on 3 ranks, resumed on 2" "$work/fresh_from3to2"
+killed_in_preparation "$work/fresh_settling_from2to1" compaction 0.2 "$mpiexec" -np 2 "$sandwall" run "${fresh[@]}" --output "$work/fresh_settling_from2to1"
+"$sandwall" resume "$work/fresh_settling_from2to1" --quiet --threads 1 > /dev/null
+compare "killed in the settling at μ_c on 2 ranks, resumed by one process" "$work/fresh_settling_from2to1"
+
+# The μ_c search on ranks (the quick triaxial cube to e0 = 0.72, five trials), and one
+# killed in a trial on 2 ranks and resumed on 3.
+sed '/compaction_friction_deg/d' "$source/examples/triaxial/quick.toml" > "$work/search.toml"
+search=("$work/search.toml" --set grains.count=400 --set specimen.target_void_ratio=0.72
+  --set triaxial.final_axial_strain=0.02 --set checkpoint.every_minutes=0.002 --quiet --threads 1)
+"$sandwall" run "${search[@]}" --output "$work/search_alone" > /dev/null
+reference=$(fingerprint "$work/search_alone")
+"$mpiexec" -np 2 "$sandwall" run "${search[@]}" --output "$work/search_ranks2" > /dev/null
+compare "the μ_c search on 2 ranks" "$work/search_ranks2"
+killed_in_preparation "$work/search_from2to3" compaction 0.2 "$mpiexec" -np 2 "$sandwall" run "${search[@]}" --output "$work/search_from2to3"
+"$mpiexec" -np 3 "$sandwall" resume "$work/search_from2to3" --quiet --threads 1 > /dev/null
+compare "killed in the μ_c search on 2 ranks, resumed on 3" "$work/search_from2to3"
+
 # Clumps: a body is owned whole by one rank, its members ghosts on the others.
 clumps=(--set 'grains.shape="clump2"' --set material.rolling=false --set wall.rolling=false
   --set box.wall_rolling=false)

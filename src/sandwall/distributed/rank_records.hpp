@@ -123,12 +123,22 @@ struct TravellingBody {
   std::vector<MemberRecord> members;
 };
 
-inline void put_body(ByteWriter& out, const Clumps& c, std::size_t b, std::uint32_t global_body,
-                     const std::vector<std::uint32_t>& global_index) {
+// Body b of `c` as it travels, its members named by `global_index` of their spheres
+// (by the spheres' own indices where there is none: `c` is the whole specimen's).
+inline TravellingBody travelling_body(const Clumps& c, std::size_t b, std::uint32_t global_body,
+                                      const std::vector<std::uint32_t>* global_index = nullptr) {
   const std::uint32_t first = c.member_start[b], end = c.member_start[b + 1];
-  out.put(BodyRecord{global_body, c.shape[b], end - first, c.position[b], c.velocity[b], c.angular_momentum[b],
-                     c.orientation[b], c.scale[b], c.mass[b], c.inertia[b]});
-  for (std::uint32_t k = first; k < end; ++k) out.put(MemberRecord{global_index[c.member[k]], c.member_shift[k]});
+  TravellingBody body{{global_body, c.shape[b], end - first, c.position[b], c.velocity[b], c.angular_momentum[b],
+                       c.orientation[b], c.scale[b], c.mass[b], c.inertia[b]},
+                      {}};
+  for (std::uint32_t k = first; k < end; ++k)
+    body.members.push_back({global_index ? (*global_index)[c.member[k]] : c.member[k], c.member_shift[k]});
+  return body;
+}
+
+inline void put_body(ByteWriter& out, const TravellingBody& body) {
+  out.put(body.head);
+  for (const MemberRecord& m : body.members) out.put(m);
 }
 
 inline TravellingBody get_body(ByteReader& in) {

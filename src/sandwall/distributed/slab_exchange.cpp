@@ -144,7 +144,7 @@ void SlabExchange::redistribute(World& world) {
   for (std::size_t b = 0; b < clumps.size(); ++b) {
     const int d = new_owner[clumps.member[clumps.member_start[b]]];
     out[d].put(kBodies);
-    put_body(out[d], clumps, b, global_body_[b], global_index_);
+    put_body(out[d], travelling_body(clumps, b, global_body_[b], &global_index_));
   }
   // A pair's history is exact on the rank owning its first sphere, which lists every
   // pair of its spheres; it goes to the ranks that will own either sphere, the only

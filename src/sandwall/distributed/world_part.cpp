@@ -58,14 +58,9 @@ void keep_own_bodies(const World& whole, const std::vector<std::uint8_t>& own, c
   const Clumps& c = whole.clumps;
   std::vector<TravellingBody> bodies;
   std::vector<std::uint32_t> global_body;
-  std::vector<std::uint32_t> identity(whole.particles.size());
-  for (std::uint32_t g = 0; g < identity.size(); ++g) identity[g] = g;
   for (std::size_t b = 0; b < c.size(); ++b) {
     if (!own[c.member[c.member_start[b]]]) continue;
-    ByteWriter out;
-    put_body(out, c, b, static_cast<std::uint32_t>(b), identity);
-    ByteReader in(out.bytes);
-    bodies.push_back(get_body(in));
+    bodies.push_back(travelling_body(c, b, static_cast<std::uint32_t>(b)));
     global_body.push_back(static_cast<std::uint32_t>(b));
   }
   fill_bodies(part.world.clumps, bodies, part.world.particles.size(), [&](std::uint32_t g) { return local[g]; });
@@ -350,7 +345,8 @@ World unite_world(const World& part, const SlabExchange& exchange) {
     // index in the whole is its global index.
     const Clumps& c = part.clumps;
     ByteWriter body_bytes;
-    for (std::size_t b = 0; b < c.size(); ++b) put_body(body_bytes, c, b, exchange.global_body()[b], global_index);
+    for (std::size_t b = 0; b < c.size(); ++b)
+      put_body(body_bytes, travelling_body(c, b, exchange.global_body()[b], &global_index));
     std::vector<TravellingBody> bodies;
     for (const std::vector<char>& bytes : comm.all_gather(body_bytes.bytes)) {
       ByteReader in(bytes);

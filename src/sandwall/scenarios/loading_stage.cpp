@@ -10,7 +10,7 @@
 #include <utility>
 
 #include "sandwall/core/interrupt.hpp"
-#include "sandwall/distributed/world_part.hpp"
+#include "sandwall/distributed/parted_world.hpp"
 #include "sandwall/io/checkpoint.hpp"
 #include "sandwall/io/progress.hpp"
 
@@ -30,14 +30,12 @@ LoadingResult run_loading_on_ranks(LabRun& run, World& world, LoadingStage& stag
   const auto start = std::chrono::steady_clock::now();
   auto last_checkpoint = start;
   const std::uint64_t resumed_at = world.step_count();
-  std::unique_ptr<WorldPart> part = split_world(world, ranks);
-  std::swap(world, part->world);  // `world`: this rank's part
-  part->world = World{};          // the whole it was cut from, no longer needed
+  PartedWorld parts(world, ranks);  // `world`: this rank's part
   // The balance of the ranks' measured work, in the log at most every 10,000 steps.
   std::uint64_t balance_logged_at = world.step_count();
   const auto log_balance = [&] {
     if (world.step_count() < balance_logged_at + 10'000) return;
-    const std::vector<double> work = part->exchange->work_by_rank();
+    const std::vector<double> work = parts.exchange().work_by_rank();
     double most = 0.0, total = 0.0;
     std::string each;
     for (double w : work) {
@@ -50,22 +48,6 @@ LoadingResult run_loading_on_ranks(LabRun& run, World& world, LoadingStage& stag
                     world.step_count(), each, most * static_cast<double>(work.size()) / std::max(total, 1e-30)));
     balance_logged_at = world.step_count();
   };
-  // Runs `f` with `world` the whole specimen; `changes_rows`: f may change its
-  // spheres or contacts (the upkeep), and the whole is cut into slabs again after it,
-  // by the work each rank measured (load balance).
-  const auto on_whole = [&](bool changes_rows, const std::function<void()>& f) {
-    World whole = unite_world(world, *part->exchange);
-    std::swap(world, whole);
-    f();
-    if (!changes_rows) {
-      std::swap(world, whole);
-      return;
-    }
-    log_balance();
-    part = split_world(world, ranks, part->exchange.get());
-    std::swap(world, part->world);
-    part->world = World{};
-  };
   for (;;) {
     const double x = stage.measure();
     // A specimen that has not stepped (a packing tested as it is) has no forces yet:
@@ -75,7 +57,7 @@ LoadingResult run_loading_on_ranks(LabRun& run, World& world, LoadingStage& stag
       // only for a snapshot or frame.
       std::optional<World> whole;
       const std::string numbers = stage.record(x, [&]() -> const World& {
-        if (!whole) whole = unite_world(world, *part->exchange);
+        if (!whole) whole = parts.whole();
         return *whole;
       });
       const double steps_per_s =
@@ -86,7 +68,10 @@ LoadingResult run_loading_on_ranks(LabRun& run, World& world, LoadingStage& stag
       if (stage.finished(x)) break;
     }
     const std::uint64_t stage_steps = world.step_count() - schedule.step0;
-    if (ranks.any(stage.upkeep_due(world, stage_steps))) on_whole(true, [&] { stage.before_step(stage_steps); });
+    if (ranks.any(stage.upkeep_due(world, stage_steps))) {
+      log_balance();  // the work since the last cut, which the next one balances
+      parts.on_whole(true, [&] { stage.before_step(stage_steps); });
+    }
     world.step();
     const auto now = std::chrono::steady_clock::now();
     // The ranks agree (one reduction a step): a checkpoint puts the whole specimen
@@ -98,7 +83,7 @@ LoadingResult run_loading_on_ranks(LabRun& run, World& world, LoadingStage& stag
       due = true;
     }
     if (due || stop) {
-      on_whole(false, [&] {
+      parts.on_whole(false, [&] {
         nlohmann::json driver = stage.checkpoint_state(schedule.wall_before + seconds_since(start));
         driver["stage"] = "shear";
         write_checkpoint(run.dir, world, driver, series.mark(), run.state_note);
@@ -113,7 +98,7 @@ LoadingResult run_loading_on_ranks(LabRun& run, World& world, LoadingStage& stag
     }
   }
   run.progress.end_line();
-  world = unite_world(world, *part->exchange);
+  parts.unite();
   return {schedule.wall_before + seconds_since(start), world.step_count() - resumed_at, seconds_since(start)};
 }
 

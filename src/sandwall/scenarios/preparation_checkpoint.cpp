@@ -34,11 +34,14 @@ std::optional<std::uint64_t> PreparationCheckpoints::resumed_settling(Compaction
 
 double PreparationCheckpoints::wall_s() const { return wall_before_ + seconds_since(process_start_); }
 
-void PreparationCheckpoints::check(const World& world, const std::string& stage, std::uint64_t phase_start,
-                                   const nlohmann::json& record) {
-  const bool stop = interrupt_signal() != 0;
+bool PreparationCheckpoints::due() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint_).count() >=
+         60.0 * every_minutes_;
+}
+
+void PreparationCheckpoints::write(const World& world, const std::string& stage, std::uint64_t phase_start,
+                                   const nlohmann::json& record, bool stop) {
   const auto now = std::chrono::steady_clock::now();
-  if (!stop && std::chrono::duration<double>(now - last_checkpoint_).count() < 60.0 * every_minutes_) return;
   nlohmann::json driver = record;
   driver.update({{"stage", "preparation"},
                  {"phase", stage == "growth" ? "growth"

@@ -52,10 +52,14 @@ class PreparationCheckpoints {
   // s of preparation wall time, in this process and the stopped ones before it.
   double wall_s() const;
 
-  // Writes a checkpoint of `world` when one is due or a stop was requested (and then
-  // throws Interrupted). `stage`: the phase's progress name; `record`: the test's
-  // fields, stored beside the preparation's and read back by the test on resume.
-  void check(const World& world, const std::string& stage, std::uint64_t phase_start, const nlohmann::json& record);
+  // Whether a checkpoint is due by the wall clock (checkpoint.every_minutes).
+  bool due() const;
+  // Writes a checkpoint of `world`, the whole specimen, and throws Interrupted after
+  // it where `stop` (a stop was requested). `stage`: the phase's progress name;
+  // `record`: the test's fields, stored beside the preparation's and read back by the
+  // test on resume.
+  void write(const World& world, const std::string& stage, std::uint64_t phase_start, const nlohmann::json& record,
+             bool stop);
 
   // The μ_c search (compaction_search.hpp), its trials resumable. The first trial
   // compacts the specimen already placed (`first_is_placed`) or a fresh placement.

@@ -161,8 +161,11 @@ class ShearBox : public Specimen {
   bool servo_while_growing() const override { return !growth_top_wall_fixed; }
   double stress_error(double stress) const override { return top_stress_error(stress); }
   std::string stress_error_name() const override { return "top stress error"; }
-  // Grains that left the box are removed at every check.
-  void tidy() override { remove_leaked(); }
+  // Grains that left the box are removed at every check (on the whole specimen, where
+  // the preparation steps a part and one has left on any rank).
+  void tidy() override {
+    if (on_any_rank(any_outside(world))) on_whole(true, [this] { remove_leaked(); });
+  }
   std::string progress_numbers() const override;
 };
 

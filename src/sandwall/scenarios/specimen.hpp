@@ -21,6 +21,9 @@
 
 namespace sandwall {
 
+class Communicator;
+class PartedWorld;
+
 // Where a specimen lies in its World's frame: its box and the test's size unit.
 struct SpecimenFrame {
   Vec3 lower, upper;  // m
@@ -37,10 +40,21 @@ class Specimen {
   GrainGrowth growth;         // the grains' growth still to come in compact()
   std::uint64_t growth_steps = PlacementSettings{}.growth_steps;
   std::optional<double> growth_max_overlap;  // PlacementSettings::growth_max_overlap
-  // Called every 100 steps of the growth (phase "growth") and of a settling (its
-  // progress name) with the World step at which that phase began: where the
-  // preparation writes its checkpoints (it may throw to stop). None: no checkpoints.
-  std::function<void(const std::string& phase, std::uint64_t phase_start)> preparation_check;
+  // The preparation's checkpoints, looked at every 100 steps of the growth (phase
+  // "growth") and of a settling (its progress name); none: no checkpoints. `due`:
+  // whether one is due by the wall clock; `write`, where one is due on any rank or a
+  // stop was asked for on one (`stop`), with the whole specimen's World and the step
+  // at which the phase began (it throws after writing where `stop`).
+  struct PreparationCheck {
+    std::function<bool()> due;
+    std::function<void(const World& whole, const std::string& phase, std::uint64_t phase_start, bool stop)> write;
+  };
+  std::optional<PreparationCheck> preparation_check;
+  // The MPI ranks the preparation is decomposed over (docs/engine.md "Domain
+  // decomposition"): with more than one, compact() and settle() step this rank's part
+  // of `world`, and `world` is the whole specimen again when they return. None: one
+  // process.
+  const Communicator* ranks = nullptr;
 
   // -, of the space the container encloses.
   virtual double void_ratio() const = 0;
@@ -87,6 +101,20 @@ class Specimen {
   virtual void tidy() {}
   // Numbers of the progress line besides the void ratio ("h=19.842 mm"), or "".
   virtual std::string progress_numbers() const { return {}; }
+
+  // Runs `f` with `world` the whole specimen: at once in one process, put together
+  // where the preparation steps a part; `changes_rows`: f may remove spheres, and
+  // the whole is cut into slabs again after it. Collective on ranks.
+  void on_whole(bool changes_rows, const std::function<void()>& f);
+  // Whether `local` holds on any rank (in one process, `local`). Collective on ranks.
+  bool on_any_rank(bool local) const;
+
+ private:
+  class Parting;
+  PartedWorld* parted_ = nullptr;  // while compact() or settle() steps a part
+
+  // A checkpoint where one is due (preparation_check).
+  void check_preparation(const std::string& phase, std::uint64_t phase_start);
 };
 
 }  // namespace sandwall

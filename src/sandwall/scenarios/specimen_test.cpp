@@ -126,12 +126,15 @@ SpecimenTest::SpecimenTest(OpenedRun run, PreparationSettings& settings, Specime
 
 void SpecimenTest::fresh_container() {
   place_fresh();
-  specimen_.preparation_check = [this](const std::string& stage, std::uint64_t phase_start) {
-    nlohmann::json record = specimen_.preparation_record();
-    record["compaction"] = prepared_.compaction;
-    record["order"] = prepared_.order;
-    checkpoints_.check(specimen_.world, stage, phase_start, record);
-  };
+  specimen_.ranks = lab_.options.ranks;  // the preparation's steps on the test's ranks
+  specimen_.preparation_check = Specimen::PreparationCheck{
+      [this] { return checkpoints_.due(); },
+      [this](const World& whole, const std::string& stage, std::uint64_t phase_start, bool stop) {
+        nlohmann::json record = specimen_.preparation_record();
+        record["compaction"] = prepared_.compaction;
+        record["order"] = prepared_.order;
+        checkpoints_.write(whole, stage, phase_start, record, stop);
+      }};
 }
 
 void SpecimenTest::restore_preparation() {
@@ -196,6 +199,9 @@ void SpecimenTest::compact() {
   // changed it since); every later one a fresh placement.
   const bool placed = placed_;
   placed_ = false;
+  if (lab_.options.ranks && lab_.options.ranks->size() > 1)
+    lab_.dir.log(
+        fmt::format("the preparation steps on {} ranks, each its slab of the specimen", lab_.options.ranks->size()));
   prepared_.compaction = checkpoints_.search(p, report, placed,
                                              {[&] { fresh_container(); }, [&] { restore_preparation(); },
                                               [&](double friction_deg, const PreparationResume* at) {
@@ -214,6 +220,7 @@ void SpecimenTest::consolidate() {
   const RunDirectory& dir = lab_.dir;
   const ProgressReport report = lab_.report();
   World& world = specimen_.world;
+  specimen_.ranks = lab_.options.ranks;  // a container placed afresh has none
   if (settings_.packing) {
     // At the test stress with the test friction, or as it is.
     if (settings_.packing->consolidate) {
@@ -241,7 +248,7 @@ void SpecimenTest::consolidate() {
     checkpoints_.search_done();
     const std::uint64_t steps = specimen_.settle(settings_.compaction, traits_.settling, report, settling_start);
     lab_.progress.end_line();
-    specimen_.preparation_check = nullptr;
+    specimen_.preparation_check.reset();
     prepared_.wall_s = checkpoints_.wall_s();
     dir.log(fmt::format("{}: settled at {} in {} steps, {:.1f} s; preparation {} steps, {:.1f} s", traits_.settling,
                         traits_.stress, steps, prepared_.wall_s - compacted_s_, world.step_count(), prepared_.wall_s));
