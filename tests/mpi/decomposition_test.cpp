@@ -32,11 +32,16 @@ const Communicator* ranks = nullptr;
 // and every contact history travel between ranks. The box is periodic along z (as the
 // shear box is), so pairs across the period cross ranks too; a servo holds the x+ wall
 // at a force from the walls' sums over every rank.
-World thrown_specimen() {
+// The box the specimens below are thrown in: 20 × 12 × 8 mm, walls across x and y,
+// periodic along z, gravity along −x; Table 1's material and the walls' (μ_w = 18°),
+// with or without rolling resistance at both.
+World thrown_box(bool rolling) {
   World w;
-  Material sand;  // Table 1, rolling resistance on
+  Material sand;
+  sand.rolling = rolling;
   w.add_material(sand);
-  const WallSurface rough;  // μ_w = 18°, rolling resistance on
+  WallSurface rough;
+  rough.rolling = rolling;
   const Vec3 lo{0.0, 0.0, 0.0}, hi{20e-3, 12e-3, 8e-3};
   w.add_wall(make_plane_wall("x-", lo, {1, 0, 0}, rough));
   w.add_wall(make_plane_wall("x+", hi, {-1, 0, 0}, rough));
@@ -44,6 +49,19 @@ World thrown_specimen() {
   w.add_wall(make_plane_wall("y+", hi, {0, -1, 0}, rough));
   w.domain = {lo, hi, {false, false, true}};
   w.settings.gravity = {-50.0, 0.0, 0.0};
+  return w;
+}
+
+// Holds the x+ wall's normal force near 0.05 N: a controller on the reduced sums.
+void hold_right_wall(World& w) {
+  w.controllers.push_back([](World& world) {
+    Wall& right = world.walls[1];
+    right.velocity = {1e-1 * (std::abs(right.force.x) - 0.05), 0.0, 0.0};
+  });
+}
+
+World thrown_specimen() {
+  World w = thrown_box(true);
   Random random(7);
   for (int i = 0; i < 16; ++i)
     for (int j = 0; j < 10; ++j)
@@ -54,11 +72,7 @@ World thrown_specimen() {
                                    random.uniform(-0.3, 0.3)};
         w.particles.angular_velocity[s] = {random.uniform(-50.0, 50.0), 0.0, random.uniform(-50.0, 50.0)};
       }
-  // Holds the x+ wall's normal force near 0.05 N: a controller on the reduced sums.
-  w.controllers.push_back([](World& world) {
-    Wall& right = world.walls[1];
-    right.velocity = {1e-1 * (std::abs(right.force.x) - 0.05), 0.0, 0.0};
-  });
+  hold_right_wall(w);
   w.sort_spatially();
   return w;
 }
@@ -68,19 +82,7 @@ World thrown_specimen() {
 // spinning: a body's members lie on both sides of a cut, bodies change rank with all
 // their members, and a rank holds members of bodies it does not own as ghosts.
 World thrown_clumps() {
-  World w;
-  Material sand;  // Table 1, rolling resistance off, as clumps usually have it
-  sand.rolling = false;
-  w.add_material(sand);
-  WallSurface rough;
-  rough.rolling = false;
-  const Vec3 lo{0.0, 0.0, 0.0}, hi{20e-3, 12e-3, 8e-3};
-  w.add_wall(make_plane_wall("x-", lo, {1, 0, 0}, rough));
-  w.add_wall(make_plane_wall("x+", hi, {-1, 0, 0}, rough));
-  w.add_wall(make_plane_wall("y-", lo, {0, 1, 0}, rough));
-  w.add_wall(make_plane_wall("y+", hi, {0, -1, 0}, rough));
-  w.domain = {lo, hi, {false, false, true}};
-  w.settings.gravity = {-50.0, 0.0, 0.0};
+  World w = thrown_box(false);  // rolling resistance off, as clumps usually have it
   const std::uint32_t shape = w.add_clump_template(unit_clump_template(builtin_clump_members("clump2", 1.5)));
   Random random(11);
   for (int i = 0; i < 14; ++i)
@@ -94,10 +96,7 @@ World thrown_clumps() {
         w.clumps.angular_momentum[b] = {random.uniform(-spin, spin), random.uniform(-spin, spin),
                                         random.uniform(-spin, spin)};
       }
-  w.controllers.push_back([](World& world) {
-    Wall& right = world.walls[1];
-    right.velocity = {1e-1 * (std::abs(right.force.x) - 0.05), 0.0, 0.0};
-  });
+  hold_right_wall(w);
   w.sort_spatially();
   return w;
 }

@@ -64,27 +64,32 @@ for ranks in 2 3; do
   compare "$ranks ranks" "$work/ranks$ranks"
 done
 
-# Killed after its first checkpoint of the shear (every rank, as a crash would).
+# Killed (every rank, as a crash would) once a checkpoint whose driver.json holds
+# PATTERN is written, and WAIT seconds more.
 killed_after_checkpoint() {
-  local dir=$1
-  shift
+  local dir=$1 pattern=$2 wait=$3 seen=0
+  shift 3
   "$@" > /dev/null 2>&1 &
   local launcher=$!
-  for _ in $(seq 1 1200); do
-    if [ -f "$dir/checkpoint/driver.json" ] && grep -q '"stage": "shear"' "$dir/checkpoint/driver.json"; then break; fi
-    sleep 0.1
+  for _ in $(seq 1 2400); do
+    if [ -f "$dir/checkpoint/driver.json" ] && grep -q "$pattern" "$dir/checkpoint/driver.json"; then
+      seen=1
+      break
+    fi
+    sleep 0.05
   done
-  sleep 0.3
+  sleep "$wait"
   pkill -KILL -f -- "--output $dir" || true
   wait "$launcher" && { echo "the run in $dir finished before it was killed"; status=1; }
-  [ -f "$dir/checkpoint/driver.json" ] || { echo "no checkpoint in $dir"; status=1; }
+  [ "$seen" == 1 ] || { echo "no checkpoint with $pattern in $dir"; status=1; }
 }
+shear_checkpoint='"stage": "shear"'
 
-killed_after_checkpoint "$work/from3to2" "$mpiexec" -np 3 "$sandwall" run "${shear[@]}" --output "$work/from3to2"
+killed_after_checkpoint "$work/from3to2" "$shear_checkpoint" 0.3 "$mpiexec" -np 3 "$sandwall" run "${shear[@]}" --output "$work/from3to2"
 "$mpiexec" -np 2 "$sandwall" resume "$work/from3to2" --quiet --threads 1 > /dev/null
 compare "killed on 3 ranks, resumed on 2" "$work/from3to2"
 
-killed_after_checkpoint "$work/from2to1" "$mpiexec" -np 2 "$sandwall" run "${shear[@]}" --output "$work/from2to1"
+killed_after_checkpoint "$work/from2to1" "$shear_checkpoint" 0.3 "$mpiexec" -np 2 "$sandwall" run "${shear[@]}" --output "$work/from2to1"
 "$sandwall" resume "$work/from2to1" --quiet --threads 1 > /dev/null
 compare "killed on 2 ranks, resumed by one process" "$work/from2to1"
 
@@ -111,27 +116,13 @@ fresh=("$source/examples/quick/wall_shear_Rn1.toml" "${box[@]}" --set shear.disp
 reference=$(fingerprint "$work/fresh_alone")
 "$mpiexec" -np 2 "$sandwall" run "${fresh[@]}" --output "$work/fresh_ranks2" > /dev/null
 compare "prepared on 2 ranks" "$work/fresh_ranks2"
-# Killed (every rank, as a crash would) once a checkpoint of the preparation's phase
-# PHASE is written (growth, compaction: a trial of the μ_c search, normal: the
-# settling after it) and WAIT seconds more.
-killed_in_preparation() {
-  local dir=$1 phase=$2 wait=$3
-  shift 3
-  "$@" > /dev/null 2>&1 &
-  local launcher=$!
-  for _ in $(seq 1 1200); do
-    if [ -f "$dir/checkpoint/driver.json" ] && grep -q "\"phase\": \"$phase\"" "$dir/checkpoint/driver.json"; then break; fi
-    sleep 0.05
-  done
-  sleep "$wait"
-  pkill -KILL -f -- "--output $dir" || true
-  wait "$launcher" && { echo "the run in $dir finished before it was killed"; status=1; }
-  grep -q '"stage": "preparation"' "$dir/checkpoint/driver.json" || { echo "no preparation checkpoint in $dir"; status=1; }
-}
-killed_in_preparation "$work/fresh_from3to2" growth 0.5 "$mpiexec" -np 3 "$sandwall" run "${fresh[@]}" --output "$work/fresh_from3to2"
+# A checkpoint of the preparation's phase: growth, compaction (the settling at μ_c, a
+# trial of the μ_c search) or normal (the settling after the search).
+phase() { echo "\"phase\": \"$1\""; }
+killed_after_checkpoint "$work/fresh_from3to2" "$(phase growth)" 0.5 "$mpiexec" -np 3 "$sandwall" run "${fresh[@]}" --output "$work/fresh_from3to2"
 "$mpiexec" -np 2 "$sandwall" resume "$work/fresh_from3to2" --quiet --threads 1 > /dev/null
 compare "killed in the growth on 3 ranks, resumed on 2" "$work/fresh_from3to2"
-killed_in_preparation "$work/fresh_settling_from2to1" compaction 0.2 "$mpiexec" -np 2 "$sandwall" run "${fresh[@]}" --output "$work/fresh_settling_from2to1"
+killed_after_checkpoint "$work/fresh_settling_from2to1" "$(phase compaction)" 0.2 "$mpiexec" -np 2 "$sandwall" run "${fresh[@]}" --output "$work/fresh_settling_from2to1"
 "$sandwall" resume "$work/fresh_settling_from2to1" --quiet --threads 1 > /dev/null
 compare "killed in the settling at μ_c on 2 ranks, resumed by one process" "$work/fresh_settling_from2to1"
 
@@ -144,7 +135,7 @@ search=("$work/search.toml" --set grains.count=400 --set specimen.target_void_ra
 reference=$(fingerprint "$work/search_alone")
 "$mpiexec" -np 2 "$sandwall" run "${search[@]}" --output "$work/search_ranks2" > /dev/null
 compare "the μ_c search on 2 ranks" "$work/search_ranks2"
-killed_in_preparation "$work/search_from2to3" compaction 0.2 "$mpiexec" -np 2 "$sandwall" run "${search[@]}" --output "$work/search_from2to3"
+killed_after_checkpoint "$work/search_from2to3" "$(phase compaction)" 0.2 "$mpiexec" -np 2 "$sandwall" run "${search[@]}" --output "$work/search_from2to3"
 "$mpiexec" -np 3 "$sandwall" resume "$work/search_from2to3" --quiet --threads 1 > /dev/null
 compare "killed in the μ_c search on 2 ranks, resumed on 3" "$work/search_from2to3"
 
@@ -160,7 +151,7 @@ shear=("$source/examples/quick/wall_shear_Rn1.toml" "${box[@]}" "${clumps[@]}" -
 reference=$(fingerprint "$work/clumps_alone")
 "$mpiexec" -np 3 "$sandwall" run "${shear[@]}" --output "$work/clumps_ranks3" > /dev/null
 compare "clumps on 3 ranks" "$work/clumps_ranks3"
-killed_after_checkpoint "$work/clumps_from2to1" "$mpiexec" -np 2 "$sandwall" run "${shear[@]}" --output "$work/clumps_from2to1"
+killed_after_checkpoint "$work/clumps_from2to1" "$shear_checkpoint" 0.3 "$mpiexec" -np 2 "$sandwall" run "${shear[@]}" --output "$work/clumps_from2to1"
 "$sandwall" resume "$work/clumps_from2to1" --quiet --threads 1 > /dev/null
 compare "clumps killed on 2 ranks, resumed by one process" "$work/clumps_from2to1"
 triaxial=("$source/examples/triaxial/quick.toml" --set grains.count=100 --set 'grains.shape="clump2"' --quiet
